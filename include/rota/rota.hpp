@@ -9,6 +9,7 @@
 
 #include "axis_angle.hpp"
 #include "config.hpp"
+#include "dual_quat.hpp"
 #include "interpolate.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
