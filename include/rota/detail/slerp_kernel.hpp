@@ -118,16 +118,26 @@ template <class T>
     return a < b ? a : b;
 }
 
-// W^2 from the chord and the cosine (see the file comment): at most (pi/2)^2, so the S
-// polynomials stay on their fitted range and slerp of any finite quaternions (short of squares
-// that overflow) is finite; NaN gives NaN.
+// The constant c, computed as c + 0 * x so that compilers cannot treat it as a constant: for
+// finite x it is exactly c (and NaN for NaN x, which propagates anyway). A clamp against a true
+// constant right before arithmetic lets GCC fold that arithmetic on the clamped branch, and then,
+// under the default -ftrapping-math, it cannot if-convert the branch: a loop calling the kernel
+// would not vectorise.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr T opaque_constant(T c, T x) noexcept {
+    return c + T(0) * x;
+}
+
+// W^2 from the chord and the cosine (see the file comment); NaN gives NaN. The callers clamp
+// chord2 to at most 2 (its largest value on unit inputs): then u <= 1/2 and W^2 <= (pi/2)^2 to
+// rounding whatever the cosine, so the polynomials stay (about) on their fitted ranges and finite
+// inputs give finite results.
 template <class T, std::size_t M>
 [[nodiscard]] ROTA_FUNC T slerp_angle_squared(T chord2, T c, const T (&asin_ratio)[M]) noexcept {
     const T quarter_chord2 = chord2 * T(0.25), c2 = c * c;
     // For unit inputs quarter_chord2 = (1 - c) / 2 and the two halves meet at c = 1/2, where
     // (1 - c) / 2 = c^2 = 1/4: the smaller of the two is the argument of the right half.
-    // Clamped to 1 (A(1) = pi/2) for inputs far from unit length; NaN passes (min_of's 2nd argument).
-    const T u = min_of(T(1), min_of(quarter_chord2, c2));
+    const T u = min_of(quarter_chord2, c2);
     const T a = T(1) + u * polynomial(asin_ratio, u);
     const T small = chord2 * (a * a);  // (2 asin(sqrt(chord2) / 2))^2
     const T large_angle = half_pi<T> - c * a;
@@ -135,8 +145,7 @@ template <class T, std::size_t M>
     // 1 for the small-angle half, 0 for the other, without a branch (both values are finite).
     const T pick = T(0.5) + std::copysign(T(0.5), c2 - quarter_chord2);
     const T w2 = pick * small + (T(1) - pick) * large;
-    constexpr T w2_max = T(2.467401100272339654708622749969037783L);  // (pi/2)^2
-    return min_of(w2_max, w2);
+    return w2;
 }
 
 template <class T, std::size_t M>
@@ -144,41 +153,60 @@ template <class T, std::size_t M>
     return T(1) + z * polynomial(sinc, z);
 }
 
-// slerp(a, b, t) for t in [0, 1], shortest path, a and b unit: the exact kernel. Exactly a at
-// t = 0 and exactly +-b at t = 1. Callers route t outside [0, 1] to slerp_arc.
+// The weights (wa, wb) of slerp(a, b, t) = wa a + wb b for t in [0, 1], shortest path, unit a and
+// b, from d = a . b and chord2 = min(|a - b|^2, |a + b|^2): the exact kernel. wa = 1, wb = 0 at
+// t = 0 and wa = 0, wb = +-1 at t = 1 exactly. Scalars in, scalars out (through references), so
+// that SoA batch code can call it per lane and compilers vectorise the loop (clang does not
+// vectorise through aggregate-returning code).
 template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> slerp_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
+ROTA_FUNC void slerp_weights(T d, T chord2, T t, T& wa, T& wb) noexcept {
     using k = slerp_coefficients<T>;
-    const T d = dot_pairwise(a, b);
-    const quat<T> minus = a - b, plus = a + b;
-    // The chord on the short side: |a - b| when a . b >= 0, |a + b| otherwise.
-    const T chord2 = min_of(dot_pairwise(minus, minus), dot_pairwise(plus, plus));
-    const T w2 = slerp_angle_squared(chord2, std::fabs(d), k::asin_ratio);
+    // At most 2 = 4 sin^2(pi/4) for unit inputs; the clamp bounds W^2 by (pi/2)^2 for any input.
+    const T w2 = slerp_angle_squared(min_of(chord2, opaque_constant(T(2), d)), std::fabs(d), k::asin_ratio);
     const T s = T(1) - t;
     const T sa = sinc_of_sqrt(s * s * w2, k::sinc), sb = sinc_of_sqrt(t * t * w2, k::sinc);
     const T sw = sinc_of_sqrt(w2, k::sinc);  // >= 2/pi: never zero
-    const T fa = s * sa / sw;
-    const T fb = std::copysign(t, d) * sb / sw;  // the sign of the dot product flips b: short way
-    return fa * a + fb * b;
+    wa = s * sa / sw;
+    wb = std::copysign(t, d) * sb / sw;  // the sign of the dot product flips b: the short way
 }
 
-// slerp_fast's kernel: the same formula with 1 - |a . b| in place of the chord (which does not
+// slerp(a, b, t) for t in [0, 1] with the exact kernel: exactly a at t = 0 and exactly +-b at
+// t = 1. Callers route t outside [0, 1] to slerp_arc.
+template <class T>
+[[nodiscard]] ROTA_FUNC quat<T> slerp_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
+    // Written on the components: pairwise sums, short dependency chains.
+    const T d = (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w);
+    const T mx = a.x - b.x, my = a.y - b.y, mz = a.z - b.z, mw = a.w - b.w;
+    const T px = a.x + b.x, py = a.y + b.y, pz = a.z + b.z, pw = a.w + b.w;
+    // The chord on the short side: |a - b| when a . b >= 0, |a + b| otherwise.
+    const T chord2 = min_of((mx * mx + my * my) + (mz * mz + mw * mw), (px * px + py * py) + (pz * pz + pw * pw));
+    T wa, wb;
+    slerp_weights(d, chord2, t, wa, wb);
+    return {wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
+}
+
+// slerp_fast's weights: the same formula with 1 - |a . b| in place of the chord (which does not
 // change the result's accuracy: the ratio S(t^2 W^2) / S(W^2) depends on W^2 only to second
 // order), one reciprocal instead of two divisions, and, in double, shorter polynomials.
 // Endpoints are not exact (a few ulps off).
 template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> slerp_fast_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
+ROTA_FUNC void slerp_fast_weights(T d, T t, T& wa, T& wb) noexcept {
     using k = slerp_coefficients<T>;
-    const T d = dot_pairwise(a, b);
-    const T c = std::fabs(d);
-    // Slightly negative for inputs a little longer than 1: then W^2 < 0 and S > 1, still finite.
+    // |a . b| <= 1 (it exceeds 1 only for non-unit inputs), so that the chord is in [0, 2].
+    const T c = min_of(std::fabs(d), opaque_constant(T(1), d));
     const T chord2 = T(2) - (c + c);
     const T w2 = slerp_angle_squared(chord2, c, k::asin_ratio_fast);
     const T s = T(1) - t;
     const T inv = T(1) / sinc_of_sqrt(w2, k::sinc_fast);
-    const T fa = s * sinc_of_sqrt(s * s * w2, k::sinc_fast) * inv;
-    const T fb = std::copysign(t, d) * sinc_of_sqrt(t * t * w2, k::sinc_fast) * inv;
-    return fa * a + fb * b;
+    wa = s * sinc_of_sqrt(s * s * w2, k::sinc_fast) * inv;
+    wb = std::copysign(t, d) * sinc_of_sqrt(t * t * w2, k::sinc_fast) * inv;
+}
+
+template <class T>
+[[nodiscard]] ROTA_FUNC quat<T> slerp_fast_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
+    T wa, wb;
+    slerp_fast_weights((a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w), t, wa, wb);
+    return {wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
 }
 
 // The great-circle arc from a to b exactly as given (no shortest-path flip), for every t
