@@ -28,6 +28,7 @@ rota_add_test(interop_glm_wxyz LIBS glm::glm)
 rota_add_test(interop_eigen LIBS Eigen3::Eigen)
 rota_add_test(interpolate LIBS glm::glm Eigen3::Eigen)
 rota_add_test(dual_quat LIBS glm::glm)
+rota_add_test(interpolate_glm_init LIBS glm::glm)
 
 include(headers.cmake)
 include(package/package.cmake)
