@@ -106,7 +106,7 @@ TEST_CASE_TEMPLATE("the product composes motions (b first) like mat4 products an
         const vec3<T> p = g.vec3_in(T(-5), T(5));
         const vec3<T> moved = transform_point(ab, p);
         // Each transform_point is within ~16u |image| + 16u |t|; composing doubles it.
-        const ldouble scale = 16 * u<T> * (length(p) + 40);
+        const ldouble scale = 16 * u<T> * (ld(length(p)) + 40);
         CHECK(max_error(moved, transform_point(a, transform_point(b, p))) <= 4 * scale);
         CHECK(max_error(moved, transform_point(to_mat4(a) * to_mat4(b), p)) <= 4 * scale);
         // glm's dq * v and the lecture-style sandwich q (1 + e p) combined_conjugate(q).

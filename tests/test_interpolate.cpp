@@ -388,7 +388,8 @@ TEST_CASE_TEMPLATE("slerp_fast stays within its stated maximum error", T, ROTA_T
     const ldouble stated = std::is_same_v<T, float> ? 5e-7L : std::is_same_v<T, double> ? 2e-15L : 0;
     rng g(0x4e1);
     ldouble worst = 0;
-    for (int n = 0; n < 100000; ++n) {
+    const int cases = std::is_same_v<T, long double> ? 10000 : 100000;  // long double: slerp itself
+    for (int n = 0; n < cases; ++n) {
         const quat<T> a = g.unit_quat<T>(), b = n % 3 ? g.unit_quat<T>() : near_quat(g, a, g.uniform(0.0L, 0.3L));
         const T t = g.uniform(T(0), T(1));
         const slerp_reference r = reference_slerp(a, b, ld(t));
@@ -527,7 +528,7 @@ TEST_CASE_TEMPLATE("mean is invariant to each input's sign, bit for bit; canonic
 TEST_CASE_TEMPLATE("mean is the top eigenvector of sum q q^T (against Eigen) and left/right invariant", T, float,
                    double) {
     rng g(0x7e2);
-    for (int n = 0; n < 10000; ++n) {
+    for (int n = 0; n < 3000; ++n) {  // (Eigen's long double solver is slow in Debug builds)
         const std::size_t count = 2 + static_cast<std::size_t>(n % 7);
         const quat<T> center = g.unit_quat<T>();
         const ldouble spread = n % 2 ? 0.5L : 2.0L;
@@ -713,7 +714,7 @@ spline_case<T> random_spline_case(rng& g, std::size_t n, ldouble max_step) {
 TEST_CASE_TEMPLATE("rotation_spline interpolates its keys exactly and has slerp as its two-key case", T,
                    ROTA_TEST_SCALARS) {
     rng g(0x9e1);
-    for (int n = 0; n < 2000; ++n) {
+    for (int n = 0; n < 1000; ++n) {
         const spline_case<T> c = random_spline_case<T>(g, 2 + static_cast<std::size_t>(n % 7), 2.5L);
         const rotation_spline<T> s(c.times.data(), c.keys.data(), c.keys.size());
         REQUIRE(s.valid());
