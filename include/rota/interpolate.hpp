@@ -83,8 +83,9 @@ template <class T>
 //     (GLM and Eigen: 2.9e-7), double <= 6e-16 rad and <= 5e-16 per component;
 //   - NaN in q1, q2 or t gives NaN; finite non-unit inputs give finite results that drift from
 //     unit length by about as much as the inputs do.
-// float and double use the branch-free polynomial kernel of detail/slerp_kernel.hpp (about 2x
-// glm::slerp's speed, docs/interpolation.md); long double uses atan2/sin from libm.
+// float and double use the branch-free polynomial kernel of detail/slerp_kernel.hpp (per call
+// 1.2x glm::slerp's speed at -O2, 1.4x (float) and 1.7x (double) at -O3 -march=haswell; loops
+// calling the kernel vectorise: docs/interpolation.md); long double uses atan2/sin from libm.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     if constexpr (detail::has_slerp_kernel<T>::value) {
@@ -94,7 +95,7 @@ template <class T>
 }
 
 // slerp with cheaper polynomials and one reciprocal: the same shortest path at the same constant
-// speed, about 15-25% faster than slerp. Maximum error on unit inputs for t in [0, 1] (checked by
+// speed, 5-20% faster than slerp. Maximum error on unit inputs for t in [0, 1] (checked by
 // the tests): float 5e-7 per component, double 2e-15 per component; t = 0 and t = 1 give q1 and
 // +-q2 to within that error, not exactly. Outside [0, 1], and for long double, it is slerp.
 template <class T>
