@@ -72,6 +72,14 @@ mat4<ldouble> screw_matrix(const vec3<ldouble>& axis, const vec3<ldouble>& point
 
 }  // namespace
 
+// The constexpr functions are usable in constant expressions.
+static_assert(dual_quatf{}.real == quatf{} && dual_quatf{}.dual == quatf{0, 0, 0, 0});
+static_assert(to_dual_quat(quatf{}, vec3f{2, 0, 0}).dual == quatf{1, 0, 0, 0});
+static_assert((dual_quatf{} * to_dual_quat(quatf{}, vec3f{0, 4, 0})).dual.y == 2.0f);
+static_assert(conjugate(dual_quatd{}) == dual_quatd{} && dual_conjugate(dual_quatd{}) == dual_quatd{});
+static_assert(combined_conjugate(dual_quatd{{1, 2, 3, 4}, {5, 6, 7, 8}}).dual == quatd{5, 6, 7, -8});
+static_assert((dual_quatf{} + dual_quatf{}).real.w == 2.0f && (2.0f * dual_quatf{}).real.w == 2.0f);
+
 TEST_CASE_TEMPLATE("dual_quat starts as the identity and is built like glm::dualquat(orientation, translation)", T,
                    float, double) {
     const dual_quat<T> id;

@@ -121,6 +121,17 @@ glm::qua<T> glm_q(const quat<T>& q) {
 
 }  // namespace
 
+// The constexpr helpers are usable in constant expressions.
+static_assert(lerp(mat3f::identity(), mat3f::zero(), 0.25f)(1, 1) == 0.75f);
+static_assert(lerp(mat4d::identity(), mat4d::zero(), 1.0)(3, 3) == 0.0);
+namespace {
+constexpr double test_coefficients[5] = {1, 2, 3, 4, 5};
+}
+// Estrin's scheme is exact on small integers: 1 + 2x + 3x^2 + 4x^3 + 5x^4 at x = 2 is 129.
+static_assert(detail::polynomial(test_coefficients, 2.0) == 129.0);
+static_assert(detail::polynomial(detail::slerp_coefficients<double>::sinc, 0.0) ==
+              detail::slerp_coefficients<double>::sinc[0]);
+
 // ---- lerp: the lecture's counter-examples -----------------------------------------------------------
 
 TEST_CASE_TEMPLATE("lerp of rotation matrices is exact at the ends but is not a rotation in between", T,
