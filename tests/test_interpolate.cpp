@@ -406,7 +406,7 @@ TEST_CASE_TEMPLATE("slerp_fast stays within its stated maximum error", T, ROTA_T
         const slerp_reference r = reference_slerp(a, b, ld(t));
         const quat<T> q = slerp_fast(a, b, t);
         if constexpr (std::is_same_v<T, long double>) {
-            CHECK(q == slerp(a, b, t));  // long double: slerp itself
+            CHECK(q == slerp(a, b, t));  // long double: slerp itself (t is in [0, 1])
         } else {
             worst = std::fmax(worst, max_abs(cast<ldouble>(q) - r.q));
         }
@@ -417,10 +417,12 @@ TEST_CASE_TEMPLATE("slerp_fast stays within its stated maximum error", T, ROTA_T
         // The requirement for float.
         CHECK(worst <= 2e-6L);
     }
-    // Outside [0, 1] it is slerp.
+    // t is clamped to [0, 1]; NaN and infinite t give NaN.
     const quat<T> a = normalize(quat<T>{1, 2, 3, 4}), b = normalize(quat<T>{-2, 1, 0, 3});
-    CHECK(slerp_fast(a, b, T(1.5)) == slerp(a, b, T(1.5)));
+    CHECK(slerp_fast(a, b, T(1.5)) == slerp_fast(a, b, T(1)));
+    CHECK(slerp_fast(a, b, T(-7)) == slerp_fast(a, b, T(0)));
     CHECK(std::isnan(slerp_fast(a, b, nan_v<T>()).w));
+    CHECK_FALSE(is_finite(slerp_fast(a, b, std::numeric_limits<T>::infinity())));
 }
 
 // ---- slerp_no_flip and glm::mix ------------------------------------------------------------------------

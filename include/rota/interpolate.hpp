@@ -7,7 +7,8 @@
 // Which to use (docs/interpolation.md has the details, errors and speeds):
 //   slerp(q1, q2, t)          constant angular speed along the shortest arc; exact endpoints; the
 //                             default. float error ~2.5e-7 rad (GLM/Eigen level), double <= 1e-15.
-//   slerp_fast(q1, q2, t)     the same path a little faster, endpoints a few ulps off.
+//   slerp_fast(q1, q2, t)     the same path, t clamped to [0, 1], no branch (loops vectorise),
+//                             endpoints a few ulps off.
 //   slerp_no_flip(q1, q2, t)  the arc from q1 to q2 as given, even the long way (glm::mix).
 //   nlerp(q1, q2, t)          normalised lerp: same path and endpoints, speed not constant
 //                             (the lecture's "LERP"); cheapest; fine for nearby keys and blending.
@@ -23,8 +24,8 @@
 //
 // Conventions (for every function here): quaternions as in quat.hpp ({x, y, z, w}, Hamilton
 // product, q and -q the same rotation); t = 0 gives the first argument and t = 1 the second;
-// t outside [0, 1] extrapolates along the same curve (clamp t yourself to hold the ends);
-// NaN in any argument gives NaN components, and nothing here loops or divides by zero.
+// t outside [0, 1] extrapolates along the same curve (clamp t yourself to hold the ends), except
+// in slerp_fast, which clamps t; NaN in any argument gives NaN components, and nothing here loops or divides by zero.
 // The interpolators expect unit quaternions and do not renormalise them (neither do GLM and
 // Eigen); inputs within a few ulps of unit length give results within a few ulps of unit length.
 #pragma once
@@ -79,13 +80,14 @@ template <class T>
 //     from acos of the dot product);
 //   - t outside [0, 1] extrapolates along the same great circle at the same angular speed
 //     (through the libm path below, as accurate);
-//   - error (unit inputs, against a long double reference): float <= 3.2e-7 rad of rotation
-//     (GLM and Eigen: 2.9e-7), double <= 6e-16 rad and <= 5e-16 per component;
+//   - error (unit inputs, against a long double reference, measured on 10^5-10^6 cases):
+//     float 3.0e-7 rad of rotation and 2.7e-7 per component (GLM and Eigen: 2.9e-7 rad),
+//     double 5.0e-16 rad and 5.3e-16 per component (the tests check <= 1e-15);
 //   - NaN in q1, q2 or t gives NaN; finite non-unit inputs give finite results that drift from
 //     unit length by about as much as the inputs do.
 // float and double use the branch-free polynomial kernel of detail/slerp_kernel.hpp (per call
-// 1.2x glm::slerp's speed at -O2, 1.4x (float) and 1.7x (double) at -O3 -march=haswell; loops
-// calling the kernel vectorise: docs/interpolation.md); long double uses atan2/sin from libm.
+// about 1.4x glm::slerp's speed at -O2 and 1.75-1.9x at -O3 -march=haswell,
+// docs/interpolation.md); long double uses atan2/sin from libm.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     if constexpr (detail::has_slerp_kernel<T>::value) {
@@ -94,16 +96,23 @@ template <class T>
     return detail::slerp_arc(q1, dot(q1, q2) < T(0) ? -q2 : q2, t);
 }
 
-// slerp with cheaper polynomials and one reciprocal: the same shortest path at the same constant
-// speed, 5-20% faster than slerp. Maximum error on unit inputs for t in [0, 1] (checked by
-// the tests): float 5e-7 per component, double 2e-15 per component; t = 0 and t = 1 give q1 and
-// +-q2 to within that error, not exactly. Outside [0, 1], and for long double, it is slerp.
+// slerp for t in [0, 1] without a branch: t is clamped to [0, 1] (no extrapolation; NaN or
+// infinite t gives NaN), the angle comes from 1 - |q1 . q2| (which changes the result only at
+// second order), the polynomials are shorter and one reciprocal replaces two divisions. The same
+// shortest path at the same constant speed. Per call 5-20% faster than slerp; and because it has
+// no branch at all, a loop calling it vectorises (GCC -O3 on AVX2: 2.3 ns per float slerp and
+// 6.4 ns per double one, against glm::slerp's 19 and 33 ns, docs/interpolation.md). Maximum error on unit inputs
+// (checked by the tests): float 5e-7 per component, double 2e-15 per component; t = 0 and t = 1 give q1 and
+// +-q2 to within that error, not exactly. long double: slerp with t clamped.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_fast(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     if constexpr (detail::has_slerp_kernel<T>::value) {
-        if (t >= T(0) && t <= T(1)) return detail::slerp_fast_kernel(q1, q2, t);
+        return detail::slerp_fast_kernel(q1, q2, detail::clamp_unit_interval(t));
+    } else {
+        return std::isfinite(t) ? slerp(q1, q2, clamp(t, T(0), T(1)))
+                                : quat<T>{std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::quiet_NaN(),
+                                          std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::quiet_NaN()};
     }
-    return slerp(q1, q2, t);
 }
 
 // Spherical interpolation along the great arc from q1 to q2 exactly as given, without the

@@ -12,13 +12,15 @@
 // evaluated here through W^2 instead of his series in 1 - cos W). W^2 comes from the chord
 // k = |q1 - q2'|^2 = 4 sin^2(W/2), which keeps full relative accuracy for tiny angles, where
 // 1 - cos W does not:
-//   W < pi/3 (cos W > 1/2):  W^2 = k A(k/4)^2,            A(u) = asin(sqrt u) / sqrt u;
-//   otherwise:               W   = pi/2 - c A(c^2),       c = cos W <= 1/2
-// (asin(y) = y A(y^2) on y <= 1/2 in both cases, so one polynomial serves both halves). A and S
-// are minimax polynomials (relative error 4.9e-9 and 6.1e-9 in float, 1.5e-17 and 2.8e-19 in
-// double), fitted for rota with a Remez exchange (docs/interpolation.md). The same expression
-// gives exactly q1 at t = 0 and exactly q2' at t = 1 (S(1 * W^2) / S(W^2) = 1), and the
-// plain lerp weights when W = 0: no branch, no division by zero.
+//   W^2 = k V(k/2),  V(y) = acos^2(1 - y) / (2y) on y in [0, 1] (analytic there: its nearest
+//   singularity is y = 2), one polynomial of 9 (float) or 19 (double) terms.
+// (A split form, W^2 = k A(k/4)^2 for W < pi/3 and W = pi/2 - c A(c^2) otherwise, with
+// A(u) = asin(sqrt u) / sqrt u, needs fewer terms but a longer dependency chain: it measured
+// 10-25% slower.)
+// V and S are minimax polynomials fitted for rota with a Remez exchange in 50-60 digit
+// arithmetic, for relative error (the tables below; docs/interpolation.md). The same expression gives exactly q1 at t =
+// 0 and exactly q2' at t = 1 (S(1 * W^2) / S(W^2) = 1), and the plain lerp weights when W = 0: no branch, no division
+// by zero.
 #pragma once
 
 #include <cmath>
@@ -30,38 +32,42 @@
 
 namespace rota::detail {
 
-// Minimax coefficients: asin_ratio[i] for A(u) = 1 + u sum asin_ratio[i] u^i (u in [0, 1/4]) and
-// sinc[i] for S(z) = 1 + z sum sinc[i] z^i (z in [0, pi^2/4]); *_fast are the shorter fits used by
-// slerp_fast.
+// Minimax coefficients: angle[i] for V(y) = sum angle[i] y^i (y in [0, 1]) and sinc[i] for
+// S(z) = 1 + z sum sinc[i] z^i (z in [0, pi^2/4]); *_fast are the shorter fits of slerp_fast.
 template <class T>
 struct slerp_coefficients;
 
 template <>
 struct slerp_coefficients<float> {
-    static constexpr float asin_ratio[5] = {1.66667525e-01f, 7.49529764e-02f, 4.54703759e-02f, 2.41795146e-02f,
-                                            4.21663087e-02f};  // relative error 4.9e-9
+    static constexpr float angle[9] = {1.000000006e+00f, 1.666657473e-01f,  4.446792386e-02f,
+                                       1.405675651e-02f, 6.183666795e-03f,  -1.007976333e-03f,
+                                       5.177146038e-03f, -3.306827200e-03f, 1.464099996e-03f};  // 5.9e-9
     static constexpr float sinc[4] = {-1.66666596e-01f, 8.33306625e-03f, -1.98096029e-04f,
                                       2.60578064e-06f};  // relative error 6.1e-9
-    static constexpr float asin_ratio_fast[4] = {1.66655800e-01f, 7.54053124e-02f, 4.00349809e-02f,
-                                                 4.99531242e-02f};  // relative error 8.9e-8
+    static constexpr float angle_fast[8] = {9.999999595e-01f,  1.666716353e-01f, 4.434507407e-02f,
+                                            1.503428104e-02f,  2.360772809e-03f, 7.115996258e-03f,
+                                            -4.391842196e-03f, 2.564623365e-03f};  // 4.1e-8
     static constexpr float sinc_fast[4] = {-1.66666596e-01f, 8.33306625e-03f, -1.98096029e-04f,
                                            2.60578064e-06f};  // the same as sinc
 };
 
 template <>
 struct slerp_coefficients<double> {
-    static constexpr double asin_ratio[12] = {
-        1.6666666666665408e-01, 7.5000000003370149e-02,  4.4642856828328852e-02,
-        3.0381959136925020e-02, 2.2371758051867502e-02,  1.7359704735439116e-02,
-        1.3885235806216015e-02, 1.2169208988169245e-02,  6.5279883231219946e-03,
-        1.9528226050671279e-02, -1.6224187299094701e-02, 3.1912222882957642e-02};  // relative error 1.5e-17
+    static constexpr double angle[19] = {
+        1.00000000000000000e+00, 1.66666666666634933e-01,  4.44444444481741849e-02, 1.42857141120077379e-02,
+        5.07936934565573952e-03, 1.92393815108313064e-03,  7.61775077302492766e-04, 3.06427199318438340e-04,
+        1.51973647614778905e-04, -2.65649302124230822e-05, 2.54947323149038124e-04, -4.84437158451149225e-04,
+        8.12686405527186556e-04, -9.96618391136966245e-04, 9.21163488320490289e-04, -6.13539750600010066e-04,
+        2.81476239434417077e-04, -7.95815528208411834e-05, 1.07098151685378061e-05};  // 4.5e-17
+    static constexpr double angle_fast[17] = {
+        1.00000000000000178e+00, 1.66666666665655133e-01,  4.44444445393567464e-02, 1.42857107665962102e-02,
+        5.07943360454216758e-03, 1.92319462089748797e-03,  7.67393198891847764e-04, 2.77318516584742461e-04,
+        2.58333708093272895e-04, -3.03616111297953426e-04, 7.64620005337539798e-04, -1.11618029999596452e-03,
+        1.25556607054521925e-03, -9.86361444693808521e-04, 5.29999664876787922e-04, -1.72935398449877974e-04,
+        2.69620292262734539e-05};  // 1.8e-15
     static constexpr double sinc[8] = {-1.6666666666666666e-01, 8.3333333333331944e-03,  -1.9841269841209218e-04,
                                        2.7557319211137292e-06,  -2.5052106872803497e-08, 1.6058939705952918e-10,
                                        -7.6429914906461443e-13, 2.7211749756226088e-15};  // relative error 2.8e-19
-    static constexpr double asin_ratio_fast[10] = {
-        1.6666666666442698e-01,  7.5000000427441135e-02, 4.4642828955558732e-02, 3.0382861766422697e-02,
-        2.2355091962179319e-02,  1.7547659121567388e-02, 1.2559582861597614e-02, 1.7904172082629920e-02,
-        -7.2879677900534214e-03, 3.1494934440621361e-02};  // relative error 3.7e-15
     static constexpr double sinc_fast[7] = {-1.6666666666666186e-01, 8.3333333332855416e-03,  -1.9841269825056259e-04,
                                             2.7557316600552772e-06,  -2.5051880273868903e-08, 1.6048095405076221e-10,
                                             -7.3733445338817894e-13};  // relative error 1.5e-16
@@ -128,24 +134,28 @@ template <class T>
     return c + T(0) * x;
 }
 
-// W^2 from the chord and the cosine (see the file comment); NaN gives NaN. The callers clamp
-// chord2 to at most 2 (its largest value on unit inputs): then u <= 1/2 and W^2 <= (pi/2)^2 to
-// rounding whatever the cosine, so the polynomials stay (about) on their fitted ranges and finite
-// inputs give finite results.
-template <class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC T slerp_angle_squared(T chord2, T c, const T (&asin_ratio)[M]) noexcept {
-    const T quarter_chord2 = chord2 * T(0.25), c2 = c * c;
-    // For unit inputs quarter_chord2 = (1 - c) / 2 and the two halves meet at c = 1/2, where
-    // (1 - c) / 2 = c^2 = 1/4: the smaller of the two is the argument of the right half.
-    const T u = min_of(quarter_chord2, c2);
-    const T a = T(1) + u * polynomial(asin_ratio, u);
-    const T small = chord2 * (a * a);  // (2 asin(sqrt(chord2) / 2))^2
-    const T large_angle = half_pi<T> - c * a;
-    const T large = large_angle * large_angle;
-    // 1 for the small-angle half, 0 for the other, without a branch (both values are finite).
-    const T pick = T(0.5) + std::copysign(T(0.5), c2 - quarter_chord2);
-    const T w2 = pick * small + (T(1) - pick) * large;
-    return w2;
+// t clamped to [0, 1] without a branch the compiler could specialise (see opaque_constant);
+// NaN and infinite t give NaN.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr T clamp_unit_interval(T t) noexcept {
+    const T upper = min_of(opaque_constant(T(1), t), t);
+    const T lower = opaque_constant(T(0), t);
+    return lower > upper ? lower : upper;
+}
+
+// W^2 for the exact kernel from chord2 = min(|a - b|^2, |a + b|^2), clamped by the caller to
+// [0, 2] (its range for unit inputs), so that V is evaluated on its fitted range and finite
+// inputs give finite results; NaN gives NaN.
+template <class T>
+[[nodiscard]] ROTA_FUNC T slerp_angle_squared(T chord2) noexcept {
+    return chord2 * polynomial(slerp_coefficients<T>::angle, T(0.5) * chord2);
+}
+// The same for slerp_fast, from c = |a . b| clamped to [0, 1]: y = 1 - c is half the chord
+// squared for unit inputs.
+template <class T>
+[[nodiscard]] ROTA_FUNC T slerp_angle_squared_fast(T c) noexcept {
+    const T y = T(1) - c;
+    return (y + y) * polynomial(slerp_coefficients<T>::angle_fast, y);
 }
 
 template <class T, std::size_t M>
@@ -162,7 +172,7 @@ template <class T>
 ROTA_FUNC void slerp_weights(T d, T chord2, T t, T& wa, T& wb) noexcept {
     using k = slerp_coefficients<T>;
     // At most 2 = 4 sin^2(pi/4) for unit inputs; the clamp bounds W^2 by (pi/2)^2 for any input.
-    const T w2 = slerp_angle_squared(min_of(chord2, opaque_constant(T(2), d)), std::fabs(d), k::asin_ratio);
+    const T w2 = slerp_angle_squared(min_of(chord2, opaque_constant(T(2), d)));
     const T s = T(1) - t;
     const T sa = sinc_of_sqrt(s * s * w2, k::sinc), sb = sinc_of_sqrt(t * t * w2, k::sinc);
     const T sw = sinc_of_sqrt(w2, k::sinc);  // >= 2/pi: never zero
@@ -187,15 +197,13 @@ template <class T>
 
 // slerp_fast's weights: the same formula with 1 - |a . b| in place of the chord (which does not
 // change the result's accuracy: the ratio S(t^2 W^2) / S(W^2) depends on W^2 only to second
-// order), one reciprocal instead of two divisions, and, in double, shorter polynomials.
-// Endpoints are not exact (a few ulps off).
+// order), one reciprocal instead of two divisions, and shorter polynomials. Endpoints are not
+// exact (a few ulps off).
 template <class T>
 ROTA_FUNC void slerp_fast_weights(T d, T t, T& wa, T& wb) noexcept {
     using k = slerp_coefficients<T>;
-    // |a . b| <= 1 (it exceeds 1 only for non-unit inputs), so that the chord is in [0, 2].
-    const T c = min_of(std::fabs(d), opaque_constant(T(1), d));
-    const T chord2 = T(2) - (c + c);
-    const T w2 = slerp_angle_squared(chord2, c, k::asin_ratio_fast);
+    // |a . b| <= 1 (it exceeds 1 only for non-unit inputs), so that 1 - c is in [0, 1].
+    const T w2 = slerp_angle_squared_fast(min_of(std::fabs(d), opaque_constant(T(1), d)));
     const T s = T(1) - t;
     const T inv = T(1) / sinc_of_sqrt(w2, k::sinc_fast);
     wa = s * sinc_of_sqrt(s * s * w2, k::sinc_fast) * inv;
