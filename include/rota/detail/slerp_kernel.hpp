@@ -17,10 +17,10 @@
 // (A split form, W^2 = k A(k/4)^2 for W < pi/3 and W = pi/2 - c A(c^2) otherwise, with
 // A(u) = asin(sqrt u) / sqrt u, needs fewer terms but a longer dependency chain: it measured
 // 10-25% slower.)
-// V and S are minimax polynomials fitted for rota with a Remez exchange in 50-60 digit
-// arithmetic, for relative error (the tables below; docs/interpolation.md). The same expression gives exactly q1 at t =
-// 0 and exactly q2' at t = 1 (S(1 * W^2) / S(W^2) = 1), and the plain lerp weights when W = 0: no branch, no division
-// by zero.
+// V and S are minimax polynomials fitted for rota with a Remez exchange in 60-digit arithmetic,
+// for relative error (scripts/fit_slerp_polynomials.py; the tables below; docs/interpolation.md).
+// The same expression gives exactly q1 at t = 0 and exactly q2' at t = 1 (S(1 * W^2) / S(W^2)
+// = 1), and the plain lerp weights when W = 0: no branch, no division by zero.
 #pragma once
 
 #include <cmath>
