@@ -12,6 +12,7 @@
 #include "camera.hpp"
 #include "config.hpp"
 #include "dual_quat.hpp"
+#include "euler.hpp"
 #include "interpolate.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
