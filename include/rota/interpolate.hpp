@@ -25,9 +25,10 @@
 // Conventions (for every function here): quaternions as in quat.hpp ({x, y, z, w}, Hamilton
 // product, q and -q the same rotation); t = 0 gives the first argument and t = 1 the second;
 // t outside [0, 1] extrapolates along the same curve (clamp t yourself to hold the ends), except
-// in slerp_fast, which clamps t; NaN in any argument gives NaN components, and nothing here loops or divides by zero.
-// The interpolators expect unit quaternions and do not renormalise them (neither do GLM and
-// Eigen); inputs within a few ulps of unit length give results within a few ulps of unit length.
+// in slerp_fast, which clamps t; NaN in any argument gives NaN components, and nothing here
+// loops without a bound or divides by zero. The interpolators expect unit quaternions and do not
+// renormalise them (neither do GLM and Eigen); inputs within a few ulps of unit length give
+// results within a few ulps of unit length.
 #pragma once
 
 #include <cmath>
@@ -48,10 +49,10 @@ namespace rota {
 
 // ---- lerp on matrices: the lecture's counter-example ----------------------------------------------
 
-// (1 - t) M1 + t M2, component-wise (like glm::mix on matrices). Exactly M1 at t = 0 and M2 at
-// t = 1. Between two rotations the result is NOT a rotation: it shrinks and shears (half-way
-// between R and a half-turn about any axis of R it is singular). Use slerp on quaternions for
-// rotations and interpolate_affine (affine.hpp) for general transforms.
+// (1 - t) M1 + t M2, component-wise. Exactly M1 at t = 0 and M2 at t = 1. Between two rotations
+// the result is NOT a rotation: it shrinks and shears (det = cos^2(a/2) half-way between two
+// rotations a apart, so half-way between R and R followed by any half-turn it is singular). Use
+// slerp on quaternions for rotations and interpolate_affine (affine.hpp) for general transforms.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr M lerp(const M& m1, const M& m2, typename M::value_type t) noexcept {
     using T = typename M::value_type;
@@ -101,9 +102,10 @@ template <class T>
 // second order), the polynomials are shorter and one reciprocal replaces two divisions. The same
 // shortest path at the same constant speed. Per call 5-20% faster than slerp; and because it has
 // no branch at all, a loop calling it vectorises (GCC -O3 on AVX2: 2.3 ns per float slerp and
-// 6.4 ns per double one, against glm::slerp's 19 and 33 ns, docs/interpolation.md). Maximum error on unit inputs
-// (checked by the tests): float 5e-7 per component, double 2e-15 per component; t = 0 and t = 1 give q1 and
-// +-q2 to within that error, not exactly. long double: slerp with t clamped.
+// 6.4 ns per double one, against glm::slerp's 19 and 33 ns, docs/interpolation.md). Maximum
+// error on unit inputs (checked by the tests): float 5e-7 per component, double 2e-15 per
+// component; t = 0 and t = 1 give q1 and +-q2 to within that error, not exactly. long double:
+// slerp with t clamped.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_fast(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     if constexpr (detail::has_slerp_kernel<T>::value) {
