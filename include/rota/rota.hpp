@@ -7,6 +7,7 @@
 // (q1 * q2 applies q2 first). See README.md, "Conventions".
 #pragma once
 
+#include "affine.hpp"
 #include "arcball.hpp"
 #include "axis_angle.hpp"
 #include "camera.hpp"
@@ -15,6 +16,7 @@
 #include "euler.hpp"
 #include "interpolate.hpp"
 #include "mat.hpp"
+#include "polar.hpp"
 #include "quat.hpp"
 #include "rotation.hpp"
 #include "scalar.hpp"
