@@ -1,17 +1,20 @@
 // SPDX-License-Identifier: MIT
-// Tests of rota/interpolate.hpp: lerp (the lecture's counter-examples), nlerp, slerp, slerp_fast,
-// slerp_no_flip against a long double reference, glm::slerp / glm::mix / glm::lerp / glm::fastMix
-// and Eigen's Quaternion::slerp; constant angular speed; every degenerate input; rigid motion;
-// Markley's mean against Eigen's eigen-solver.
+// Tests of rota/interpolate.hpp, and of affine.hpp's interpolate_affine (the same family): lerp
+// (the lecture's counter-examples), nlerp, slerp, slerp_fast, slerp_no_flip against a long
+// double reference, glm::slerp / glm::mix / glm::lerp / glm::fastMix and Eigen's
+// Quaternion::slerp; constant angular speed; every degenerate input; rigid motion; Markley's
+// mean against Eigen's eigen-solver; squad; the C2 spline; interpolate_affine against GLM's TRS.
 //
 // GLM_FORCE_CTOR_INIT is NOT defined here: test_interpolate_glm_init.cpp holds the comparisons
 // that need it (squad, intermediate) and this file shows what GLM does without it.
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
 #include <limits>
+#include <rota/affine.hpp>
 #include <rota/interop/eigen.hpp>
 #include <rota/interop/glm.hpp>
 #include <rota/interpolate.hpp>
@@ -933,4 +936,124 @@ TEST_CASE_TEMPLATE("without GLM_FORCE_CTOR_INIT glm::intermediate and glm::squad
     // rota: the key is its own control point and squad stays on it.
     CHECK(approx_equal(squad_control(q, q, q), q, 8 * epsilon<T>));
     CHECK(approx_equal(squad(q, q, squad_control(q, q, q), squad_control(q, q, q), T(0.5)), q, 8 * epsilon<T>));
+}
+
+// ---- interpolate_affine (affine.hpp) ----------------------------------------------------------------
+
+namespace {
+template <class T>
+ldouble max_error(const mat4<T>& a, const mat4<T>& b) {
+    ldouble e = 0;
+    for (std::size_t c = 0; c < 4; ++c)
+        for (std::size_t r = 0; r < 4; ++r) e = std::fmax(e, rota_test::abs_diff(a(r, c), b(r, c)));
+    return e;
+}
+template <class T>
+ldouble max_error3(const mat3<T>& a, const mat3<T>& b) {
+    ldouble e = 0;
+    for (std::size_t c = 0; c < 3; ++c)
+        for (std::size_t r = 0; r < 3; ++r) e = std::fmax(e, rota_test::abs_diff(a(r, c), b(r, c)));
+    return e;
+}
+// An affine transform with a well-conditioned linear part R V diag(s) V^T (shear included), s in
+// [0.5, 2], mirrored when `mirror`.
+template <class T>
+mat4<T> random_affine(rng& g, bool mirror) {
+    const mat3<T> r = to_mat3(g.unit_quat<T>()), v = to_mat3(g.unit_quat<T>());
+    const vec3<T> s = g.vec3_in(T(0.5), T(2));
+    mat3<T> linear = r * v * mat3<T>::diagonal(s) * transpose(v);
+    if (mirror) linear = -linear;
+    return to_mat4(linear, g.vec3_in(T(-5), T(5)));
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("interpolate_affine: exact ends, and trs(lerp, slerp, lerp) for TRS inputs (against GLM)", T, float,
+                   double) {
+    rng g(0xb01);
+    for (int n = 0; n < 10000; ++n) {
+        const mat4<T> m1 = random_affine<T>(g, n % 4 == 1), m2 = random_affine<T>(g, n % 4 == 2);
+        CHECK(interpolate_affine(m1, m2, T(0)) == m1);
+        CHECK(interpolate_affine(m1, m2, T(1)) == m2);
+        // TRS without shear: M = T R diag(s), whose polar factors are R and diag(s) exactly.
+        const vec3<T> t1 = g.vec3_in(T(-5), T(5)), t2 = g.vec3_in(T(-5), T(5));
+        const quat<T> q1 = g.unit_quat<T>(), q2 = g.unit_quat<T>();
+        const vec3<T> s1 = g.vec3_in(T(0.5), T(2)), s2 = g.vec3_in(T(0.5), T(2));
+        const T t = g.uniform(T(0), T(1));
+        const mat4<T> m = interpolate_affine(trs(t1, q1, s1), trs(t2, q2, s2), t);
+        const mat4<T> expected = trs(lerp(t1, t2, t), slerp(q1, q2, t), lerp(s1, s2, t));
+        // The polar factors of R diag(s) are within polar's bound (16u |M| on the Newton path,
+        // forward errors up to 16u kappa_R with kappa_R <= 8 here) of R and diag(s); to_quat and
+        // slerp add a few ulps; the product R(t) D(t) sums 3 terms of size <= 2.
+        const ldouble tolerance = 512 * u<T> * 4;
+        CHECK(max_error(m, expected) <= tolerance);
+        glm::mat<4, 4, T> glm_expected = glm::translate(glm::mat<4, 4, T>(1), to_glm(lerp(t1, t2, t))) *
+                                         glm::mat4_cast(glm::slerp(to_glm(q1), to_glm(q2), t));
+        glm_expected = glm::scale(glm_expected, to_glm(lerp(s1, s2, t)));
+        CHECK(max_error(m, from_glm(glm_expected)) <= 2 * tolerance);
+    }
+}
+
+TEST_CASE_TEMPLATE("interpolate_affine: rigid inputs give interpolate_rigid; rotations do not shrink (lerp does)", T,
+                   float, double) {
+    rng g(0xb02);
+    for (int n = 0; n < 10000; ++n) {
+        const rigid_pose<T> a{g.vec3_in(T(-5), T(5)), g.unit_quat<T>()}, b{g.vec3_in(T(-5), T(5)), g.unit_quat<T>()};
+        const T t = g.uniform(T(0), T(1));
+        const mat4<T> m = interpolate_affine(to_mat4(a), to_mat4(b), t);
+        // Polar of a rotation is (R, I) to ~16u; the rest as above.
+        CHECK(max_error(m, to_mat4(interpolate_rigid(a, b, t))) <= 512 * u<T> * 4);
+        CHECK(std::abs(determinant(to_mat3(m)) - 1) <= T(256 * u<T>));
+        // The lecture's point: the component-wise lerp of the same matrices is not a rotation.
+        if (rotation_angle_between(a.orientation, b.orientation) > 1)
+            CHECK(determinant(to_mat3(lerp(to_mat4(a), to_mat4(b), T(0.5)))) < T(0.8));
+    }
+}
+
+TEST_CASE_TEMPLATE("interpolate_affine: the factors at t are slerp and lerp of the inputs' polar factors", T, float,
+                   double) {
+    rng g(0xb03);
+    for (int n = 0; n < 10000; ++n) {
+        const mat4<T> m1 = random_affine<T>(g, false), m2 = random_affine<T>(g, false);
+        const T t = g.uniform(T(0), T(1));
+        const mat4<T> m = interpolate_affine(m1, m2, t);
+        const polar_result<T> p1 = polar(to_mat3(m1)), p2 = polar(to_mat3(m2)), p = polar(to_mat3(m));
+        // Both inputs proper: D(t) = lerp of two positive definite stretches is positive definite,
+        // so polar(M(t)) gives back R(t) = slerp of the rotations and D(t) = lerp of the stretches,
+        // each within polar's forward bound (16u kappa_R, kappa_R <= 8 for s in [0.5, 2]).
+        const mat3<T> r = to_mat3(slerp(to_quat(p1.rotation), to_quat(p2.rotation), t));
+        CHECK(p.sign == T(1));
+        CHECK(max_error3(p.rotation, r) <= 1024 * u<T>);
+        CHECK(max_error3(p.stretch, lerp(p1.stretch, p2.stretch, t)) <= 1024 * u<T>);
+        CHECK(xyz(m.col[3]) == lerp(xyz(m1.col[3]), xyz(m2.col[3]), t));
+        CHECK(row(m, 3) == vec4<T>{0, 0, 0, 1});
+    }
+}
+
+TEST_CASE_TEMPLATE("interpolate_affine: reflections, singular and NaN input, t outside [0, 1]", T, float, double) {
+    rng g(0xb04);
+    for (int n = 0; n < 10000; ++n) {
+        // Two mirrored inputs stay mirrored: D(t) = -lerp(S1, S2), negative definite.
+        const mat4<T> a = random_affine<T>(g, true), b = random_affine<T>(g, true);
+        const T t = g.uniform(T(0), T(1));
+        CHECK(determinant(to_mat3(interpolate_affine(a, b, t))) < 0);
+        // A mirrored and a proper input: continuous in t (the determinant crosses zero on the way).
+        const mat4<T> c = random_affine<T>(g, false);
+        const T h = T(1) / T(1024);
+        const T t0 = g.uniform(T(0), T(1) - h);
+        // |dM/dt| <= |dR/dt| |D| + |dD/dt| with |D| <= 2 and |dR/dt| <= pi: h (2 pi + 4) + rounding.
+        CHECK(max_error(interpolate_affine(a, c, t0), interpolate_affine(a, c, t0 + h)) <= ld(h) * 11 + 4096 * u<T>);
+    }
+    // Singular linear parts interpolate to finite matrices.
+    const mat4<T> zero = to_mat4(mat3<T>::zero(), vec3<T>{1, 2, 3});
+    const mat4<T> flat = to_mat4(mat3<T>::diagonal({1, 2, 0}), vec3<T>{});
+    const mat4<T> m = interpolate_affine(zero, flat, T(0.5));
+    CHECK(is_finite(m));
+    CHECK(approx_equal(to_mat3(m), mat3<T>::diagonal({T(0.5), 1, 0}), T(64 * u<T>)));
+    // NaN propagates; t outside [0, 1] extrapolates the translation linearly.
+    CHECK_FALSE(is_finite(interpolate_affine(zero, flat, std::numeric_limits<T>::quiet_NaN())));
+    mat4<T> bad = flat;
+    bad(0, 0) = std::numeric_limits<T>::quiet_NaN();
+    CHECK_FALSE(is_finite(interpolate_affine(bad, flat, T(0.5))));
+    const mat4<T> p = translation(vec3<T>{1, 0, 0}), q = translation(vec3<T>{3, 0, 0});
+    CHECK(approx_equal(xyz(interpolate_affine(p, q, T(2)).col[3]), vec3<T>{5, 0, 0}, T(8 * u<T>)));
 }

@@ -30,6 +30,10 @@
 // scale gives stretch_rotation = identity and scale = the per-axis factors in x, y, z order; when
 // two or three factors are equal (to 128 u), the free rotation within their eigenspace is chosen
 // the same way.
+//
+// interpolate_affine(M1, M2, t) is the lecture's algorithm for the in-between of two affine
+// transforms (translation lerp, polar split, stretch lerp, rotation slerp, rebuild; see its
+// comment and docs/interpolation.md).
 #pragma once
 
 #include <cmath>
@@ -38,6 +42,7 @@
 
 #include "axis_angle.hpp"
 #include "config.hpp"
+#include "interpolate.hpp"
 #include "mat.hpp"
 #include "polar.hpp"
 #include "quat.hpp"
@@ -296,6 +301,40 @@ template <class T>
     if (!parts.valid) return detail::nan_matrix<mat4<T>>();
     const mat3<T> s = detail::symmetric_from_eigen(to_mat3(parts.stretch_rotation), parts.scale);
     return to_mat4(to_mat3(parts.rotation) * s * parts.sign, parts.translation);
+}
+
+// ---- interpolating affine transforms -------------------------------------------------------------
+
+// The in-between of two affine transforms by the lecture's algorithm ("Handling affine
+// transformation", after Shoemake and Duff, "Matrix Animation and Polar Decomposition", GI 92):
+//   1. the translations p1, p2 (last columns);
+//   2. the polar decompositions of the linear parts, L_i = R_i D_i (polar.hpp), D_i = sign_i S_i;
+//   3. p(t) = (1 - t) p1 + t p2 and D(t) = (1 - t) D1 + t D2 (component-wise);
+//   4.-6. q_i = to_quat(R_i), q(t) = slerp(q1, q2, t) (the short way), R(t) = to_mat3(q(t));
+//   7. M(t) = [R(t) D(t), p(t); 0 0 0 1].
+// So a rotation turns at constant speed instead of shrinking (lerp of the matrices), a scale or
+// shear changes linearly, and TRS inputs without shear give trs(lerp(t), slerp(q), lerp(s)).
+//   - Exact at the ends: t = 0 gives M1 and t = 1 gives M2 (their last row read as (0, 0, 0, 1)).
+//   - The last rows are not read: the inputs are taken as affine.
+//   - Reflections: the sign of a mirrored linear part (det < 0) is folded into its stretch,
+//     D = -S, so M = R D with R always a rotation. Two mirrored inputs stay mirrored at every t
+//     (D(t) = -S(t)); between a mirrored and a proper input the determinant has to cross zero on
+//     any continuous path, and this one does so where D(t) becomes singular.
+//   - Singular linear parts (rank 2, 1, 0) are decomposed as polar() defines (the stretch carries
+//     the zero directions) and interpolate continuously; NaN gives NaN.
+//   - t outside [0, 1] extrapolates all three parts (slerp at constant speed, the others
+//     linearly).
+// The lecture lerps the stretch; for large scale changes a geometric blend of the scale factors
+// (decompose_affine, then exp(lerp(log s))) keeps a constant rate of growth, at the cost of
+// handling shear and zero scales separately.
+template <class T>
+[[nodiscard]] ROTA_FUNC mat4<T> interpolate_affine(const mat4<T>& m1, const mat4<T>& m2, T t) noexcept {
+    if (t == T(0)) return to_mat4(to_mat3(m1), xyz(m1.col[3]));
+    if (t == T(1)) return to_mat4(to_mat3(m2), xyz(m2.col[3]));
+    const polar_result<T> a = polar(to_mat3(m1)), b = polar(to_mat3(m2));
+    const mat3<T> stretch = lerp(a.sign * a.stretch, b.sign * b.stretch, t);
+    const quat<T> q = slerp(to_quat(a.rotation), to_quat(b.rotation), t);
+    return to_mat4(to_mat3(q) * stretch, lerp(xyz(m1.col[3]), xyz(m2.col[3]), t));
 }
 
 }  // namespace rota
