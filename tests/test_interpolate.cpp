@@ -12,6 +12,7 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/matrix_interpolation.hpp>
 #include <glm/gtx/quaternion.hpp>
 #include <limits>
 #include <rota/affine.hpp>
@@ -1056,4 +1057,25 @@ TEST_CASE_TEMPLATE("interpolate_affine: reflections, singular and NaN input, t o
     CHECK_FALSE(is_finite(interpolate_affine(bad, flat, T(0.5))));
     const mat4<T> p = translation(vec3<T>{1, 0, 0}), q = translation(vec3<T>{3, 0, 0});
     CHECK(approx_equal(xyz(interpolate_affine(p, q, T(2)).col[3]), vec3<T>{5, 0, 0}, T(8 * u<T>)));
+}
+
+TEST_CASE_TEMPLATE("glm::interpolate treats the linear parts as rotations and loses the scale", T, float, double) {
+    // Both keys scale by 2 (one also turns by 90 degrees about z): every in-between scales by 2.
+    const mat4<T> m1 = scaling(vec3<T>{2, 2, 2});
+    const mat4<T> m2 = rotation(from_axis_angle(vec3<T>{0, 0, 1}, half_pi<T>)) * scaling(vec3<T>{2, 2, 2});
+    const mat4<T> mine = interpolate_affine(m1, m2, T(0.5));
+    const mat4<T> expected = rotation(from_axis_angle(vec3<T>{0, 0, 1}, half_pi<T> / 2)) * scaling(vec3<T>{2, 2, 2});
+    CHECK(max_error(mine, expected) <= 64 * u<T>);
+    // GLM factors m2 m1^T as if it were a rotation (axisAngle of a scaled matrix): its angle comes
+    // out NaN here, and for the milder 1.1x scales below too.
+    const mat4<T> theirs = from_glm(glm::interpolate(to_glm(m1), to_glm(m2), T(0.5)));
+    CHECK_FALSE(approx_equal(theirs, expected, T(0.01)));
+    const mat4<T> mild1 = scaling(vec3<T>{T(1.1), T(1.1), T(1.1)}),
+                  mild2 = rotation(from_axis_angle(vec3<T>{0, 0, 1}, T(0.5))) * mild1;
+    const mat4<T> mild = from_glm(glm::interpolate(to_glm(mild1), to_glm(mild2), T(0.5)));
+    MESSAGE("glm::interpolate of two 1.1x scales: det of the in-between ",
+            static_cast<double>(determinant(to_mat3(mild))),
+            " (rota: ", static_cast<double>(determinant(to_mat3(interpolate_affine(mild1, mild2, T(0.5))))), ")");
+    CHECK(std::abs(determinant(to_mat3(interpolate_affine(mild1, mild2, T(0.5)))) - T(1.331)) <= T(64 * u<T>));
+    CHECK_FALSE(std::abs(determinant(to_mat3(mild)) - T(1.331)) <= T(0.01));
 }
