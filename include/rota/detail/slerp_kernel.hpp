@@ -1,0 +1,242 @@
+// SPDX-License-Identifier: MIT
+// rota/detail/slerp_kernel.hpp: the per-element SLERP kernels behind rota::slerp and
+// rota::slerp_fast (interpolate.hpp), written as branch-free straight-line code without libm
+// calls (not even std::sqrt, which sets errno and so stops compilers from vectorising a loop),
+// so that a loop calling them vectorises and batch code can run them per SIMD lane.
+//
+// The exact kernel (lecture, "Interpolation of Quaternion - SLERP"):
+//   q(t) = sin((1 - t) W) / sin W q1 + sin(t W) / sin W q2',  cos W = |q1 . q2|,
+// q2' = +-q2 on q1's side (shortest path). sin(t W) / sin W = t S(t^2 W^2) / S(W^2) with
+// S(z) = sin(sqrt z) / sqrt z, an even function: the kernel only needs W^2, never W or a square
+// root (the idea behind Eberly's "A Fast and Accurate Algorithm for Computing SLERP", JGT 2011,
+// evaluated here through W^2 instead of his series in 1 - cos W). W^2 comes from the chord
+// k = |q1 - q2'|^2 = 4 sin^2(W/2), which keeps full relative accuracy for tiny angles, where
+// 1 - cos W does not:
+//   W^2 = k V(k/2),  V(y) = acos^2(1 - y) / (2y) on y in [0, 1] (analytic there: its nearest
+//   singularity is y = 2), one polynomial of 9 (float) or 19 (double) terms.
+// (A split form, W^2 = k A(k/4)^2 for W < pi/3 and W = pi/2 - c A(c^2) otherwise, with
+// A(u) = asin(sqrt u) / sqrt u, needs fewer terms but a longer dependency chain: it measured
+// 10-25% slower.)
+// V and S are minimax polynomials fitted for rota with a Remez exchange in 60-digit arithmetic,
+// for relative error (scripts/fit_slerp_polynomials.py; the tables below; docs/interpolation.md).
+// The same expression gives exactly q1 at t = 0 and exactly q2' at t = 1 (S(1 * W^2) / S(W^2)
+// = 1), and the plain lerp weights when W = 0: no branch, no division by zero.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+
+#include "../quat.hpp"
+#include "../scalar.hpp"
+
+namespace rota::detail {
+
+// Minimax coefficients: angle[i] for V(y) = sum angle[i] y^i (y in [0, 1]) and sinc[i] for
+// S(z) = 1 + z sum sinc[i] z^i (z in [0, pi^2/4]); *_fast are the shorter fits of slerp_fast.
+template <class T>
+struct slerp_coefficients;
+
+template <>
+struct slerp_coefficients<float> {
+    static constexpr float angle[9] = {1.000000006e+00f, 1.666657473e-01f,  4.446792386e-02f,
+                                       1.405675651e-02f, 6.183666795e-03f,  -1.007976333e-03f,
+                                       5.177146038e-03f, -3.306827200e-03f, 1.464099996e-03f};  // 5.9e-9
+    static constexpr float sinc[4] = {-1.66666596e-01f, 8.33306625e-03f, -1.98096029e-04f,
+                                      2.60578064e-06f};  // relative error 6.1e-9
+    static constexpr float angle_fast[8] = {9.999999595e-01f,  1.666716353e-01f, 4.434507407e-02f,
+                                            1.503428104e-02f,  2.360772809e-03f, 7.115996258e-03f,
+                                            -4.391842196e-03f, 2.564623365e-03f};  // 4.1e-8
+    static constexpr float sinc_fast[4] = {-1.66666596e-01f, 8.33306625e-03f, -1.98096029e-04f,
+                                           2.60578064e-06f};  // the same as sinc
+};
+
+template <>
+struct slerp_coefficients<double> {
+    static constexpr double angle[19] = {
+        1.00000000000000000e+00, 1.66666666666634933e-01,  4.44444444481741849e-02, 1.42857141120077379e-02,
+        5.07936934565573952e-03, 1.92393815108313064e-03,  7.61775077302492766e-04, 3.06427199318438340e-04,
+        1.51973647614778905e-04, -2.65649302124230822e-05, 2.54947323149038124e-04, -4.84437158451149225e-04,
+        8.12686405527186556e-04, -9.96618391136966245e-04, 9.21163488320490289e-04, -6.13539750600010066e-04,
+        2.81476239434417077e-04, -7.95815528208411834e-05, 1.07098151685378061e-05};  // 4.5e-17
+    static constexpr double angle_fast[17] = {
+        1.00000000000000178e+00, 1.66666666665655133e-01,  4.44444445393567464e-02, 1.42857107665962102e-02,
+        5.07943360454216758e-03, 1.92319462089748797e-03,  7.67393198891847764e-04, 2.77318516584742461e-04,
+        2.58333708093272895e-04, -3.03616111297953426e-04, 7.64620005337539798e-04, -1.11618029999596452e-03,
+        1.25556607054521925e-03, -9.86361444693808521e-04, 5.29999664876787922e-04, -1.72935398449877974e-04,
+        2.69620292262734539e-05};  // 1.8e-15
+    static constexpr double sinc[8] = {-1.6666666666666666e-01, 8.3333333333331944e-03,  -1.9841269841209218e-04,
+                                       2.7557319211137292e-06,  -2.5052106872803497e-08, 1.6058939705952918e-10,
+                                       -7.6429914906461443e-13, 2.7211749756226088e-15};  // relative error 2.8e-19
+    static constexpr double sinc_fast[7] = {-1.6666666666666186e-01, 8.3333333332855416e-03,  -1.9841269825056259e-04,
+                                            2.7557316600552772e-06,  -2.5051880273868903e-08, 1.6048095405076221e-10,
+                                            -7.3733445338817894e-13};  // relative error 1.5e-16
+};
+
+// float and double have polynomial kernels; other types (long double) use the libm path.
+template <class T, class = void>
+struct has_slerp_kernel : std::false_type {};
+template <class T>
+struct has_slerp_kernel<T, std::void_t<decltype(slerp_coefficients<T>::sinc)>> : std::true_type {};
+
+// x^P for P a power of two, by squaring.
+template <std::size_t P, class T>
+[[nodiscard]] ROTA_FUNC constexpr T power_of_two_power(T x) noexcept {
+    if constexpr (P == 1)
+        return x;
+    else
+        return power_of_two_power<P / 2>(x * x);
+}
+
+// The largest power of two below n (n >= 2).
+[[nodiscard]] ROTA_FUNC constexpr std::size_t power_of_two_below(std::size_t n) noexcept {
+    std::size_t p = 1;
+    while (p * 2 < n) p *= 2;
+    return p;
+}
+
+// c[B] + c[B+1] x + ... + c[B+N-1] x^(N-1) in Estrin's scheme: the two halves are independent,
+// so the dependency chain is about log2(N) multiply-adds long instead of N (Horner).
+template <std::size_t B, std::size_t N, class T, std::size_t M>
+[[nodiscard]] ROTA_FUNC constexpr T estrin(const T (&c)[M], T x) noexcept {
+    static_assert(N >= 1 && B + N <= M, "rota::detail::estrin: coefficient range out of bounds");
+    if constexpr (N == 1) {
+        return c[B];
+    } else {
+        constexpr std::size_t low = power_of_two_below(N);
+        return estrin<B, low>(c, x) + power_of_two_power<low>(x) * estrin<B + low, N - low>(c, x);
+    }
+}
+template <class T, std::size_t M>
+[[nodiscard]] ROTA_FUNC constexpr T polynomial(const T (&c)[M], T x) noexcept {
+    return estrin<0, M>(c, x);
+}
+
+// Pairwise a . b: a shorter dependency chain than the left-to-right sum.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr T dot_pairwise(const quat<T>& a, const quat<T>& b) noexcept {
+    return (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w);
+}
+// a < b ? a : b: one minss-style instruction, a lane-wise select when vectorised; if either
+// argument is NaN the result is b.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr T min_of(T a, T b) noexcept {
+    return a < b ? a : b;
+}
+
+// The constant c, computed as c + 0 * x so that compilers cannot treat it as a constant: for
+// finite x it is exactly c (and NaN for NaN x, which propagates anyway). A clamp against a true
+// constant right before arithmetic lets GCC fold that arithmetic on the clamped branch, and then,
+// under the default -ftrapping-math, it cannot if-convert the branch: a loop calling the kernel
+// would not vectorise.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr T opaque_constant(T c, T x) noexcept {
+    return c + T(0) * x;
+}
+
+// t clamped to [0, 1] without a branch the compiler could specialise (see opaque_constant);
+// NaN and infinite t give NaN.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr T clamp_unit_interval(T t) noexcept {
+    const T upper = min_of(opaque_constant(T(1), t), t);
+    const T lower = opaque_constant(T(0), t);
+    return lower > upper ? lower : upper;
+}
+
+// W^2 for the exact kernel from chord2 = min(|a - b|^2, |a + b|^2), clamped by the caller to
+// [0, 2] (its range for unit inputs), so that V is evaluated on its fitted range and finite
+// inputs give finite results; NaN gives NaN.
+template <class T>
+[[nodiscard]] ROTA_FUNC T slerp_angle_squared(T chord2) noexcept {
+    return chord2 * polynomial(slerp_coefficients<T>::angle, T(0.5) * chord2);
+}
+// The same for slerp_fast, from c = |a . b| clamped to [0, 1]: y = 1 - c is half the chord
+// squared for unit inputs.
+template <class T>
+[[nodiscard]] ROTA_FUNC T slerp_angle_squared_fast(T c) noexcept {
+    const T y = T(1) - c;
+    return (y + y) * polynomial(slerp_coefficients<T>::angle_fast, y);
+}
+
+template <class T, std::size_t M>
+[[nodiscard]] ROTA_FUNC T sinc_of_sqrt(T z, const T (&sinc)[M]) noexcept {
+    return T(1) + z * polynomial(sinc, z);
+}
+
+// The weights (wa, wb) of slerp(a, b, t) = wa a + wb b for t in [0, 1], shortest path, unit a and
+// b, from d = a . b and chord2 = min(|a - b|^2, |a + b|^2): the exact kernel. wa = 1, wb = 0 at
+// t = 0 and wa = 0, wb = +-1 at t = 1 exactly. Scalars in, scalars out (through references), so
+// that SoA batch code can call it per lane and compilers vectorise the loop (clang does not
+// vectorise through aggregate-returning code).
+template <class T>
+ROTA_FUNC void slerp_weights(T d, T chord2, T t, T& wa, T& wb) noexcept {
+    using k = slerp_coefficients<T>;
+    // At most 2 = 4 sin^2(pi/4) for unit inputs; the clamp bounds W^2 by (pi/2)^2 for any input.
+    const T w2 = slerp_angle_squared(min_of(chord2, opaque_constant(T(2), d)));
+    const T s = T(1) - t;
+    const T sa = sinc_of_sqrt(s * s * w2, k::sinc), sb = sinc_of_sqrt(t * t * w2, k::sinc);
+    const T sw = sinc_of_sqrt(w2, k::sinc);  // >= 2/pi: never zero
+    wa = s * sa / sw;
+    wb = std::copysign(t, d) * sb / sw;  // the sign of the dot product flips b: the short way
+}
+
+// slerp(a, b, t) for t in [0, 1] with the exact kernel: exactly a at t = 0 and exactly +-b at
+// t = 1. Callers route t outside [0, 1] to slerp_arc.
+template <class T>
+[[nodiscard]] ROTA_FUNC quat<T> slerp_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
+    // Written on the components: pairwise sums, short dependency chains.
+    const T d = (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w);
+    const T mx = a.x - b.x, my = a.y - b.y, mz = a.z - b.z, mw = a.w - b.w;
+    const T px = a.x + b.x, py = a.y + b.y, pz = a.z + b.z, pw = a.w + b.w;
+    // The chord on the short side: |a - b| when a . b >= 0, |a + b| otherwise.
+    const T chord2 = min_of((mx * mx + my * my) + (mz * mz + mw * mw), (px * px + py * py) + (pz * pz + pw * pw));
+    T wa, wb;
+    slerp_weights(d, chord2, t, wa, wb);
+    return {wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
+}
+
+// slerp_fast's weights: the same formula with 1 - |a . b| in place of the chord (which does not
+// change the result's accuracy: the ratio S(t^2 W^2) / S(W^2) depends on W^2 only to second
+// order), one reciprocal instead of two divisions, and shorter polynomials. Endpoints are not
+// exact (a few ulps off).
+template <class T>
+ROTA_FUNC void slerp_fast_weights(T d, T t, T& wa, T& wb) noexcept {
+    using k = slerp_coefficients<T>;
+    // |a . b| <= 1 (it exceeds 1 only for non-unit inputs), so that 1 - c is in [0, 1].
+    const T w2 = slerp_angle_squared_fast(min_of(std::fabs(d), opaque_constant(T(1), d)));
+    const T s = T(1) - t;
+    const T inv = T(1) / sinc_of_sqrt(w2, k::sinc_fast);
+    wa = s * sinc_of_sqrt(s * s * w2, k::sinc_fast) * inv;
+    wb = std::copysign(t, d) * sinc_of_sqrt(t * t * w2, k::sinc_fast) * inv;
+}
+
+template <class T>
+[[nodiscard]] ROTA_FUNC quat<T> slerp_fast_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
+    T wa, wb;
+    slerp_fast_weights((a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w), t, wa, wb);
+    return {wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
+}
+
+// The great-circle arc from a to b exactly as given (no shortest-path flip), for every t
+// (extrapolating outside [0, 1]), with libm: the path for long double, for t outside [0, 1] and
+// for slerp_no_flip.
+//   W = 2 atan2(|a - b|, |a + b|)   (accurate at every angle; acos(a . b) is not near 0 and pi)
+//   q(t) = (1 - t) sinc((1 - t) W) / sinc(W) a + t sinc(t W) / sinc(W) b
+// Exactly a at t = 0 and b at t = 1. When b = -a (up to rounding: |a + b| <= epsilon |a - b|)
+// every great circle through a and b is a shortest one; rota takes the one through a * k, i.e.
+// a turn about a's own z axis: q(t) = cos(pi t) a + sin(pi t) a k.
+template <class T>
+[[nodiscard]] ROTA_FUNC quat<T> slerp_arc(const quat<T>& a, const quat<T>& b, T t) noexcept {
+    const T minus = norm(a - b), plus = norm(a + b);
+    const T s = T(1) - t;
+    if (plus <= epsilon<T> * minus) {
+        if (t == T(1)) return b;
+        const quat<T> a_k{a.y, -a.x, a.w, -a.z};  // a * (0, 0, 1, 0)
+        return std::cos(pi<T> * t) * a + std::sin(pi<T> * t) * a_k;
+    }
+    const T w = T(2) * std::atan2(minus, plus);
+    const T sw = sinc(w);
+    return (s * sinc(s * w) / sw) * a + (t * sinc(t * w) / sw) * b;
+}
+
+}  // namespace rota::detail
