@@ -25,6 +25,7 @@ rota_add_test(axis_angle LIBS glm::glm Eigen3::Eigen)
 rota_add_test(interop_glm LIBS glm::glm)
 rota_add_test(interop_glm_wxyz LIBS glm::glm)
 rota_add_test(interop_eigen LIBS Eigen3::Eigen)
+rota_add_test(deform)
 
 include(headers.cmake)
 include(package/package.cmake)

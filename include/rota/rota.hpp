@@ -9,6 +9,7 @@
 
 #include "axis_angle.hpp"
 #include "config.hpp"
+#include "deform.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
 #include "rotation.hpp"
