@@ -26,6 +26,13 @@ rota_add_test(interop_glm LIBS glm::glm)
 rota_add_test(interop_glm_wxyz LIBS glm::glm)
 rota_add_test(interop_eigen LIBS Eigen3::Eigen)
 rota_add_test(deform)
+# OpenMesh is required by the examples; the tests use it whenever it is there.
+if(NOT TARGET OpenMeshCore)
+  find_package(OpenMesh CONFIG QUIET)
+endif()
+if(TARGET OpenMeshCore)
+  rota_add_test(openmesh LIBS OpenMeshCore)
+endif()
 
 include(headers.cmake)
 include(package/package.cmake)
