@@ -5,3 +5,7 @@ target_link_libraries(rota_tour PRIVATE rota::rota rota_warnings)
 if(ROTA_BUILD_TESTS)
   add_test(NAME example.tour COMMAND rota_tour)
 endif()
+
+if(ROTA_WITH_OPENMESH)
+  add_subdirectory(deform)
+endif()

@@ -1,0 +1,470 @@
+// SPDX-License-Identifier: MIT
+// rota-deform: Barr's twist, taper and bend and the lecture's Gaussian local translation applied to a
+// mesh file, with normals carried by the Jacobian (rota/deform.hpp, rota/interop/openmesh.hpp).
+//
+//   rota-deform INPUT OUTPUT [operation...]     read, deform (operations in the order given), write
+//   rota-deform --demo OUTDIR                    a subdivided bar, and one result per deformer
+//   rota-deform --help
+//
+// Formats: OFF, OBJ, PLY, STL and OM (OpenMesh's own), chosen by the file extension. docs/deformers.md
+// explains every option. Errors print one line to stderr and exit with 2 (bad command line) or 1 (a
+// file could not be read or written); OUTPUT is written to a temporary file next to it and renamed
+// only when complete, so a failed run never leaves a partial OUTPUT behind.
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <rota/deform.hpp>
+#include <rota/interop/openmesh.hpp>
+
+#include "validate.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct traits : OpenMesh::DefaultTraits {
+    typedef OpenMesh::Vec3d Point;
+    typedef OpenMesh::Vec3d Normal;
+};
+using mesh_t = OpenMesh::PolyMesh_ArrayKernelT<traits>;
+using vec3 = rota::vec3d;
+
+constexpr const char* usage_text =
+    "usage: rota-deform INPUT OUTPUT [operation...]\n"
+    "       rota-deform --demo OUTDIR\n"
+    "\n"
+    "Reads INPUT, applies the operations in the order given and writes OUTPUT with vertex normals\n"
+    "carried through the deformation by its Jacobian. Formats by extension: .off .obj .ply .stl .om\n"
+    "(STL keeps one normal per triangle; polygons are triangulated for it).\n"
+    "\n"
+    "operations (angles in degrees):\n"
+    "  --twist DEG    twist about the axis: 0 at the lower bound, DEG at the upper one\n"
+    "  --taper S      scale the cross-section: 1 at the lower bound, S at the upper one\n"
+    "  --bend DEG     bend by DEG in total over the bounds, about the origin, toward the next\n"
+    "                 axis (z bends toward x, x toward y, y toward z; a negative DEG the other way)\n"
+    "  --gaussian CX,CY,CZ:TX,TY,TZ:SIGMA\n"
+    "                 q = p + exp(-|p - c|^2 / sigma^2) t, sigma > 0\n"
+    "  (outside the bounds, twist, taper and bend continue rigidly)\n"
+    "settings for the next operation only (before it):\n"
+    "  --axis x|y|z     the deformation axis (default z)\n"
+    "  --bounds LO,HI   where along the axis it acts, LO < HI (default: the mesh's extent)\n"
+    "  --origin X,Y,Z   the axis passes through it; the bend's centre (default: the centre of the\n"
+    "                   mesh's bounding box at that point)\n"
+    "\n"
+    "--demo OUTDIR writes a subdivided 1 x 1 x 4 bar and its twist, taper, bend, Gaussian and\n"
+    "twist-then-bend deformations as OBJ files into OUTDIR.\n"
+    "exit status: 0 success, 1 a file could not be read or written, 2 a bad command line\n";
+
+// A failure to report: one line, and the exit status.
+struct failure {
+    int status;
+    std::string message;
+};
+[[noreturn]] void usage_error(const std::string& message) {
+    throw failure{2, message};
+}
+[[noreturn]] void file_error(const std::string& message) {
+    throw failure{1, message};
+}
+
+// ---- parsing ------------------------------------------------------------------------------------------
+
+double parse_number(const std::string& text, const std::string& what) {
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(begin, &end);
+    if (text.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+        usage_error(what + ": '" + text + "' is not a finite number");
+    return value;
+}
+
+std::vector<double> parse_list(const std::string& text, std::size_t count, const std::string& what) {
+    std::vector<double> values;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = text.find(',', start);
+        values.push_back(parse_number(text.substr(start, comma - start), what));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (values.size() != count)
+        usage_error(what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+    return values;
+}
+
+vec3 parse_vec3(const std::string& text, const std::string& what) {
+    const std::vector<double> v = parse_list(text, 3, what);
+    return {v[0], v[1], v[2]};
+}
+
+enum class op_kind { twist, taper, bend, gaussian };
+
+struct operation {
+    op_kind kind = op_kind::twist;
+    double amount = 0;  // degrees (twist, bend) or the scale (taper)
+    rota::deform_axis axis = rota::deform_axis::z;
+    std::optional<std::pair<double, double>> bounds{};
+    std::optional<vec3> origin{};
+    vec3 center{}, translation{};  // gaussian
+    double sigma = 1;
+
+    static operation of(op_kind kind, double amount = 0) {
+        operation op;
+        op.kind = kind;
+        op.amount = amount;
+        return op;
+    }
+};
+
+struct settings {
+    std::optional<rota::deform_axis> axis;
+    std::optional<std::pair<double, double>> bounds;
+    std::optional<vec3> origin;
+    [[nodiscard]] bool any() const { return axis || bounds || origin; }
+};
+
+operation parse_gaussian(const std::string& text) {
+    const std::string what = "--gaussian";
+    const std::size_t a = text.find(':');
+    const std::size_t b = a == std::string::npos ? a : text.find(':', a + 1);
+    if (b == std::string::npos || text.find(':', b + 1) != std::string::npos)
+        usage_error(what + ": expected CX,CY,CZ:TX,TY,TZ:SIGMA, got '" + text + "'");
+    operation op = operation::of(op_kind::gaussian);
+    op.center = parse_vec3(text.substr(0, a), what + " centre");
+    op.translation = parse_vec3(text.substr(a + 1, b - a - 1), what + " translation");
+    op.sigma = parse_number(text.substr(b + 1), what + " sigma");
+    if (!(op.sigma > 0)) usage_error(what + ": sigma must be > 0, got " + text.substr(b + 1));
+    return op;
+}
+
+std::vector<operation> parse_operations(const std::vector<std::string>& args, std::size_t first) {
+    std::vector<operation> ops;
+    settings pending;
+    for (std::size_t i = first; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        auto value = [&]() -> const std::string& {
+            if (i + 1 >= args.size()) usage_error(arg + " needs a value");
+            return args[++i];
+        };
+        if (arg == "--axis") {
+            const std::string& v = value();
+            if (v == "x" || v == "X")
+                pending.axis = rota::deform_axis::x;
+            else if (v == "y" || v == "Y")
+                pending.axis = rota::deform_axis::y;
+            else if (v == "z" || v == "Z")
+                pending.axis = rota::deform_axis::z;
+            else
+                usage_error("--axis: expected x, y or z, got '" + v + "'");
+        } else if (arg == "--bounds") {
+            const std::vector<double> b = parse_list(value(), 2, "--bounds");
+            if (!(b[0] < b[1])) usage_error("--bounds: LO must be less than HI, got " + args[i]);
+            pending.bounds = std::make_pair(b[0], b[1]);
+        } else if (arg == "--origin") {
+            pending.origin = parse_vec3(value(), "--origin");
+        } else if (arg == "--twist" || arg == "--taper" || arg == "--bend") {
+            operation op =
+                operation::of(arg == "--twist" ? op_kind::twist : (arg == "--taper" ? op_kind::taper : op_kind::bend));
+            op.amount = parse_number(value(), arg);
+            op.axis = pending.axis.value_or(rota::deform_axis::z);
+            op.bounds = pending.bounds;
+            op.origin = pending.origin;
+            pending = {};
+            ops.push_back(op);
+        } else if (arg == "--gaussian") {
+            if (pending.any()) usage_error("--axis, --bounds and --origin do not apply to --gaussian");
+            ops.push_back(parse_gaussian(value()));
+        } else if (arg.size() > 1 && arg[0] == '-') {
+            usage_error("unknown option '" + arg + "' (rota-deform --help lists the options)");
+        } else {
+            usage_error("unexpected argument '" + arg + "' (INPUT and OUTPUT come first)");
+        }
+    }
+    if (pending.any()) usage_error("--axis, --bounds or --origin given after the last operation");
+    return ops;
+}
+
+// ---- files ------------------------------------------------------------------------------------------------
+
+std::string extension_of(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+void check_format(const std::string& path, const char* role) {
+    const std::string ext = extension_of(path);
+    if (ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".om")
+        usage_error(std::string(role) + " '" + path + "': unsupported format '" + ext +
+                    "' (use .off, .obj, .ply, .stl or .om)");
+}
+
+// OpenMesh reports problems on its own streams and, in places, on std::cerr; rota-deform reports
+// them itself, in one line. This silences both while OpenMesh reads or writes.
+class quiet_openmesh {
+public:
+    quiet_openmesh() : cerr_(std::cerr.rdbuf(&null_)), clog_(std::clog.rdbuf(&null_)) {}
+    ~quiet_openmesh() {
+        std::cerr.rdbuf(cerr_);
+        std::clog.rdbuf(clog_);
+    }
+    quiet_openmesh(const quiet_openmesh&) = delete;
+    quiet_openmesh& operator=(const quiet_openmesh&) = delete;
+
+private:
+    struct null_buffer : std::streambuf {
+        int overflow(int c) override { return c; }
+    } null_;
+    std::streambuf* cerr_;
+    std::streambuf* clog_;
+};
+
+mesh_t read_input(const std::string& path, bool triangulate) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) file_error("cannot read '" + path + "': no such file");
+    if (fs::is_directory(path, ec)) file_error("cannot read '" + path + "': it is a directory");
+    if (!std::ifstream(path, std::ios::binary)) file_error("cannot read '" + path + "': permission denied");
+    if (const auto problem = rota_deform::find_problem(path, extension_of(path)))
+        file_error("cannot read '" + path + "': " + *problem);
+    mesh_t m;
+    m.request_vertex_normals();
+    m.request_face_normals();
+    OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::FaceNormal;
+    bool ok = false;
+    {
+        quiet_openmesh quiet;
+        ok = OpenMesh::IO::read_mesh(m, path, opt);
+    }
+    if (!ok) file_error("cannot read '" + path + "': not a valid " + extension_of(path).substr(1) + " mesh");
+    if (m.n_vertices() == 0) file_error("cannot read '" + path + "': the mesh has no vertices");
+    for (auto v : m.vertices()) {
+        const auto p = m.point(v);
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+            file_error("cannot read '" + path + "': vertex " + std::to_string(v.idx()) + " is not finite");
+    }
+    if (triangulate && !mesh_t::is_triangles()) m.triangulate();
+    // Normals the file does not carry are computed from the rest shape's faces (STL has none per
+    // vertex, whatever its reader claims).
+    const bool stl = extension_of(path) == ".stl";
+    if (!opt.check(OpenMesh::IO::Options::FaceNormal) || triangulate) m.update_face_normals();
+    if (!opt.check(OpenMesh::IO::Options::VertexNormal) || stl) m.update_vertex_normals();
+    return m;
+}
+
+// Writes to a temporary file beside `path`, then renames it: `path` is complete or untouched.
+void write_output(const mesh_t& m, const std::string& path) {
+    const fs::path target(path);
+    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) file_error("cannot write '" + path + "': no such directory '" + dir.string() + "'");
+    if (fs::is_directory(target, ec)) file_error("cannot write '" + path + "': it is a directory");
+    const std::string ext = extension_of(path);
+    const fs::path temp =
+        dir / ("." + target.stem().string() + ".rota-deform-" + std::to_string(std::random_device{}()) + ext);
+    OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;
+    if (ext == ".stl") opt = OpenMesh::IO::Options::Binary | OpenMesh::IO::Options::FaceNormal;
+    if (ext == ".om") opt = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::FaceNormal;
+    bool ok = false;
+    {
+        quiet_openmesh quiet;
+        ok = OpenMesh::IO::write_mesh(m, temp.string(), opt, 17);
+    }
+    const auto size = fs::file_size(temp, ec);
+    if (!ok || ec || size == 0) {
+        fs::remove(temp, ec);
+        file_error("cannot write '" + path + "'");
+    }
+    fs::rename(temp, target, ec);
+    if (ec) {
+        fs::remove(temp, ec);
+        file_error("cannot write '" + path + "': " + ec.message());
+    }
+}
+
+// ---- the deformations ---------------------------------------------------------------------------------------
+
+std::pair<vec3, vec3> bounding_box(const mesh_t& m) {
+    vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (auto v : m.vertices()) {
+        const vec3 p = rota::from_openmesh(m.point(v));
+        lo = rota::min(lo, p);
+        hi = rota::max(hi, p);
+    }
+    return {lo, hi};
+}
+
+const char* axis_name(rota::deform_axis a) {
+    return a == rota::deform_axis::x ? "x" : (a == rota::deform_axis::y ? "y" : "z");
+}
+
+void apply(mesh_t& m, const operation& op) {
+    if (op.kind == op_kind::gaussian) {
+        const rota::local_translate<double> d = rota::gaussian_translate(op.center, op.translation, op.sigma);
+        if (!rota::is_fold_free(d))
+            std::cerr << "rota-deform: warning: --gaussian folds the surface over: |t| = "
+                      << rota::length(d.translation) << " >= sigma sqrt(e/2) = " << rota::fold_free_limit(d) << "\n";
+        rota::deform(m, d);
+        return;
+    }
+    const auto [box_lo, box_hi] = bounding_box(m);
+    const std::size_t s = static_cast<std::size_t>(op.axis);
+    const vec3 origin = op.origin.value_or((box_lo + box_hi) * 0.5);
+    const double lo = op.bounds ? op.bounds->first : box_lo[s];
+    const double hi = op.bounds ? op.bounds->second : box_hi[s];
+    if (!(lo < hi))
+        usage_error(std::string("the mesh has no extent along ") + axis_name(op.axis) + " (" + std::to_string(lo) +
+                    "); give --bounds LO,HI");
+    // The library's bounds and profiles are relative to the origin along the axis.
+    const double lo_rel = lo - origin[s], hi_rel = hi - origin[s];
+    switch (op.kind) {
+        case op_kind::twist:
+            rota::deform(m, rota::twist<double>{rota::ramp(lo_rel, 0.0, hi_rel, rota::radians(op.amount)), op.axis,
+                                                origin, lo_rel, hi_rel});
+            break;
+        case op_kind::taper:
+            rota::deform(
+                m, rota::taper<double>{rota::ramp(lo_rel, 1.0, hi_rel, op.amount), op.axis, origin, lo_rel, hi_rel});
+            break;
+        default: {
+            const rota::bend<double> b{rota::rate_from_total(rota::radians(op.amount), lo_rel, hi_rel),
+                                       op.axis,
+                                       op.axis,
+                                       origin,
+                                       lo_rel,
+                                       hi_rel};
+            rota::deform(m, b);
+            break;
+        }
+    }
+}
+
+// ---- the demo -------------------------------------------------------------------------------------------------
+
+// The bar [-0.5, 0.5]^2 x [-2, 2], watertight, subdivided into n x n x 4n squares (Barr's test shape).
+mesh_t make_bar(int n) {
+    mesh_t m;
+    m.request_vertex_normals();
+    m.request_face_normals();
+    const int nx = n, ny = n, nz = 4 * n;
+    std::map<std::tuple<int, int, int>, mesh_t::VertexHandle> lattice;
+    auto vertex = [&](int i, int j, int k) -> mesh_t::VertexHandle {
+        const auto key = std::make_tuple(i, j, k);
+        auto it = lattice.find(key);
+        if (it != lattice.end()) return it->second;
+        const double h = 1.0 / n;
+        const auto v = m.add_vertex(mesh_t::Point(-0.5 + h * i, -0.5 + h * j, -2 + h * k));
+        lattice.emplace(key, v);
+        return v;
+    };
+    auto quad = [&](std::tuple<int, int, int> a, std::tuple<int, int, int> b, std::tuple<int, int, int> c,
+                    std::tuple<int, int, int> d) {
+        m.add_face(std::apply(vertex, a), std::apply(vertex, b), std::apply(vertex, c), std::apply(vertex, d));
+    };
+    using t3 = std::tuple<int, int, int>;
+    for (int j = 0; j < ny; ++j)
+        for (int k = 0; k < nz; ++k) {
+            quad(t3{nx, j, k}, t3{nx, j + 1, k}, t3{nx, j + 1, k + 1}, t3{nx, j, k + 1});
+            quad(t3{0, j, k}, t3{0, j, k + 1}, t3{0, j + 1, k + 1}, t3{0, j + 1, k});
+        }
+    for (int i = 0; i < nx; ++i)
+        for (int k = 0; k < nz; ++k) {
+            quad(t3{i, ny, k}, t3{i, ny, k + 1}, t3{i + 1, ny, k + 1}, t3{i + 1, ny, k});
+            quad(t3{i, 0, k}, t3{i + 1, 0, k}, t3{i + 1, 0, k + 1}, t3{i, 0, k + 1});
+        }
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j) {
+            quad(t3{i, j, nz}, t3{i + 1, j, nz}, t3{i + 1, j + 1, nz}, t3{i, j + 1, nz});
+            quad(t3{i, j, 0}, t3{i, j + 1, 0}, t3{i + 1, j + 1, 0}, t3{i + 1, j, 0});
+        }
+    m.update_normals();
+    return m;
+}
+
+void run_demo(const std::string& outdir) {
+    std::error_code ec;
+    fs::create_directories(outdir, ec);
+    if (!fs::is_directory(outdir, ec)) file_error("cannot create the directory '" + outdir + "'");
+    const mesh_t bar = make_bar(8);
+    auto twist_op = [](double deg) { return operation::of(op_kind::twist, deg); };
+    const operation taper_op = operation::of(op_kind::taper, 0.35);
+    const operation bend_op = operation::of(op_kind::bend, 90);
+    operation gauss_op = operation::of(op_kind::gaussian);
+    gauss_op.center = {0.5, 0, 1};
+    gauss_op.translation = {0.5, 0, 0};
+    gauss_op.sigma = 0.6;
+    const std::vector<std::pair<std::string, std::vector<operation>>> results = {
+        {"bar", {}},         {"twist", {twist_op(180)}}, {"taper", {taper_op}},
+        {"bend", {bend_op}}, {"gaussian", {gauss_op}},   {"twist_bend", {twist_op(90), bend_op}},
+    };
+    for (const auto& [name, ops] : results) {
+        mesh_t m = bar;
+        for (const operation& op : ops) apply(m, op);
+        const std::string path = (fs::path(outdir) / (name + ".obj")).string();
+        write_output(m, path);
+        std::cout << "rota-deform: wrote " << path << " (" << m.n_vertices() << " vertices, " << m.n_faces()
+                  << " faces)\n";
+    }
+}
+
+int run(const std::vector<std::string>& args) {
+    if (args.empty()) usage_error("missing INPUT and OUTPUT (rota-deform --help shows the usage)");
+    if (args[0] == "--help" || args[0] == "-h") {
+        std::cout << usage_text;
+        return 0;
+    }
+    if (args[0] == "--demo") {
+        if (args.size() != 2) usage_error("--demo takes exactly one argument, the output directory");
+        run_demo(args[1]);
+        return 0;
+    }
+    if (args[0].size() > 1 && args[0][0] == '-')
+        usage_error("unknown option '" + args[0] + "' (rota-deform --help lists the options)");
+    if (args.size() < 2) usage_error("missing OUTPUT (rota-deform --help shows the usage)");
+    if (args[1].size() > 1 && args[1][0] == '-') usage_error("missing OUTPUT before '" + args[1] + "'");
+    check_format(args[0], "INPUT");
+    check_format(args[1], "OUTPUT");
+    const std::vector<operation> ops = parse_operations(args, 2);
+    mesh_t m = read_input(args[0], extension_of(args[1]) == ".stl");
+    for (const operation& op : ops) apply(m, op);
+    write_output(m, args[1]);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    omerr().disable();
+    omout().disable();
+    omlog().disable();
+    try {
+        return run(std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const failure& f) {
+        std::cerr << "rota-deform: error: " << f.message << "\n";
+        return f.status;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "rota-deform: error: out of memory\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "rota-deform: error: " << e.what() << "\n";
+        return 1;
+    }
+}
