@@ -32,6 +32,8 @@ if(NOT TARGET OpenMeshCore)
 endif()
 if(TARGET OpenMeshCore)
   rota_add_test(openmesh LIBS OpenMeshCore)
+  # OpenMesh's VectorT is uninitialised by design; g++ -O1 warns inside its property containers.
+  target_compile_options(test_openmesh PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
 include(headers.cmake)

@@ -1,6 +1,11 @@
 # rota-deform: the mesh deformer command-line tool (OpenMesh for reading and writing meshes).
 add_executable(rota-deform main.cpp)
 target_link_libraries(rota-deform PRIVATE rota::rota OpenMeshCore rota_warnings)
+# OpenMesh's VectorT leaves its elements uninitialised by design; g++ -O1 (the asan preset) then warns
+# inside OpenMesh's property containers (PropertyT::push_back). Not rota's code: silenced for the
+# targets that use OpenMesh.
+set(rota_openmesh_flags $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+target_compile_options(rota-deform PRIVATE ${rota_openmesh_flags})
 
 if(ROTA_INSTALL)
   install(TARGETS rota-deform RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
@@ -10,6 +15,7 @@ if(ROTA_BUILD_TESTS)
   # The command line on generated meshes in every format, exact against the formulas, and its errors.
   add_executable(test_cli_deform "${PROJECT_SOURCE_DIR}/tests/test_cli_deform.cpp")
   target_link_libraries(test_cli_deform PRIVATE rota_test_main OpenMeshCore)
+  target_compile_options(test_cli_deform PRIVATE ${rota_openmesh_flags})
   target_compile_definitions(test_cli_deform PRIVATE "ROTA_DEFORM_EXE=\"$<TARGET_FILE:rota-deform>\""
     "ROTA_CLI_SCRATCH=\"${CMAKE_CURRENT_BINARY_DIR}/cli-scratch\"")
   add_dependencies(test_cli_deform rota-deform)
