@@ -484,6 +484,38 @@ TEST_CASE_TEMPLATE("normals: deform_normal(J, n) against the normals of deformed
     report_faces<T>("twist then bend", sch);
 }
 
+TEST_CASE_TEMPLATE("a published twist normal uses theta instead of theta' and is wrong away from z = 1; rota is not", T,
+                   float, double) {
+    // geometry-formulas.md 1.2: an Eigen-based twistModelZ computes the normal's z as
+    // n_x y theta - n_y x theta + n_z with theta = k z; the right factor is theta' = k (Barr 1984).
+    rng g(0xe2);
+    const T k = T(0.9);
+    const twist<T> tw{{0, k}};
+    long double ours_worst = 0, theirs_worst = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const vec3<T> p{g.uniform(T(-1), T(1)), g.uniform(T(-1), T(1)), g.uniform(T(-2), T(2))};
+        const vec3<T> n = g.unit_vec3<T>();
+        // The reference: the normal of a small deformed triangle in the tangent plane (side h = 1e-3,
+        // so its O(h) error is ~ 1e-3 rad; float rounding adds ~ u / h ~ 1e-4).
+        const vec3<long double> e1 = to_ld(any_perpendicular(n)), e2 = cross(to_ld(n), e1);
+        const long double h = 1e-3L;
+        const vec3<long double> a = to_ld(tw.apply(p)), b = to_ld(tw.apply(cast<T>(to_ld(p) + e1 * h))),
+                                c = to_ld(tw.apply(cast<T>(to_ld(p) + e2 * h)));
+        const vec3<long double> face = cross(b - a, c - a);
+        const long double ours = angle_ld(to_ld(deform_normal(tw.jacobian(p), n)), face);
+        const T theta = k * p.z, cs = std::cos(theta), sn = std::sin(theta);
+        const vec3<T> theirs{cs * n.x - sn * n.y, sn * n.x + cs * n.y, n.x * p.y * theta - n.y * p.x * theta + n.z};
+        const long double wrong = angle_ld(to_ld(theirs), face);
+        ours_worst = std::fmax(ours_worst, ours);
+        theirs_worst = std::fmax(theirs_worst, wrong);
+    }
+    CHECK(ours_worst <= 0.01L);  // the triangle's own O(h) error: k^2 rho h + rounding
+    // Its z is off by k |z - 1| |y n_x - x n_y|, up to 0.9 * 2.5 * 1.4: errors of a radian.
+    CHECK(theirs_worst >= 0.3L);
+    MESSAGE("twist normal vs deformed faces: rota's max angle ", static_cast<double>(ours_worst),
+            " rad; with theta for theta' up to ", static_cast<double>(theirs_worst), " rad");
+}
+
 TEST_CASE_TEMPLATE("deform_normal is cof(J) n: tangents stay tangent, mirrors flip, rank 2 still works", T,
                    ROTA_TEST_SCALARS) {
     rng g(0xd7);
