@@ -12,6 +12,7 @@
 #include "camera.hpp"
 #include "config.hpp"
 #include "deform.hpp"
+#include "euler.hpp"
 #include "mat.hpp"
 #include "quat.hpp"
 #include "rotation.hpp"
