@@ -34,6 +34,16 @@ rota_add_test(interop_eigen LIBS Eigen3::Eigen)
 rota_add_test(interpolate LIBS glm::glm Eigen3::Eigen)
 rota_add_test(dual_quat LIBS glm::glm)
 rota_add_test(interpolate_glm_init LIBS glm::glm)
+rota_add_test(deform)
+# OpenMesh is required by the examples; the tests use it whenever it is there.
+if(NOT TARGET OpenMeshCore)
+  find_package(OpenMesh CONFIG QUIET)
+endif()
+if(TARGET OpenMeshCore)
+  rota_add_test(openmesh LIBS OpenMeshCore)
+  # OpenMesh's VectorT is uninitialised by design; g++ -O1 warns inside its property containers.
+  target_compile_options(test_openmesh PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+endif()
 
 include(headers.cmake)
 include(package/package.cmake)

@@ -12,6 +12,7 @@
 #include "axis_angle.hpp"
 #include "camera.hpp"
 #include "config.hpp"
+#include "deform.hpp"
 #include "dual_quat.hpp"
 #include "euler.hpp"
 #include "interpolate.hpp"
