@@ -35,6 +35,7 @@ rota_add_test(interpolate LIBS glm::glm Eigen3::Eigen)
 rota_add_test(dual_quat LIBS glm::glm)
 rota_add_test(interpolate_glm_init LIBS glm::glm)
 rota_add_test(deform)
+rota_add_test(batch)
 # OpenMesh is required by the examples; the tests use it whenever it is there.
 if(NOT TARGET OpenMeshCore)
   find_package(OpenMesh CONFIG QUIET)

@@ -3,6 +3,9 @@
 //
 //   ROTA_FUNC     placed on every function: `inline` plus, under CUDA or HIP, `__host__ __device__`.
 //                 Define it yourself before including rota to add other annotations.
+//   ROTA_KERNEL   ROTA_FUNC plus always_inline (g++, clang++), on the per-element kernels in
+//                 rota/detail that batch.hpp runs per SIMD lane: a call left in a loop (GCC's -O2
+//                 size limits keep large functions out of line) stops the loop from vectorising.
 //   ROTA_ASSERT   precondition checks, on by default unless NDEBUG is defined. Force them with
 //                 ROTA_ENABLE_ASSERTS, remove them with ROTA_DISABLE_ASSERTS.
 //                 A failed check calls ROTA_ASSERT_HANDLER(expression, message, file, line) when you
@@ -16,6 +19,14 @@
 #define ROTA_FUNC __host__ __device__ inline
 #else
 #define ROTA_FUNC inline
+#endif
+#endif
+
+#ifndef ROTA_KERNEL
+#if defined(__GNUC__)
+#define ROTA_KERNEL ROTA_FUNC __attribute__((always_inline))
+#else
+#define ROTA_KERNEL ROTA_FUNC
 #endif
 #endif
 

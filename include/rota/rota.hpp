@@ -10,6 +10,7 @@
 #include "affine.hpp"
 #include "arcball.hpp"
 #include "axis_angle.hpp"
+#include "batch.hpp"
 #include "camera.hpp"
 #include "config.hpp"
 #include "deform.hpp"

@@ -50,8 +50,11 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "../config.hpp"
 #include "../mat.hpp"
@@ -75,20 +78,23 @@ template <class T>
 
 // max |m_ij|; NaN elements are skipped (callers test what they compute from m itself).
 template <class T>
-[[nodiscard]] ROTA_FUNC T max_abs_element(const mat3<T>& m) noexcept {
-    T r = T(0);
-    for (int c = 0; c < 3; ++c) {
-        const T x = std::fabs(m.col[c].x), y = std::fabs(m.col[c].y), z = std::fabs(m.col[c].z);
-        r = x > r ? x : r;
-        r = y > r ? y : r;
-        r = z > r ? z : r;
-    }
-    return r;
+[[nodiscard]] ROTA_KERNEL T max_abs_element(const mat3<T>& m) noexcept {
+    // Written out, with no loop over the columns and no constant start (a start at 0 lets GCC fold
+    // the first comparison into a branch it then cannot if-convert): loops over lanes of this
+    // vectorise.
+    const auto larger = [](T r, T x) {
+        const T a = std::fabs(x);
+        return a > r ? a : r;
+    };
+    T r = std::fabs(m.col[0].x);
+    r = larger(larger(r, m.col[0].y), m.col[0].z);
+    r = larger(larger(larger(r, m.col[1].x), m.col[1].y), m.col[1].z);
+    return larger(larger(larger(r, m.col[2].x), m.col[2].y), m.col[2].z);
 }
 
 // (A + A^T) / 2, exactly symmetric.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat3<T> symmetric_part(const mat3<T>& a) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr mat3<T> symmetric_part(const mat3<T>& a) noexcept {
     const T s01 = T(0.5) * (a(0, 1) + a(1, 0)), s02 = T(0.5) * (a(0, 2) + a(2, 0)), s12 = T(0.5) * (a(1, 2) + a(2, 1));
     return mat3<T>::from_rows({a(0, 0), s01, s02}, {s01, a(1, 1), s12}, {s02, s12, a(2, 2)});
 }
@@ -110,7 +116,7 @@ inline constexpr bool fast_fma_long_double = false;
 // precision", Numer. Math. 18, 1971: Veltkamp's split into half-width parts, whose products are
 // exact). Valid without overflow, i.e. for the |a|, |b| <= 1 used here.
 template <class T>
-ROTA_FUNC constexpr void two_product(T a, T b, T& p, T& e) noexcept {
+ROTA_KERNEL constexpr void two_product(T a, T b, T& p, T& e) noexcept {
     constexpr T split = T((1ULL << ((std::numeric_limits<T>::digits + 1) / 2)) + 1);
     p = a * b;
     const T ta = split * a, tb = split * b;
@@ -127,20 +133,20 @@ ROTA_FUNC constexpr void two_product(T a, T b, T& p, T& e) noexcept {
 //   - Dekker's exact products and one compensated sum, plain arithmetic;
 //   - for float, exact products in double and one rounding.
 template <class T>
-[[nodiscard]] ROTA_FUNC T minor_kahan(T a, T d, T b, T c) noexcept {
+[[nodiscard]] ROTA_KERNEL T minor_kahan(T a, T d, T b, T c) noexcept {
     const T w = b * c;
     const T e = std::fma(-b, c, w);  // w - b c, exactly
     return std::fma(a, d, -w) + e;
 }
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr T minor_dekker(T a, T d, T b, T c) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr T minor_dekker(T a, T d, T b, T c) noexcept {
     T p1{}, e1{}, p2{}, e2{};
     two_product(a, d, p1, e1);
     two_product(b, c, p2, e2);
     return (p1 - p2) + (e1 - e2);
 }
 template <class T>
-[[nodiscard]] ROTA_FUNC T accurate_minor(T a, T d, T b, T c) noexcept {
+[[nodiscard]] ROTA_KERNEL T accurate_minor(T a, T d, T b, T c) noexcept {
     if constexpr (std::numeric_limits<T>::digits * 2 <= std::numeric_limits<double>::digits) {
         return static_cast<T>(static_cast<double>(a) * static_cast<double>(d) -
                               static_cast<double>(b) * static_cast<double>(c));
@@ -154,7 +160,7 @@ template <class T>
 
 // cof(X) (columns c1 x c2, c2 x c0, c0 x c1) with every element accurate to a few u.
 template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> accurate_cofactor(const mat3<T>& x) noexcept {
+[[nodiscard]] ROTA_KERNEL mat3<T> accurate_cofactor(const mat3<T>& x) noexcept {
     const auto cross_acc = [](const vec3<T>& p, const vec3<T>& q) {
         return vec3<T>{accurate_minor(p.y, q.z, p.z, q.y), accurate_minor(p.z, q.x, p.x, q.z),
                        accurate_minor(p.x, q.y, p.y, q.x)};
@@ -162,6 +168,49 @@ template <class T>
     return mat3<T>::from_cols(cross_acc(x.col[1], x.col[2]), cross_acc(x.col[2], x.col[0]),
                               cross_acc(x.col[0], x.col[1]));
 }
+
+// ---- square roots ---------------------------------------------------------------------------------
+//
+// The iterations take their square root as a policy. polar() uses std::sqrt (one instruction, the
+// shortest latency). A loop over std::sqrt does not vectorise unless the consumer builds with
+// -fno-math-errno (GCC and clang keep a branch to the libm call that sets errno for x < 0), so the
+// batch kernels (batch.hpp) pass newton_sqrt instead: plain arithmetic that every compiler
+// vectorises under strict IEEE flags. The square roots only set the scaling of the Newton steps
+// (which changes how fast the iterates converge, not their limit), so the few-ulp difference
+// between the two policies stays far inside the error bounds of polar.hpp.
+struct std_sqrt {
+    template <class T>
+    [[nodiscard]] ROTA_FUNC T operator()(T x) const noexcept {
+        return std::sqrt(x);
+    }
+};
+
+// sqrt(x) for normal x >= 0 (and 0) with a relative error of a few u, by arithmetic only: the
+// exponent-halving seed y0 ~ 1/sqrt(x) (relative error <= 3.5%; C. Lomont, "Fast inverse square
+// root", 2003, constants 0x5f375a86 and 0x5fe6eb50c7b537a9), then Newton's y <- y (3 - x y^2) / 2,
+// whose relative error goes e -> 1.5 e^2: 3.5e-2, 1.8e-3, 5e-6, 4e-11 (3 steps: float), 2e-21
+// (4 steps: double), and sqrt(x) = x y. Zero gives 0, NaN and infinity give NaN; subnormal x
+// converges too slowly (not reached by the kernels here, whose arguments are >= ~1e-28).
+struct newton_sqrt {
+    template <class T>
+    [[nodiscard]] ROTA_KERNEL T operator()(T x) const noexcept {
+        static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>,
+                      "rota::detail::newton_sqrt: float or double");
+        using bits_type = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
+        constexpr bits_type magic =
+            std::is_same_v<T, float> ? bits_type(0x5f375a86u) : bits_type(0x5fe6eb50c7b537a9ull);
+        bits_type bits;
+        std::memcpy(&bits, &x, sizeof x);
+        bits = magic - (bits >> 1);
+        T y;
+        std::memcpy(&y, &bits, sizeof y);
+        const T half_x = T(0.5) * x;
+        const auto step = [half_x](T r) { return r * (T(1.5) - half_x * r * r); };  // written out: no loop
+        y = step(step(step(y)));
+        if constexpr (std::is_same_v<T, double>) y = step(y);
+        return x * y;
+    }
+};
 
 // ---- the iterations ------------------------------------------------------------------------------
 
@@ -176,13 +225,13 @@ template <class T>
 // One rescaled Newton step Y + k C with k = sign sqrt(|Y|^2 / |C|^2), given C = cof(Y) (see the
 // header comment). k is formed as sqrt(|Y|^2 |C|^2) * (1 / |C|^2): the square root and the
 // division run side by side instead of one after the other.
-template <class T>
-[[nodiscard]] ROTA_FUNC T polar_newton_coefficient(T squared_norm_y, T squared_norm_c, T sign) noexcept {
-    return std::sqrt(squared_norm_y * squared_norm_c) * (sign / squared_norm_c);
+template <class Sqrt, class T>
+[[nodiscard]] ROTA_KERNEL T polar_newton_coefficient(T squared_norm_y, T squared_norm_c, T sign) noexcept {
+    return Sqrt{}(squared_norm_y * squared_norm_c) * (sign / squared_norm_c);
 }
-template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> polar_newton_step(const mat3<T>& y, const mat3<T>& c, T sign) noexcept {
-    const T k = polar_newton_coefficient(squared_norm(y), squared_norm(c), sign);
+template <class Sqrt = std_sqrt, class T>
+[[nodiscard]] ROTA_KERNEL mat3<T> polar_newton_step(const mat3<T>& y, const mat3<T>& c, T sign) noexcept {
+    const T k = polar_newton_coefficient<Sqrt>(squared_norm(y), squared_norm(c), sign);
     return mat3<T>::from_cols(y.col[0] + c.col[0] * k, y.col[1] + c.col[1] * k, y.col[2] + c.col[2] * k);
 }
 // The third step: the scaling k = |Y|^2 / (3 det Y) instead (the RMS scaling: the mean of s^2 over
@@ -191,12 +240,12 @@ template <class T>
 // f (Y + k C) with f = sqrt(3 / |Y + k C|^2) and |Y + k C|^2 = |Y|^2 + 6 k det Y + k^2 |C|^2
 // (<Y, C> = trace(Y^T C) = 3 det Y), all known before the step is taken. k det Y > 0: no
 // cancellation.
-template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> polar_newton_step_normalized(const mat3<T>& y, const mat3<T>& c) noexcept {
+template <class Sqrt = std_sqrt, class T>
+[[nodiscard]] ROTA_KERNEL mat3<T> polar_newton_step_normalized(const mat3<T>& y, const mat3<T>& c) noexcept {
     const T ny = squared_norm(y), nc = squared_norm(c);
     const T det = dot(y.col[0], c.col[0]);
     const T k = ny / (T(3) * det);
-    const T f = std::sqrt(T(3) / (ny + T(6) * (k * det) + (k * k) * nc));
+    const T f = Sqrt{}(T(3) / (ny + T(6) * (k * det) + (k * k) * nc));
     const T kf = k * f;
     return mat3<T>::from_cols(y.col[0] * f + c.col[0] * kf, y.col[1] * f + c.col[1] * kf, y.col[2] * f + c.col[2] * kf);
 }
@@ -205,7 +254,7 @@ template <class T>
 // a matrix whose singular values are near 1 it maps s = 1 + e to (s + 1/s) / 2 = 1 + e^2 / 2 and so
 // also corrects a residual error of scale.
 template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> polar_plain_step(const mat3<T>& z) noexcept {
+[[nodiscard]] ROTA_KERNEL mat3<T> polar_plain_step(const mat3<T>& z) noexcept {
     const mat3<T> c = cofactor(z);
     const T h = T(0.5) / dot(z.col[0], c.col[0]);
     return mat3<T>::from_cols(z.col[0] * T(0.5) + c.col[0] * h, z.col[1] * T(0.5) + c.col[1] * h,
@@ -216,13 +265,16 @@ template <class T>
 // cofactor c0 and det x0 (whose sign is that of det M). Returns polar_newton_applies for x0: false
 // for singular, numerically singular, zero and non-finite M, and when 1 / max|m_ij| would overflow.
 template <class T>
-[[nodiscard]] ROTA_FUNC bool polar_newton_prepare(const mat3<T>& m, mat3<T>& x0, mat3<T>& c0, T& det) noexcept {
+[[nodiscard]] ROTA_KERNEL bool polar_newton_prepare(const mat3<T>& m, mat3<T>& x0, mat3<T>& c0, T& det) noexcept {
     const T largest = max_abs_element(m);
     const bool representable = largest >= std::numeric_limits<T>::min();
-    // 1 / largest, or ~1 when that would overflow (the result is then discarded), written without a
-    // select: compilers turn a select into a branch around the division, and a division that may
-    // trap under a branch keeps them from if-converting a loop over this kernel.
-    x0 = m * (T(1) / (largest + static_cast<T>(!representable)));
+    // 1 / largest, or 1 / min (finite) when that would overflow (the result is then discarded).
+    // The floor is written min + 0 * largest, not as a constant, and there is no bool-to-float
+    // conversion: either lets compilers turn the division into a branch (or keeps them from
+    // vectorising it), and a division that may trap under a branch stops loops over this kernel
+    // from being if-converted.
+    const T floor = std::numeric_limits<T>::min() + T(0) * largest;
+    x0 = m * (T(1) / (largest > floor ? largest : floor));
     c0 = accurate_cofactor(x0);
     det = dot(x0.col[0], c0.col[0]);
     return representable & polar_newton_applies(det, squared_norm(x0), squared_norm(c0));
@@ -230,22 +282,54 @@ template <class T>
 
 // The orthogonal polar factor Q (det Q = sign) from step 0's output; sign = -1 if det < 0 else +1.
 // Unspecified (possibly NaN) when polar_newton_prepare returned false.
+//
+// The iteration as numbered stages: stage 0 is the accurate first step from step 0's x0 and c0;
+// stages 1 .. polar_scaled_steps - 2 are further scaled steps, stage polar_scaled_steps - 1 the
+// normalised one, and the rest the plain steps. Stages are template arguments so that the batch
+// kernel (batch.hpp) can run each one over all the lanes of a block in a branch-free loop.
 template <class T>
+inline constexpr int polar_newton_stage_count = polar_scaled_steps + polar_plain_steps<T>;
+
+template <class Sqrt, int Stage, class T>
+[[nodiscard]] ROTA_KERNEL mat3<T> polar_newton_stage(const mat3<T>& y, T sign) noexcept {
+    static_assert(Stage >= 1 && Stage < polar_newton_stage_count<T>, "rota::detail::polar_newton_stage: 1 .. count-1");
+    if constexpr (Stage < polar_scaled_steps - 1)
+        return polar_newton_step<Sqrt>(y, cofactor(y), sign);
+    else if constexpr (Stage == polar_scaled_steps - 1)
+        return polar_newton_step_normalized<Sqrt>(y, cofactor(y));
+    else
+        return polar_plain_step(y);
+}
+
+// f(std::integral_constant<int, k>{}) for the stages k = 1, 2, ... in order.
+template <class T, class F, int... K>
+ROTA_KERNEL void polar_newton_for_stages(F&& f, std::integer_sequence<int, K...>) noexcept {
+    (f(std::integral_constant<int, K + 1>{}), ...);
+}
+template <class T, class F>
+ROTA_KERNEL void polar_newton_for_stages(F&& f) noexcept {
+    polar_newton_for_stages<T>(f, std::make_integer_sequence<int, polar_newton_stage_count<T> - 1>{});
+}
+
+template <class Sqrt = std_sqrt, class T>
 [[nodiscard]] ROTA_FUNC mat3<T> polar_newton_orthogonal(const mat3<T>& x0, const mat3<T>& c0, T sign) noexcept {
-    mat3<T> y = polar_newton_step(x0, c0, sign);  // the accurate first step
-    for (int i = 2; i < polar_scaled_steps; ++i) y = polar_newton_step(y, cofactor(y), sign);
-    mat3<T> z = polar_newton_step_normalized(y, cofactor(y));
-    for (int i = 0; i < polar_plain_steps<T>; ++i) z = polar_plain_step(z);
-    return z;
+    mat3<T> y = polar_newton_step<Sqrt>(x0, c0, sign);  // stage 0, the accurate first step
+    polar_newton_for_stages<T>(
+        [&y, sign](auto stage) { y = polar_newton_stage<Sqrt, decltype(stage)::value>(y, sign); });
+    return y;
 }
 
 // The last step: rotation = sign Q is in SO(3) and stretch = sym(Q^T M) = sym(rotation^T (sign M))
 // is the symmetric positive semi-definite factor.
 template <class T>
-ROTA_FUNC void polar_newton_finish(const mat3<T>& m, const mat3<T>& q, T sign, mat3<T>& rotation,
-                                   mat3<T>& stretch) noexcept {
+ROTA_KERNEL void polar_newton_finish(const mat3<T>& m, const mat3<T>& q, T sign, mat3<T>& rotation,
+                                     mat3<T>& stretch) noexcept {
     rotation = q * sign;
-    stretch = symmetric_part(transpose(q) * m);
+    // Q^T M, element (r, c) = q_r . m_c, written without transpose's loops.
+    const auto column = [&q](const vec3<T>& mc) {
+        return vec3<T>{dot(q.col[0], mc), dot(q.col[1], mc), dot(q.col[2], mc)};
+    };
+    stretch = symmetric_part(mat3<T>::from_cols(column(m.col[0]), column(m.col[1]), column(m.col[2])));
 }
 
 // sign(det) as +-1 (+1 for 0 and NaN).

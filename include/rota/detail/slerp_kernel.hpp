@@ -169,7 +169,7 @@ template <class T, std::size_t M>
 // that SoA batch code can call it per lane and compilers vectorise the loop (clang does not
 // vectorise through aggregate-returning code).
 template <class T>
-ROTA_FUNC void slerp_weights(T d, T chord2, T t, T& wa, T& wb) noexcept {
+ROTA_KERNEL void slerp_weights(T d, T chord2, T t, T& wa, T& wb) noexcept {
     using k = slerp_coefficients<T>;
     // At most 2 = 4 sin^2(pi/4) for unit inputs; the clamp bounds W^2 by (pi/2)^2 for any input.
     const T w2 = slerp_angle_squared(min_of(chord2, opaque_constant(T(2), d)));
@@ -182,15 +182,21 @@ ROTA_FUNC void slerp_weights(T d, T chord2, T t, T& wa, T& wb) noexcept {
 
 // slerp(a, b, t) for t in [0, 1] with the exact kernel: exactly a at t = 0 and exactly +-b at
 // t = 1. Callers route t outside [0, 1] to slerp_arc.
+// The inputs of slerp_weights from the components of a and b: d = a . b and chord2 =
+// min(|a - b|^2, |a + b|^2), the chord on the short side (|a - b| when a . b >= 0, |a + b|
+// otherwise). Written on scalars, pairwise sums (short dependency chains), for SoA lanes too.
+template <class T>
+ROTA_KERNEL void slerp_dot_chord(T ax, T ay, T az, T aw, T bx, T by, T bz, T bw, T& d, T& chord2) noexcept {
+    d = (ax * bx + ay * by) + (az * bz + aw * bw);
+    const T mx = ax - bx, my = ay - by, mz = az - bz, mw = aw - bw;
+    const T px = ax + bx, py = ay + by, pz = az + bz, pw = aw + bw;
+    chord2 = min_of((mx * mx + my * my) + (mz * mz + mw * mw), (px * px + py * py) + (pz * pz + pw * pw));
+}
+
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
-    // Written on the components: pairwise sums, short dependency chains.
-    const T d = (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w);
-    const T mx = a.x - b.x, my = a.y - b.y, mz = a.z - b.z, mw = a.w - b.w;
-    const T px = a.x + b.x, py = a.y + b.y, pz = a.z + b.z, pw = a.w + b.w;
-    // The chord on the short side: |a - b| when a . b >= 0, |a + b| otherwise.
-    const T chord2 = min_of((mx * mx + my * my) + (mz * mz + mw * mw), (px * px + py * py) + (pz * pz + pw * pw));
-    T wa, wb;
+    T d, chord2, wa, wb;
+    slerp_dot_chord(a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, d, chord2);
     slerp_weights(d, chord2, t, wa, wb);
     return {wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
 }
@@ -200,7 +206,7 @@ template <class T>
 // order), one reciprocal instead of two divisions, and shorter polynomials. Endpoints are not
 // exact (a few ulps off).
 template <class T>
-ROTA_FUNC void slerp_fast_weights(T d, T t, T& wa, T& wb) noexcept {
+ROTA_KERNEL void slerp_fast_weights(T d, T t, T& wa, T& wb) noexcept {
     using k = slerp_coefficients<T>;
     // |a . b| <= 1 (it exceeds 1 only for non-unit inputs), so that 1 - c is in [0, 1].
     const T w2 = slerp_angle_squared_fast(min_of(std::fabs(d), opaque_constant(T(1), d)));

@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: MIT
+// rota/batch.hpp: slerp and polar decomposition over arrays, the same results as the scalar
+// functions (interpolate.hpp, polar.hpp) at a fraction of their cost per element.
+//
+//   batch::slerp(a, b, t, out, n)    out[i] = slerp(a[i], b[i], t[i]) for i < n
+//   batch::slerp(a, b, t, out, n)    the same with one t for every pair (t a scalar)
+//   batch::polar(m, out, n)          out[i] = polar(m[i]) for i < n
+//
+// Conventions: those of the scalar functions (quaternions {x, y, z, w}, column-major mat3,
+// M = sign * rotation * stretch); the lecture sections are theirs ("Interpolation of Quaternion -
+// SLERP", "Handling affine transformation: Polar Decomposition").
+//
+// How. Each call works through the arrays in blocks of 16 (float) or 8 (double) elements: a block
+// is copied into structure-of-arrays form (one array per component), the per-element kernels of
+// rota/detail/slerp_kernel.hpp and rota/detail/polar_newton.hpp -- the very code behind the scalar
+// functions -- run over the block's lanes in plain loops with fixed trip counts, which GCC and
+// clang vectorise at -O2 (x86-64-v3: 8 floats or 4 doubles per instruction) without -ffast-math
+// or -fno-math-errno, and the results are copied back. Lanes the fast path does not cover are
+// redone one by one with the scalar function: slerp lanes whose t is outside [0, 1] or NaN (the
+// scalar slerp's libm path), polar lanes whose matrix is singular, numerically singular, zero or
+// not finite (polar_svd, as polar() does). So the results are the scalar function's, to within its
+// documented error bound (they are not always bit-identical: the vectorised code may contract
+// a * b + c into a fused multiply-add where the scalar code does not, and the batch polar takes
+// its square roots by arithmetic, detail::newton_sqrt, because std::sqrt does not vectorise under
+// strict IEEE flags; the roots only set the Newton scaling, see polar_newton.hpp).
+//
+// Arrays: any n (0 does nothing; a partial last block is padded internally), any alignment (the
+// pointers need only the alignment of their element type), results hold under strict IEEE
+// arithmetic. Memory: each call uses a fixed few KiB of stack, nothing on the heap.
+// Aliasing: batch::slerp may run in place, out == a or out == b (exactly the same pointer; a
+// block is read completely before it is written). Any other overlap between out and a, b or t
+// gives unspecified values (never undefined behaviour beyond that of the overlap itself).
+// batch::polar's out must not overlap m (they have different types).
+// Degenerate input: element by element that of the scalar function (NaN in, NaN out; slerp's t
+// outside [0, 1] extrapolates; singular matrices are decomposed as polar() decomposes them).
+// long double has no vectorised kernel here: the batch functions then loop over the scalar ones.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+
+#include "config.hpp"
+#include "detail/polar_newton.hpp"
+#include "detail/slerp_kernel.hpp"
+#include "interpolate.hpp"
+#include "mat.hpp"
+#include "polar.hpp"
+#include "quat.hpp"
+
+namespace rota {
+
+namespace detail {
+
+// Lanes per block: 64 bytes of each component, two AVX2 registers (or one AVX-512 register).
+template <class T>
+inline constexpr std::size_t batch_lanes = 64 / sizeof(T);
+
+template <class T>
+inline constexpr bool batch_vectorised = std::is_same_v<T, float> || std::is_same_v<T, double>;
+
+// One block of slerp inputs in structure-of-arrays form.
+template <class T>
+struct batch_slerp_block {
+    static constexpr std::size_t lanes = batch_lanes<T>;
+    T ax[lanes], ay[lanes], az[lanes], aw[lanes], bx[lanes], by[lanes], bz[lanes], bw[lanes], t[lanes];
+
+    ROTA_FUNC void load(std::size_t i, const quat<T>& a, const quat<T>& b, T ti) noexcept {
+        ax[i] = a.x, ay[i] = a.y, az[i] = a.z, aw[i] = a.w;
+        bx[i] = b.x, by[i] = b.y, bz[i] = b.z, bw[i] = b.w;
+        t[i] = ti;
+    }
+};
+
+// out[0..count) for one block whose count (<= lanes) elements start at a, b, t_at(0).
+template <class T, class TAt>
+ROTA_FUNC void batch_slerp_run_block(const quat<T>* a, const quat<T>* b, TAt t_at, quat<T>* out,
+                                     std::size_t count) noexcept {
+    constexpr std::size_t lanes = batch_lanes<T>;
+    batch_slerp_block<T> s;
+    if (count == lanes) {
+        for (std::size_t i = 0; i < lanes; ++i) s.load(i, a[i], b[i], t_at(i));
+    } else {  // a partial block: the missing lanes repeat element 0 and are not stored
+        for (std::size_t i = 0; i < lanes; ++i) {
+            const std::size_t j = i < count ? i : 0;
+            s.load(i, a[j], b[j], t_at(j));
+        }
+    }
+    T wa[lanes], wb[lanes];
+    // The exact kernel's weights for every lane (t taken as it is: lanes outside [0, 1] are redone).
+    for (std::size_t i = 0; i < lanes; ++i) {
+        T d, chord2;
+        slerp_dot_chord(s.ax[i], s.ay[i], s.az[i], s.aw[i], s.bx[i], s.by[i], s.bz[i], s.bw[i], d, chord2);
+        slerp_weights(d, chord2, s.t[i], wa[i], wb[i]);
+    }
+    int outside = 0;  // some lane has t outside [0, 1] or NaN: the scalar slerp's libm path
+    for (std::size_t i = 0; i < lanes; ++i)
+        outside |= static_cast<int>(!(s.t[i] >= T(0))) | static_cast<int>(!(s.t[i] <= T(1)));
+    const auto result = [&s, &wa, &wb](std::size_t i) {
+        return quat<T>{wa[i] * s.ax[i] + wb[i] * s.bx[i], wa[i] * s.ay[i] + wb[i] * s.by[i],
+                       wa[i] * s.az[i] + wb[i] * s.bz[i], wa[i] * s.aw[i] + wb[i] * s.bw[i]};
+    };
+    if (count == lanes) {
+        for (std::size_t i = 0; i < lanes; ++i) out[i] = result(i);
+    } else {
+        for (std::size_t i = 0; i < count; ++i) out[i] = result(i);
+    }
+    if (outside != 0) {
+        for (std::size_t i = 0; i < count; ++i)
+            if (!(s.t[i] >= T(0) && s.t[i] <= T(1)))
+                out[i] = rota::slerp(quat<T>{s.ax[i], s.ay[i], s.az[i], s.aw[i]},
+                                     quat<T>{s.bx[i], s.by[i], s.bz[i], s.bw[i]}, s.t[i]);
+    }
+}
+
+template <class T, class TAt>
+ROTA_FUNC void batch_slerp_run(const quat<T>* a, const quat<T>* b, TAt t_at, quat<T>* out, std::size_t n) noexcept {
+    constexpr std::size_t lanes = batch_lanes<T>;
+    for (std::size_t base = 0; base < n; base += lanes) {
+        const std::size_t count = n - base < lanes ? n - base : lanes;
+        batch_slerp_run_block(
+            a + base, b + base, [&t_at, base](std::size_t i) { return t_at(base + i); }, out + base, count);
+    }
+}
+
+// One block of 3x3 matrices in structure-of-arrays form: e[3 c + r][i] is element (r, c) of lane i.
+template <class T>
+struct batch_mat3_block {
+    static constexpr std::size_t lanes = batch_lanes<T>;
+    T e[9][lanes];
+
+    [[nodiscard]] ROTA_FUNC mat3<T> get(std::size_t i) const noexcept {
+        return mat3<T>::from_cols({e[0][i], e[1][i], e[2][i]}, {e[3][i], e[4][i], e[5][i]},
+                                  {e[6][i], e[7][i], e[8][i]});
+    }
+    ROTA_FUNC void set(std::size_t i, const mat3<T>& m) noexcept {
+        e[0][i] = m.col[0].x, e[1][i] = m.col[0].y, e[2][i] = m.col[0].z;
+        e[3][i] = m.col[1].x, e[4][i] = m.col[1].y, e[5][i] = m.col[1].z;
+        e[6][i] = m.col[2].x, e[7][i] = m.col[2].y, e[8][i] = m.col[2].z;
+    }
+};
+
+template <class T>
+ROTA_FUNC void batch_polar_run_block(const mat3<T>* m, polar_result<T>* out, std::size_t count) noexcept {
+    constexpr std::size_t lanes = batch_lanes<T>;
+    batch_mat3_block<T> in, y, stretch;
+    T sign[lanes];
+    int fast[lanes];
+    for (std::size_t i = 0; i < lanes; ++i) in.set(i, m[i < count ? i : 0]);  // a partial block repeats m[0]
+    // Step 0 and stage 0 (polar_newton.hpp), then every further stage over all the lanes, then the
+    // factors: loops without branches over the lanes, which compilers vectorise.
+    int all_fast = 1;
+    for (std::size_t i = 0; i < lanes; ++i) {
+        mat3<T> x0, c0;
+        T det;
+        fast[i] = static_cast<int>(polar_newton_prepare(in.get(i), x0, c0, det));
+        // = sign_of(det) on the lanes that take this path (det neither 0 nor NaN), but without a
+        // select between two constants, which GCC would fold into the arithmetic below and then
+        // not if-convert (the other lanes get their sign from polar_svd).
+        sign[i] = std::copysign(T(1), det);
+        y.set(i, polar_newton_step<newton_sqrt>(x0, c0, sign[i]));
+    }
+    for (std::size_t i = 0; i < lanes; ++i) all_fast &= fast[i];
+    polar_newton_for_stages<T>([&y, &sign](auto stage) {
+        for (std::size_t i = 0; i < lanes; ++i)
+            y.set(i, polar_newton_stage<newton_sqrt, decltype(stage)::value>(y.get(i), sign[i]));
+    });
+    for (std::size_t i = 0; i < lanes; ++i) {
+        mat3<T> r, s;
+        polar_newton_finish(in.get(i), y.get(i), sign[i], r, s);
+        y.set(i, r);
+        stretch.set(i, s);
+    }
+    for (std::size_t i = 0; i < count; ++i) out[i] = {y.get(i), stretch.get(i), sign[i]};
+    if (all_fast == 0) {  // singular, numerically singular, zero or non-finite: the SVD, as polar() does
+        for (std::size_t i = 0; i < count; ++i)
+            if (fast[i] == 0) out[i] = polar_svd(in.get(i));
+    }
+}
+
+}  // namespace detail
+
+namespace batch {
+
+// out[i] = slerp(a[i], b[i], t[i]) for i < n (interpolate.hpp: shortest path, exact ends, t outside
+// [0, 1] extrapolates, NaN in gives NaN out; the same error bounds). In place: out may be a or b.
+template <class T>
+ROTA_FUNC void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::size_t n) noexcept {
+    if constexpr (detail::batch_vectorised<T>) {
+        detail::batch_slerp_run(
+            a, b, [t](std::size_t i) { return t[i]; }, out, n);
+    } else {
+        for (std::size_t i = 0; i < n; ++i) out[i] = rota::slerp(a[i], b[i], t[i]);
+    }
+}
+
+// out[i] = slerp(a[i], b[i], t) for i < n: one t for every pair (e.g. sampling two poses at one
+// time). In place: out may be a or b.
+template <class T>
+ROTA_FUNC void slerp(const quat<T>* a, const quat<T>* b, T t, quat<T>* out, std::size_t n) noexcept {
+    if constexpr (detail::batch_vectorised<T>) {
+        if (t >= T(0) && t <= T(1)) {
+            detail::batch_slerp_run(
+                a, b, [t](std::size_t) { return t; }, out, n);
+            return;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) out[i] = rota::slerp(a[i], b[i], t);
+}
+
+// out[i] = polar(m[i]) for i < n (polar.hpp: M = sign * rotation * stretch, the same error bounds
+// and degenerate cases). out must not overlap m.
+template <class T>
+ROTA_FUNC void polar(const mat3<T>* m, polar_result<T>* out, std::size_t n) noexcept {
+    if constexpr (detail::batch_vectorised<T>) {
+        constexpr std::size_t lanes = detail::batch_lanes<T>;
+        for (std::size_t base = 0; base < n; base += lanes)
+            detail::batch_polar_run_block(m + base, out + base, n - base < lanes ? n - base : lanes);
+    } else {
+        for (std::size_t i = 0; i < n; ++i) out[i] = rota::polar(m[i]);
+    }
+}
+
+}  // namespace batch
+
+}  // namespace rota
