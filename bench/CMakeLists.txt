@@ -5,11 +5,12 @@
 set(ROTA_BENCH_FLAGS "-O2 -march=x86-64-v3" CACHE STRING "Compiler flags for the benchmarks")
 separate_arguments(rota_bench_flags UNIX_COMMAND "${ROTA_BENCH_FLAGS}")
 
-add_executable(rota_bench bench_core.cpp bench_memory.cpp)
+add_executable(rota_bench bench_core.cpp bench_memory.cpp bench_slerp.cpp bench_polar.cpp)
 target_link_libraries(rota_bench PRIVATE rota::rota rota_warnings glm::glm Eigen3::Eigen benchmark::benchmark_main)
 target_compile_options(rota_bench PRIVATE ${rota_bench_flags})
 
 if(ROTA_BUILD_TESTS)
   # Benchmarks are not tests: this only keeps the suite building and running (tiny repetition count).
-  add_test(NAME bench.smoke COMMAND rota_bench --benchmark_min_time=0.0001 --benchmark_filter=-memory)
+  # The out-of-cache (16 Mi) cases and the memory yardstick are left out: they need ~1 GB and seconds.
+  add_test(NAME bench.smoke COMMAND rota_bench --benchmark_min_time=0.0001 "--benchmark_filter=-memory|16777216")
 endif()

@@ -101,6 +101,11 @@ template <class T>
 
 // ---- a d - b c to a few ulps -------------------------------------------------------------------
 
+#if defined(FP_FAST_FMAF)
+inline constexpr bool fast_fma_float = true;
+#else
+inline constexpr bool fast_fma_float = false;
+#endif
 #if defined(FP_FAST_FMA)
 inline constexpr bool fast_fma_double = true;
 #else
@@ -147,7 +152,10 @@ template <class T>
 }
 template <class T>
 [[nodiscard]] ROTA_KERNEL T accurate_minor(T a, T d, T b, T c) noexcept {
-    if constexpr (std::numeric_limits<T>::digits * 2 <= std::numeric_limits<double>::digits) {
+    if constexpr ((std::is_same_v<T, float> && fast_fma_float) || (std::is_same_v<T, double> && fast_fma_double) ||
+                  (std::is_same_v<T, long double> && fast_fma_long_double)) {
+        return minor_kahan(a, d, b, c);
+    } else if constexpr (std::numeric_limits<T>::digits * 2 <= std::numeric_limits<double>::digits) {
         return static_cast<T>(static_cast<double>(a) * static_cast<double>(d) -
                               static_cast<double>(b) * static_cast<double>(c));
     } else if constexpr ((std::is_same_v<T, double> && fast_fma_double) ||
