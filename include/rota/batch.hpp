@@ -52,9 +52,10 @@ namespace rota {
 
 namespace detail {
 
-// Lanes per block: 64 bytes of each component, two AVX2 registers (or one AVX-512 register).
+// Lanes per block: 128 bytes of each component (32 floats, 16 doubles: four AVX2 registers), which
+// measured faster than 64 and 32 bytes (more independent work per loop, fewer loop overheads).
 template <class T>
-inline constexpr std::size_t batch_lanes = 64 / sizeof(T);
+inline constexpr std::size_t batch_lanes = 128 / sizeof(T);
 
 template <class T>
 inline constexpr bool batch_vectorised = std::is_same_v<T, float> || std::is_same_v<T, double>;

@@ -2,8 +2,9 @@
 // rota/detail/polar_newton.hpp: the branch-free core of rota::polar (polar.hpp), one 3x3 matrix
 // at a time. Straight-line arithmetic with fixed trip counts and no data-dependent branch, so a
 // batch kernel can run it per lane over structure-of-arrays blocks and the compiler vectorises it
-// (checked: each step vectorises 8 lanes wide with g++ 12 -O3 -march=x86-64-v3 -fno-math-errno --
-// std::sqrt's errno is the only branch GCC cannot remove -- and with clang++ 14 as it is).
+// (batch.hpp runs each stage over blocks of lanes; g++ 12 and clang++ 14 vectorise those loops at
+// -O2 -march=x86-64-v3 with the arithmetic square root newton_sqrt below: std::sqrt keeps a branch
+// to the errno-setting libm call unless the consumer passes -fno-math-errno).
 //
 // 1. Scaled Newton (N. J. Higham, "Computing the polar decomposition -- with applications", SIAM
 //    J. Sci. Stat. Comput. 7, 1986): X_{k+1} = (g/2) X_k + 1/(2 g det X_k) cof(X_k), where
@@ -34,8 +35,8 @@
 // failure of Newton with an inaccurate inverse (Nakatsukasa and Higham, "Backward stability of
 // iterations for computing the polar decomposition", SIAM J. Matrix Anal. Appl. 33, 2012: the
 // inverse must be accurate to ~u |X^-1|). So the first step forms every minor a d - b c with a
-// relative error ~u (accurate_minor: exact products in double for float; Kahan's FMA algorithm or
-// Dekker's exact product for double and long double), which keeps the backward error ~5 u for
+// relative error ~u (accurate_minor: Kahan's FMA algorithm where FMA is fast, else exact products
+// in double for float and Dekker's exact product for double and long double), which keeps the backward error ~5 u for
 // every kappa below the threshold next. After one step the largest two singular values are within
 // a small factor of each other, so the later steps take the plain cofactor.
 //
@@ -76,7 +77,8 @@ template <class T>
     return dot(m.col[0], m.col[0]) + dot(m.col[1], m.col[1]) + dot(m.col[2], m.col[2]);
 }
 
-// max |m_ij|; NaN elements are skipped (callers test what they compute from m itself).
+// max |m_ij|; NaN elements are skipped, except that a NaN m(0, 0) gives NaN (callers test what
+// they compute from m itself).
 template <class T>
 [[nodiscard]] ROTA_KERNEL T max_abs_element(const mat3<T>& m) noexcept {
     // Written out, with no loop over the columns and no constant start (a start at 0 lets GCC fold
@@ -136,7 +138,9 @@ ROTA_KERNEL constexpr void two_product(T a, T b, T& p, T& e) noexcept {
 //     "Further analysis of Kahan's algorithm for the accurate computation of 2x2 determinants",
 //     Math. Comp. 82, 2013); fast only with hardware FMA;
 //   - Dekker's exact products and one compensated sum, plain arithmetic;
-//   - for float, exact products in double and one rounding.
+//   - for float without fast FMA, exact products in double and one rounding.
+// Kahan's form is taken wherever the compiler reports a fast FMA (FP_FAST_FMA[F|L], e.g. with
+// -march=x86-64-v3), for float too: it keeps the vector code in float lanes.
 template <class T>
 [[nodiscard]] ROTA_KERNEL T minor_kahan(T a, T d, T b, T c) noexcept {
     const T w = b * c;
