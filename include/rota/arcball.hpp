@@ -57,7 +57,7 @@ using non_deduced_t = typename non_deduced<T>::type;
 // give z -> 0+. A radius <= 0, infinite or NaN, or a NaN or infinite p, gives all-NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> trackball_point(const vec2<T>& p, detail::non_deduced_t<T> radius = T(1)) noexcept {
-    if (!(radius > T(0) && detail::finite(radius) && is_finite(p))) return detail::camera_nan_vec3<T>();
+    if (!(radius > T(0) && detail::finite(radius) && is_finite(p))) return detail::nan_vec3<T>();
     const T d2 = dot(p, p), r2 = radius * radius;
     if (d2 < r2 / T(2)) return {p.x, p.y, std::sqrt(r2 - d2)};
     return {p.x, p.y, r2 / (T(2) * std::sqrt(d2))};
@@ -69,7 +69,7 @@ template <class T>
 // NaN or infinite p, gives all-NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> arcball_point(const vec2<T>& p, detail::non_deduced_t<T> radius = T(1)) noexcept {
-    if (!(radius > T(0) && detail::finite(radius) && is_finite(p))) return detail::camera_nan_vec3<T>();
+    if (!(radius > T(0) && detail::finite(radius) && is_finite(p))) return detail::nan_vec3<T>();
     const T d2 = dot(p, p), r2 = radius * radius;
     if (d2 > r2) {
         const T s = radius / std::sqrt(d2);

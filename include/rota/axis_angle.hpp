@@ -48,11 +48,6 @@ template <class T>
     return T(2) * (s * s);
 }
 
-template <class T>
-[[nodiscard]] ROTA_FUNC vec3<T> nan_vec3() noexcept {
-    const T nan = std::numeric_limits<T>::quiet_NaN();
-    return {nan, nan, nan};
-}
 }  // namespace detail
 
 // ---- axis-angle --------------------------------------------------------------------------------------

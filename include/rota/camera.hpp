@@ -443,12 +443,6 @@ template <class T>
     const vec4<T> obj = inverse(proj * model) * ndc;
     return xyz(obj) / obj.w;
 }
-// The all-NaN vector, usable in constant expressions.
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr vec3<T> camera_nan_vec3() noexcept {
-    constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-    return {nan, nan, nan};
-}
 }  // namespace detail
 
 // The world point whose window coordinates are `win` (glm::unProjectNO): the inverse of project, by
@@ -459,7 +453,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> unproject(const vec3<T>& win, const mat4<T>& model, const mat4<T>& proj,
                                                     const vec4<T>& viewport) noexcept {
-    if (!(viewport.z != T(0) && viewport.w != T(0))) return detail::camera_nan_vec3<T>();
+    if (!(viewport.z != T(0) && viewport.w != T(0))) return detail::nan_vec3<T>();
     const T x = (win.x - viewport.x) / viewport.z, y = (win.y - viewport.y) / viewport.w;
     return detail::unproject_ndc(vec4<T>{x * T(2) - T(1), y * T(2) - T(1), win.z * T(2) - T(1), T(1)}, model, proj);
 }
@@ -467,7 +461,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> unproject_zo(const vec3<T>& win, const mat4<T>& model, const mat4<T>& proj,
                                                        const vec4<T>& viewport) noexcept {
-    if (!(viewport.z != T(0) && viewport.w != T(0))) return detail::camera_nan_vec3<T>();
+    if (!(viewport.z != T(0) && viewport.w != T(0))) return detail::nan_vec3<T>();
     const T x = (win.x - viewport.x) / viewport.z, y = (win.y - viewport.y) / viewport.w;
     return detail::unproject_ndc(vec4<T>{x * T(2) - T(1), y * T(2) - T(1), win.z, T(1)}, model, proj);
 }
@@ -561,7 +555,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> drag_to_world(const mat4<T>& view, const mat4<T>& proj,
                                                         const vec4<T>& viewport, const vec3<T>& anchor,
                                                         const vec2<T>& pixel_from, const vec2<T>& pixel_to) noexcept {
-    if (!(viewport.z != T(0) && viewport.w != T(0))) return detail::camera_nan_vec3<T>();
+    if (!(viewport.z != T(0) && viewport.w != T(0))) return detail::nan_vec3<T>();
     const vec3<T> a = transform_point(view, anchor);  // view space
     const vec4<T> clip = proj * to_vec4(a, T(1));
     // The NDC displacement of the mouse (y flipped: window y points down, NDC y up).
@@ -571,7 +565,7 @@ template <class T>
     if (proj(3, 0) == T(0) && proj(3, 1) == T(0)) {
         // Cramer's rule on [P00 P01; P10 P11] (tx, ty) = w (dx, dy).
         const T det = proj(0, 0) * proj(1, 1) - proj(0, 1) * proj(1, 0);
-        if (!(det != T(0))) return detail::camera_nan_vec3<T>();
+        if (!(det != T(0))) return detail::nan_vec3<T>();
         const T rx = clip.w * dx, ry = clip.w * dy;
         t = {(proj(1, 1) * rx - proj(0, 1) * ry) / det, (proj(0, 0) * ry - proj(1, 0) * rx) / det, T(0)};
     } else {

@@ -83,6 +83,13 @@ using vec4d = vec4<double>;
 
 namespace detail {
 
+// The all-NaN vector: the documented result of functions whose input has no answer.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr vec3<T> nan_vec3() noexcept {
+    constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+    return {nan, nan, nan};
+}
+
 // Vectors get the component-wise algebra; "linear" types (vectors and quaternions) share the
 // vector-space operations. quat.hpp adds quat<T> to is_linear.
 template <class V>
