@@ -134,7 +134,7 @@ void per_call(benchmark::State& state, family fam, To to, F f, Factor factor) {
         benchmark::DoNotOptimize(out.data());
         benchmark::ClobberMemory();
     }
-    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * count));
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(count));
     std::vector<factors<T>> fs;
     for (std::size_t i = 0; i < count; ++i) fs.push_back(factor(out[i], d.m[i]));
     report_accuracy(state, d, fs);
@@ -203,7 +203,7 @@ void register_polar() {
                 benchmark::DoNotOptimize(out.data());
                 benchmark::ClobberMemory();
             }
-            st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations() * count));
+            st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(count));
             std::vector<factors<T>> fs;
             for (std::size_t i = 0; i < count; ++i) fs.push_back(from_rota(out[i], d.m[i]));
             report_accuracy(st, d, fs);

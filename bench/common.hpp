@@ -50,9 +50,12 @@ inline std::string bench_name(const char* operation, const char* scalar, std::si
 }
 
 // Registers `run(state)` under the uniform name; every benchmark reports items per second.
+// Rates are per CPU second of the benchmark thread, not per wall-clock second: the build machines
+// are shared (2 cores, other jobs running), and a benchmark preempted for a while would otherwise
+// look slower than it is. Every benchmark here is single-threaded.
 template <class Run>
 benchmark::internal::Benchmark* add(const std::string& name, Run run) {
-    return benchmark::RegisterBenchmark(name.c_str(), std::move(run))->UseRealTime();
+    return benchmark::RegisterBenchmark(name.c_str(), std::move(run));
 }
 
 // Accuracy measured on the benchmark's own inputs, shown beside its speed.

@@ -37,6 +37,9 @@ def load_benchmarks(path):
             "bytes_per_second": b.get("bytes_per_second"),
             "max_err": b.get("max_err"),
             "mean_err": b.get("mean_err"),
+            "orth_err": b.get("orth_err"),
+            "back_err": b.get("back_err"),
+            "dist_err": b.get("dist_err"),
         }
     return data.get("context", {}), rows
 
@@ -51,6 +54,45 @@ def fmt_err(e):
     return "" if e is None else f"{e:.1e}"
 
 
+ERROR_COLUMNS = {
+    "slerp": [("max_err", "max angle error (rad)"), ("mean_err", "mean angle error (rad)")],
+    "polar": [("orth_err", "max ‖QᵀQ − I‖"), ("back_err", "max ‖M − QS‖/‖M‖"), ("dist_err", "max ‖Q − Q_ref‖")],
+}
+
+# The issue's targets: (what, group, variant, baseline variant, minimum ratio, error key, maximum error).
+TARGETS = [
+    ("batch slerp float in cache >= 15x glm::slerp, max err <= 3e-7 rad", "slerp/float/1024", "rota_batch", "glm", 15,
+     "max_err", 3e-7),
+    ("slerp float per call >= 2x GLM", "slerp/float/1024", "rota", "glm", 2, "max_err", None),
+    ("slerp float per call >= 2x Eigen", "slerp/float/1024", "rota", "eigen", 2, "max_err", None),
+    ("slerp double per call >= 1.5x GLM, err <= 1e-15", "slerp/double/1024", "rota", "glm", 1.5, "max_err", 1e-15),
+    ("batch polar float >= 40x Eigen (random)", "polar_random/float/1024", "rota_batch", "eigen", 40, "orth_err", 1e-6),
+    ("batch polar float >= 40x Eigen (kappa <= 1e3), orth <= 1e-6", "polar_stretch/float/1024", "rota_batch", "eigen",
+     40, "orth_err", 1e-6),
+    ("batch polar float >= 40x Eigen (near rotations)", "polar_near_rotation/float/1024", "rota_batch", "eigen", 40,
+     "orth_err", 1e-6),
+    ("polar double per call >= 5x Eigen (random), err <= 1e-12", "polar_random/double/1024", "rota", "eigen", 5,
+     "back_err", 1e-12),
+    ("polar double per call >= 5x Eigen (kappa <= 1e3), err <= 1e-12", "polar_stretch/double/1024", "rota", "eigen", 5,
+     "back_err", 1e-12),
+    ("polar double per call >= 5x Eigen (near rotations), err <= 1e-12", "polar_near_rotation/double/1024", "rota",
+     "eigen", 5, "back_err", 1e-12),
+]
+
+
+def error_columns(group):
+    return ERROR_COLUMNS["polar" if group.startswith("polar") else "slerp"] if (
+        group.startswith("polar") or group.startswith("slerp")) else [("max_err", "max error"),
+                                                                      ("mean_err", "mean error")]
+
+
+def memcpy_bandwidth(rows):
+    for r in rows.values():
+        if r["group"].startswith("memory/") and r.get("bytes_per_second"):
+            return r["bytes_per_second"]
+    return None
+
+
 def markdown(context, rows, compile_cost):
     out = []
     out.append("# rota benchmarks\n")
@@ -59,9 +101,22 @@ def markdown(context, rows, compile_cost):
     out.append("Ratios are times of GLM (or Eigen) divided by the variant's time, measured in this one run on the "
                "same inputs; > 1 means faster. Errors are measured on the same inputs (see bench/README.md for "
                "what each error is).\n")
+    bandwidth = memcpy_bandwidth(rows)
     groups = OrderedDict()
     for name, r in rows.items():
         groups.setdefault(r["group"], []).append(r)
+    lookup = {(r["group"], r["variant"]): r for r in rows.values()}
+    if any(g in groups for _, g, *_ in TARGETS):
+        out.append("\n## Targets (issue 7)\n")
+        out.append("| target | ratio | error | met |\n|---|---:|---:|---|")
+        for what, group, variant, base, minimum, key, limit in TARGETS:
+            r, b = lookup.get((group, variant)), lookup.get((group, base))
+            if not r or not b or not r["ns"] or not b["ns"]:
+                continue
+            ratio = b["ns"] / r["ns"]
+            err = r.get(key)
+            ok = ratio >= minimum and (limit is None or (err is not None and err <= limit))
+            out.append(f"| {what} | {ratio:.1f}x | {fmt_err(err)} | {'yes' if ok else 'no'} |")
     for group, members in groups.items():
         by_variant = {m["variant"]: m for m in members}
         glm = by_variant.get("glm", {}).get("ns")
@@ -73,11 +128,31 @@ def markdown(context, rows, compile_cost):
                 bps = m.get("bytes_per_second")
                 out.append(f"| {m['variant']} | {bps / 1e9:.1f} |" if bps else f"| {m['variant']} | |")
             continue
-        out.append("| variant | ns / op | vs GLM | vs Eigen | max error | mean error |\n|---|---:|---:|---:|---:|---:|")
+        errors = error_columns(group)
+        streaming = any(m.get("bytes_per_second") for m in members)
+        header = "| variant | ns / op | vs GLM | vs Eigen | " + " | ".join(label for _, label in errors) + " |"
+        rule = "|---|---:|---:|---:|" + "---:|" * len(errors)
+        if streaming:
+            header += " GB/s | time / memcpy bound |"
+            rule += "---:|---:|"
+        out.append(header + "\n" + rule)
         for m in members:
             ns = m["ns"]
-            out.append(f"| {m['variant']} | {ns:.2f} | {fmt_ratio(glm, ns)} | {fmt_ratio(eigen, ns)} | "
-                       f"{fmt_err(m['max_err'])} | {fmt_err(m['mean_err'])} |" if ns else f"| {m['variant']} | | | | | |")
+            if not ns:
+                out.append(f"| {m['variant']} |" + " |" * (3 + len(errors) + (2 if streaming else 0)))
+                continue
+            line = (f"| {m['variant']} | {ns:.2f} | {fmt_ratio(glm, ns)} | {fmt_ratio(eigen, ns)} | " +
+                    " | ".join(fmt_err(m.get(key)) for key, _ in errors) + " |")
+            if streaming:
+                bps = m.get("bytes_per_second")
+                # the bound: this operation's bytes moved at the memcpy rate measured in the same run
+                bound = f"{bandwidth / bps:.2f}x" if bps and bandwidth else ""
+                line += f" {bps / 1e9:.1f} | {bound} |" if bps else " | |"
+            out.append(line)
+    if bandwidth:
+        out.append(f"\nmemcpy bandwidth in this run (read + write): {bandwidth / 1e9:.1f} GB/s; "
+                   "\"time / memcpy bound\" is the operation's time over the time memcpy takes to move its bytes "
+                   "(1.00x = at the bandwidth bound).\n")
     if compile_cost:
         out.append("\n## Compile cost of the include\n")
         out.append(f"`{compile_cost['command']}`, median of {compile_cost['runs']} runs each.\n")
@@ -88,18 +163,21 @@ def markdown(context, rows, compile_cost):
 
 
 def svg_chart(rows, path):
-    """Horizontal bars: each variant's speed relative to GLM in its group (log scale)."""
+    """Horizontal bars: each variant's speed relative to GLM in its group, or to Eigen where the group has no
+    GLM variant (polar: GLM has no polar decomposition), log scale."""
     bars = []
     groups = OrderedDict()
     for name, r in rows.items():
         groups.setdefault(r["group"], []).append(r)
     for group, members in groups.items():
-        glm = {m["variant"]: m for m in members}.get("glm", {}).get("ns")
-        if not glm:
+        by_variant = {m["variant"]: m for m in members}
+        base_name = "glm" if by_variant.get("glm", {}).get("ns") else "eigen"
+        base = by_variant.get(base_name, {}).get("ns")
+        if not base:
             continue
         for m in members:
             if m["ns"]:
-                bars.append((f"{group} {m['variant']}", glm / m["ns"], m["variant"]))
+                bars.append((f"{group} {m['variant']} (vs {base_name})", base / m["ns"], m["variant"]))
     if not bars:
         return
     width, left, bar_h, gap = 900, 330, 16, 4
@@ -114,7 +192,8 @@ def svg_chart(rows, path):
     colours = {"glm": "#999999", "eigen": "#bbbbbb"}
     parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" font-family="sans-serif" '
              f'font-size="11">',
-             f'<text x="10" y="20" font-size="14">Speed relative to GLM in the same run (log scale; 1 = GLM)</text>']
+             f'<text x="10" y="20" font-size="14">Speed relative to GLM (polar: to Eigen) in the same run '
+             f'(log scale; 1 = the baseline)</text>']
     for decade in range(int(math.floor(lo)), int(math.ceil(hi)) + 1):
         for mult in (1, 2, 5):
             r = mult * 10 ** decade

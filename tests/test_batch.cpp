@@ -353,8 +353,8 @@ TEST_CASE_TEMPLATE("batch::polar: singular, numerically singular, zero and non-f
     m[3](1, 1) = nan_v<T>();
     m[block<T>](0, 0) = nan_v<T>();  // NaN in m(0, 0), the start of the max search
     m[block<T> + 1](2, 0) = inf;
-    m[block<T> + 2] = rotation_times_stretch<T>(g, {1, 0.5, rota_test::eps<T> * 10});  // numerically singular
-    m[n - 1] = outer(g.vec3_in(T(-1), T(1)), g.vec3_in(T(-1), T(1)));                  // rank 1
+    m[block<T> + 2] = rotation_times_stretch<T>(g, {1, 0.5L, rota_test::eps<T> * 10});  // numerically singular
+    m[n - 1] = outer(g.vec3_in(T(-1), T(1)), g.vec3_in(T(-1), T(1)));                   // rank 1
     std::vector<polar_result<T>> out(n);
     batch::polar(m.data(), out.data(), n);
     check_polar(m, out, n, false);

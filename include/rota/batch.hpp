@@ -10,7 +10,7 @@
 // M = sign * rotation * stretch); the lecture sections are theirs ("Interpolation of Quaternion -
 // SLERP", "Handling affine transformation: Polar Decomposition").
 //
-// How. Each call works through the arrays in blocks of 16 (float) or 8 (double) elements: a block
+// How. Each call works through the arrays in blocks of 32 (float) or 16 (double) elements: a block
 // is copied into structure-of-arrays form (one array per component), the per-element kernels of
 // rota/detail/slerp_kernel.hpp and rota/detail/polar_newton.hpp -- the very code behind the scalar
 // functions -- run over the block's lanes in plain loops with fixed trip counts, which GCC and
@@ -28,9 +28,8 @@
 // pointers need only the alignment of their element type), results hold under strict IEEE
 // arithmetic. Memory: each call uses a fixed few KiB of stack, nothing on the heap.
 // Aliasing: batch::slerp may run in place, out == a or out == b (exactly the same pointer; a
-// block is read completely before it is written). Any other overlap between out and a, b or t
-// gives unspecified values (never undefined behaviour beyond that of the overlap itself).
-// batch::polar's out must not overlap m (they have different types).
+// block is read completely before it is written). Any other overlap between out and a or b gives
+// unspecified values; out must not overlap t. batch::polar's out must not overlap m.
 // Degenerate input: element by element that of the scalar function (NaN in, NaN out; slerp's t
 // outside [0, 1] extrapolates; singular matrices are decomposed as polar() decomposes them).
 // long double has no vectorised kernel here: the batch functions then loop over the scalar ones.
