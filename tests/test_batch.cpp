@@ -230,6 +230,28 @@ TEST_CASE_TEMPLATE("batch::slerp with one t for every pair", T, ROTA_TEST_SCALAR
 
 // ---- polar ---------------------------------------------------------------------------------------
 
+TEST_CASE_TEMPLATE("detail::newton_sqrt: a few ulps for normal x, 0 -> 0, NaN -> NaN, infinity -> not finite", T, float,
+                   double) {
+    // Error: the seed's 3.5% shrinks to 4e-11 (float, 3 steps) or 2e-21 (double, 4 steps) in exact
+    // arithmetic; the last step rounds 4 times (~4u of y relative, damped by nothing) and x y once:
+    // <= 5u relative, plus the truncated Newton error.
+    rng g(720);
+    const L floor_exp = std::log(ld(std::numeric_limits<T>::min())) + 1,
+            ceil_exp = std::log(ld(std::numeric_limits<T>::max())) - 1;
+    L worst = 0;
+    for (int i = 0; i < 100000; ++i) {
+        const T x = static_cast<T>(std::exp(g.uniform(floor_exp, ceil_exp)));
+        const L exact = std::sqrt(ld(x));
+        worst =
+            std::fmax(worst, rota_test::abs_diff(detail::newton_sqrt{}(x), exact) / ((5 * u<T> + L(1e-10)) * exact));
+    }
+    CHECK(worst <= 1);
+    CHECK(detail::newton_sqrt{}(T(0)) == T(0));
+    CHECK(detail::newton_sqrt{}(T(1)) == doctest::Approx(1).epsilon(4 * static_cast<double>(u<T>)));
+    CHECK(std::isnan(detail::newton_sqrt{}(nan_v<T>())));
+    CHECK(!std::isfinite(detail::newton_sqrt{}(std::numeric_limits<T>::infinity())));
+}
+
 template <class T>
 L frobenius(const mat3<T>& a) {
     return frobenius_norm(cast<L>(a));

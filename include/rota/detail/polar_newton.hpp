@@ -201,8 +201,9 @@ struct std_sqrt {
 // exponent-halving seed y0 ~ 1/sqrt(x) (relative error <= 3.5%; C. Lomont, "Fast inverse square
 // root", 2003, constants 0x5f375a86 and 0x5fe6eb50c7b537a9), then Newton's y <- y (3 - x y^2) / 2,
 // whose relative error goes e -> 1.5 e^2: 3.5e-2, 1.8e-3, 5e-6, 4e-11 (3 steps: float), 2e-21
-// (4 steps: double), and sqrt(x) = x y. Zero gives 0, NaN and infinity give NaN; subnormal x
-// converges too slowly (not reached by the kernels here, whose arguments are >= ~1e-28).
+// (4 steps: double), and sqrt(x) = x y. Zero gives 0, NaN gives NaN, infinity an infinity of
+// either sign; subnormal x converges too slowly. Neither reaches the kernels' results: their
+// arguments are >= ~1e-28 and finite on every lane that keeps its Newton result.
 struct newton_sqrt {
     template <class T>
     [[nodiscard]] ROTA_KERNEL T operator()(T x) const noexcept {
