@@ -21,19 +21,17 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include <rota/deform.hpp>
 #include <rota/interop/openmesh.hpp>
 
-#include "validate.hpp"
+#include "../common/meshes.hpp"
 
 namespace {
 
@@ -204,12 +202,7 @@ std::vector<operation> parse_operations(const std::vector<std::string>& args, st
 
 // ---- files ------------------------------------------------------------------------------------------------
 
-std::string extension_of(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
+using rota_examples::extension_of;
 
 void check_format(const std::string& path, const char* role) {
     const std::string ext = extension_of(path);
@@ -218,49 +211,15 @@ void check_format(const std::string& path, const char* role) {
                     "' (use .off, .obj, .ply, .stl or .om)");
 }
 
-// OpenMesh reports problems on its own streams and, in places, on std::cerr; rota-deform reports
-// them itself, in one line. This silences both while OpenMesh reads or writes.
-class quiet_openmesh {
-public:
-    quiet_openmesh() : cerr_(std::cerr.rdbuf(&null_)), clog_(std::clog.rdbuf(&null_)) {}
-    ~quiet_openmesh() {
-        std::cerr.rdbuf(cerr_);
-        std::clog.rdbuf(clog_);
-    }
-    quiet_openmesh(const quiet_openmesh&) = delete;
-    quiet_openmesh& operator=(const quiet_openmesh&) = delete;
-
-private:
-    struct null_buffer : std::streambuf {
-        int overflow(int c) override { return c; }
-    } null_;
-    std::streambuf* cerr_;
-    std::streambuf* clog_;
-};
+using rota_examples::quiet_openmesh;
 
 mesh_t read_input(const std::string& path, bool triangulate) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) file_error("cannot read '" + path + "': no such file");
-    if (fs::is_directory(path, ec)) file_error("cannot read '" + path + "': it is a directory");
-    if (!std::ifstream(path, std::ios::binary)) file_error("cannot read '" + path + "': permission denied");
-    if (const auto problem = rota_deform::find_problem(path, extension_of(path)))
-        file_error("cannot read '" + path + "': " + *problem);
     mesh_t m;
     m.request_vertex_normals();
     m.request_face_normals();
     OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::FaceNormal;
-    bool ok = false;
-    {
-        quiet_openmesh quiet;
-        ok = OpenMesh::IO::read_mesh(m, path, opt);
-    }
-    if (!ok) file_error("cannot read '" + path + "': not a valid " + extension_of(path).substr(1) + " mesh");
-    if (m.n_vertices() == 0) file_error("cannot read '" + path + "': the mesh has no vertices");
-    for (auto v : m.vertices()) {
-        const auto p = m.point(v);
-        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-            file_error("cannot read '" + path + "': vertex " + std::to_string(v.idx()) + " is not finite");
-    }
+    if (const auto problem = rota_examples::read_mesh(m, path, opt))
+        file_error("cannot read '" + path + "': " + *problem);
     if (triangulate && !mesh_t::is_triangles()) m.triangulate();
     // Normals the file does not carry are computed from the rest shape's faces (STL has none per
     // vertex, whatever its reader claims).
@@ -359,51 +318,11 @@ void apply(mesh_t& m, const operation& op) {
 
 // ---- the demo -------------------------------------------------------------------------------------------------
 
-// The bar [-0.5, 0.5]^2 x [-2, 2], watertight, subdivided into n x n x 4n squares (Barr's test shape).
-mesh_t make_bar(int n) {
-    mesh_t m;
-    m.request_vertex_normals();
-    m.request_face_normals();
-    const int nx = n, ny = n, nz = 4 * n;
-    std::map<std::tuple<int, int, int>, mesh_t::VertexHandle> lattice;
-    auto vertex = [&](int i, int j, int k) -> mesh_t::VertexHandle {
-        const auto key = std::make_tuple(i, j, k);
-        auto it = lattice.find(key);
-        if (it != lattice.end()) return it->second;
-        const double h = 1.0 / n;
-        const auto v = m.add_vertex(mesh_t::Point(-0.5 + h * i, -0.5 + h * j, -2 + h * k));
-        lattice.emplace(key, v);
-        return v;
-    };
-    auto quad = [&](std::tuple<int, int, int> a, std::tuple<int, int, int> b, std::tuple<int, int, int> c,
-                    std::tuple<int, int, int> d) {
-        m.add_face(std::apply(vertex, a), std::apply(vertex, b), std::apply(vertex, c), std::apply(vertex, d));
-    };
-    using t3 = std::tuple<int, int, int>;
-    for (int j = 0; j < ny; ++j)
-        for (int k = 0; k < nz; ++k) {
-            quad(t3{nx, j, k}, t3{nx, j + 1, k}, t3{nx, j + 1, k + 1}, t3{nx, j, k + 1});
-            quad(t3{0, j, k}, t3{0, j, k + 1}, t3{0, j + 1, k + 1}, t3{0, j + 1, k});
-        }
-    for (int i = 0; i < nx; ++i)
-        for (int k = 0; k < nz; ++k) {
-            quad(t3{i, ny, k}, t3{i, ny, k + 1}, t3{i + 1, ny, k + 1}, t3{i + 1, ny, k});
-            quad(t3{i, 0, k}, t3{i + 1, 0, k}, t3{i + 1, 0, k + 1}, t3{i, 0, k + 1});
-        }
-    for (int i = 0; i < nx; ++i)
-        for (int j = 0; j < ny; ++j) {
-            quad(t3{i, j, nz}, t3{i + 1, j, nz}, t3{i + 1, j + 1, nz}, t3{i, j + 1, nz});
-            quad(t3{i, j, 0}, t3{i, j + 1, 0}, t3{i + 1, j + 1, 0}, t3{i + 1, j, 0});
-        }
-    m.update_normals();
-    return m;
-}
-
 void run_demo(const std::string& outdir) {
     std::error_code ec;
     fs::create_directories(outdir, ec);
     if (!fs::is_directory(outdir, ec)) file_error("cannot create the directory '" + outdir + "'");
-    const mesh_t bar = make_bar(8);
+    const mesh_t bar = rota_examples::make_bar<mesh_t>(8);
     auto twist_op = [](double deg) { return operation::of(op_kind::twist, deg); };
     const operation taper_op = operation::of(op_kind::taper, 0.35);
     const operation bend_op = operation::of(op_kind::bend, 90);

@@ -2,7 +2,7 @@
 // A light check of mesh files before OpenMesh reads them. OpenMesh 9's readers accept some broken
 // files silently: a truncated OFF repeats its last vertex, "nan" in an OFF or STL becomes
 // uninitialised or zero coordinates, an OBJ vertex that does not parse is dropped (and shifts every
-// later index). rota-deform refuses such files with a message naming the line, instead of
+// later index). rota-deform and rota-viewer refuse such files with a message naming the line, instead of
 // deforming garbage. Checked: OFF, OBJ, ASCII and binary STL, ASCII PLY (counts, finite
 // coordinates, face indices in range). Binary PLY, binary OFF and OM are left to OpenMesh.
 #pragma once
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace rota_deform {
+namespace rota_examples {
 
 namespace detail {
 
@@ -224,4 +224,4 @@ inline std::optional<std::string> find_problem(const std::string& path, const st
     return std::nullopt;
 }
 
-}  // namespace rota_deform
+}  // namespace rota_examples
