@@ -31,6 +31,7 @@
 #include <rota/deform.hpp>
 #include <rota/interop/openmesh.hpp>
 
+#include "../common/cli.hpp"
 #include "../common/meshes.hpp"
 
 namespace {
@@ -75,43 +76,16 @@ struct failure {
     int status;
     std::string message;
 };
-[[noreturn]] void usage_error(const std::string& message) {
-    throw failure{2, message};
-}
+using rota_examples::usage_error;
 [[noreturn]] void file_error(const std::string& message) {
     throw failure{1, message};
 }
 
 // ---- parsing ------------------------------------------------------------------------------------------
 
-double parse_number(const std::string& text, const std::string& what) {
-    const char* begin = text.c_str();
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(begin, &end);
-    if (text.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(value))
-        usage_error(what + ": '" + text + "' is not a finite number");
-    return value;
-}
-
-std::vector<double> parse_list(const std::string& text, std::size_t count, const std::string& what) {
-    std::vector<double> values;
-    std::size_t start = 0;
-    for (;;) {
-        const std::size_t comma = text.find(',', start);
-        values.push_back(parse_number(text.substr(start, comma - start), what));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    if (values.size() != count)
-        usage_error(what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
-    return values;
-}
-
-vec3 parse_vec3(const std::string& text, const std::string& what) {
-    const std::vector<double> v = parse_list(text, 3, what);
-    return {v[0], v[1], v[2]};
-}
+using rota_examples::parse_list;
+using rota_examples::parse_number;
+using rota_examples::parse_vec3;
 
 enum class op_kind { twist, taper, bend, gaussian };
 
@@ -140,16 +114,11 @@ struct settings {
 };
 
 operation parse_gaussian(const std::string& text) {
-    const std::string what = "--gaussian";
-    const std::size_t a = text.find(':');
-    const std::size_t b = a == std::string::npos ? a : text.find(':', a + 1);
-    if (b == std::string::npos || text.find(':', b + 1) != std::string::npos)
-        usage_error(what + ": expected CX,CY,CZ:TX,TY,TZ:SIGMA, got '" + text + "'");
+    const rota::local_translate<double> d = rota_examples::parse_gaussian(text, "--gaussian");
     operation op = operation::of(op_kind::gaussian);
-    op.center = parse_vec3(text.substr(0, a), what + " centre");
-    op.translation = parse_vec3(text.substr(a + 1, b - a - 1), what + " translation");
-    op.sigma = parse_number(text.substr(b + 1), what + " sigma");
-    if (!(op.sigma > 0)) usage_error(what + ": sigma must be > 0, got " + text.substr(b + 1));
+    op.center = d.center;
+    op.translation = d.translation;
+    op.sigma = d.sigma;
     return op;
 }
 
@@ -163,15 +132,7 @@ std::vector<operation> parse_operations(const std::vector<std::string>& args, st
             return args[++i];
         };
         if (arg == "--axis") {
-            const std::string& v = value();
-            if (v == "x" || v == "X")
-                pending.axis = rota::deform_axis::x;
-            else if (v == "y" || v == "Y")
-                pending.axis = rota::deform_axis::y;
-            else if (v == "z" || v == "Z")
-                pending.axis = rota::deform_axis::z;
-            else
-                usage_error("--axis: expected x, y or z, got '" + v + "'");
+            pending.axis = rota_examples::parse_axis(value(), "--axis");
         } else if (arg == "--bounds") {
             const std::vector<double> b = parse_list(value(), 2, "--bounds");
             if (!(b[0] < b[1])) usage_error("--bounds: LO must be less than HI, got " + args[i]);
@@ -376,6 +337,9 @@ int main(int argc, char** argv) {
     omlog().disable();
     try {
         return run(std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const rota_examples::usage_failure& f) {
+        std::cerr << "rota-deform: error: " << f.message << "\n";
+        return 2;
     } catch (const failure& f) {
         std::cerr << "rota-deform: error: " << f.message << "\n";
         return f.status;

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// Command-line parsing shared by rota-deform and rota-viewer: finite numbers, comma-separated lists,
+// 3-vectors, deformation axes and the lecture's Gaussian "CX,CY,CZ:TX,TY,TZ:SIGMA". A bad value
+// throws usage_failure with a one-line message naming the option; the programs print it and exit
+// with status 2.
+#pragma once
+
+#include <cerrno>
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <rota/deform.hpp>
+#include <rota/vec.hpp>
+
+namespace rota_examples {
+
+struct usage_failure {
+    std::string message;
+};
+[[noreturn]] inline void usage_error(const std::string& message) {
+    throw usage_failure{message};
+}
+
+inline double parse_number(const std::string& text, const std::string& what) {
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(begin, &end);
+    if (text.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+        usage_error(what + ": '" + text + "' is not a finite number");
+    return value;
+}
+
+inline std::vector<double> parse_list(const std::string& text, std::size_t count, const std::string& what) {
+    std::vector<double> values;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = text.find(',', start);
+        values.push_back(parse_number(text.substr(start, comma - start), what));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (values.size() != count)
+        usage_error(what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+    return values;
+}
+
+inline rota::vec3d parse_vec3(const std::string& text, const std::string& what) {
+    const std::vector<double> v = parse_list(text, 3, what);
+    return {v[0], v[1], v[2]};
+}
+
+inline rota::deform_axis parse_axis(const std::string& v, const std::string& what) {
+    if (v == "x" || v == "X") return rota::deform_axis::x;
+    if (v == "y" || v == "Y") return rota::deform_axis::y;
+    if (v == "z" || v == "Z") return rota::deform_axis::z;
+    usage_error(what + ": expected x, y or z, got '" + v + "'");
+}
+
+// "CX,CY,CZ:TX,TY,TZ:SIGMA" (sigma > 0): the centre c, translation t and sigma of
+// q = p + exp(-|p - c|^2 / sigma^2) t.
+inline rota::local_translate<double> parse_gaussian(const std::string& text, const std::string& what) {
+    const std::size_t a = text.find(':');
+    const std::size_t b = a == std::string::npos ? a : text.find(':', a + 1);
+    if (b == std::string::npos || text.find(':', b + 1) != std::string::npos)
+        usage_error(what + ": expected CX,CY,CZ:TX,TY,TZ:SIGMA, got '" + text + "'");
+    rota::local_translate<double> d;
+    d.center = parse_vec3(text.substr(0, a), what + " centre");
+    d.translation = parse_vec3(text.substr(a + 1, b - a - 1), what + " translation");
+    d.sigma = parse_number(text.substr(b + 1), what + " sigma");
+    if (!(d.sigma > 0)) usage_error(what + ": sigma must be > 0, got " + text.substr(b + 1));
+    return d;
+}
+
+}  // namespace rota_examples
