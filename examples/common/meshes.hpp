@@ -98,7 +98,8 @@ Mesh make_bar(int n) {
         return v;
     };
     auto quad = [&](index a, index b, index c, index d) {
-        m.add_face(std::apply(vertex, a), std::apply(vertex, b), std::apply(vertex, c), std::apply(vertex, d));
+        m.add_face(std::vector<typename Mesh::VertexHandle>{std::apply(vertex, a), std::apply(vertex, b),
+                                                            std::apply(vertex, c), std::apply(vertex, d)});
     };
     for (int j = 0; j < ny; ++j)
         for (int k = 0; k < nz; ++k) {
@@ -137,7 +138,8 @@ Mesh make_cylinder(int segments) {
             at(k, i) = m.add_vertex(typename Mesh::Point(0.5 * std::cos(a), 0.5 * std::sin(a), -2 + 4.0 * k / rings));
         }
     for (int k = 0; k < rings; ++k)
-        for (int i = 0; i < segments; ++i) m.add_face(at(k, i), at(k, i + 1), at(k + 1, i + 1), at(k + 1, i));
+        for (int i = 0; i < segments; ++i)
+            m.add_face(std::vector<typename Mesh::VertexHandle>{at(k, i), at(k, i + 1), at(k + 1, i + 1), at(k + 1, i)});
     const auto bottom = m.add_vertex(typename Mesh::Point(0, 0, -2)), top = m.add_vertex(typename Mesh::Point(0, 0, 2));
     for (int i = 0; i < segments; ++i) {
         m.add_face(bottom, at(0, i + 1), at(0, i));

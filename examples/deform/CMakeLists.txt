@@ -1,10 +1,6 @@
 # rota-deform: the mesh deformer command-line tool (OpenMesh for reading and writing meshes).
 add_executable(rota-deform main.cpp)
 target_link_libraries(rota-deform PRIVATE rota::rota OpenMeshCore rota_warnings)
-# OpenMesh's VectorT leaves its elements uninitialised by design; g++ -O1 (the asan preset) then warns
-# inside OpenMesh's property containers (PropertyT::push_back). Not rota's code: silenced for the
-# targets that use OpenMesh.
-set(rota_openmesh_flags $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 target_compile_options(rota-deform PRIVATE ${rota_openmesh_flags})
 
 # rota_mesh_svg: shaded SVG pictures of meshes with rota's camera math (scripts/demo).
