@@ -139,7 +139,8 @@ Mesh make_cylinder(int segments) {
         }
     for (int k = 0; k < rings; ++k)
         for (int i = 0; i < segments; ++i)
-            m.add_face(std::vector<typename Mesh::VertexHandle>{at(k, i), at(k, i + 1), at(k + 1, i + 1), at(k + 1, i)});
+            m.add_face(
+                std::vector<typename Mesh::VertexHandle>{at(k, i), at(k, i + 1), at(k + 1, i + 1), at(k + 1, i)});
     const auto bottom = m.add_vertex(typename Mesh::Point(0, 0, -2)), top = m.add_vertex(typename Mesh::Point(0, 0, 2));
     for (int i = 0; i < segments; ++i) {
         m.add_face(bottom, at(0, i + 1), at(0, i));

@@ -10,3 +10,33 @@ target_compile_options(rota-viewer PRIVATE ${rota_openmesh_flags})
 if(ROTA_INSTALL)
   install(TARGETS rota-viewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()
+
+if(ROTA_BUILD_TESTS)
+  # tests/viewer/viewer_check.cpp runs the viewer and checks its pictures (stb_image). The errors need
+  # no display; the pictures run under xvfb-run (Mesa's llvmpipe), or are skipped with a message.
+  add_executable(rota_viewer_check "${PROJECT_SOURCE_DIR}/tests/viewer/viewer_check.cpp")
+  target_link_libraries(rota_viewer_check PRIVATE PkgConfig::rota_stb rota_warnings)
+  add_dependencies(rota_viewer_check rota-viewer)
+  set(rota_viewer_check_command $<TARGET_FILE:rota_viewer_check> --viewer $<TARGET_FILE:rota-viewer>
+    --out "${CMAKE_CURRENT_BINARY_DIR}/check" --data "${PROJECT_SOURCE_DIR}/tests/data")
+  add_test(NAME viewer.errors COMMAND ${rota_viewer_check_command} errors)
+  set(rota_viewer_tests viewer.errors)
+  find_program(ROTA_XVFB_RUN xvfb-run)
+  foreach(scenario screenshots camera compare reference no_gl33)
+    if(ROTA_XVFB_RUN)
+      add_test(NAME viewer.${scenario} COMMAND "${ROTA_XVFB_RUN}" -a ${rota_viewer_check_command} ${scenario})
+      # Two xvfb-run -a started at the same moment can pick the same display number.
+      set_tests_properties(viewer.${scenario} PROPERTIES RESOURCE_LOCK rota_xvfb)
+    else()
+      add_test(NAME viewer.${scenario} COMMAND "${CMAKE_COMMAND}" -E echo
+        "SKIP: viewer.${scenario} needs xvfb-run (sudo apt-get install xvfb xauth libgl1-mesa-dri)")
+      set_tests_properties(viewer.${scenario} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+    endif()
+    list(APPEND rota_viewer_tests viewer.${scenario})
+  endforeach()
+  # Under the asan preset, LeakSanitizer reports allocations that Mesa, libX11 and GLFW's X11 code keep
+  # until exit (not rota's: the viewer frees what it owns); leak checking is off for these processes
+  # only, every other AddressSanitizer and UBSan check stays on.
+  set_tests_properties(${rota_viewer_tests} PROPERTIES TIMEOUT 60
+    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+endif()

@@ -28,14 +28,16 @@ inline std::array<float, 16> to_gl(const rota::mat4d& m) {
     std::array<float, 16> out{};
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r)
-            out[static_cast<std::size_t>(4 * c + r)] = static_cast<float>(m(static_cast<std::size_t>(r), static_cast<std::size_t>(c)));
+            out[static_cast<std::size_t>(4 * c + r)] =
+                static_cast<float>(m(static_cast<std::size_t>(r), static_cast<std::size_t>(c)));
     return out;
 }
 inline std::array<float, 9> to_gl(const rota::mat3d& m) {
     std::array<float, 9> out{};
     for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r)
-            out[static_cast<std::size_t>(3 * c + r)] = static_cast<float>(m(static_cast<std::size_t>(r), static_cast<std::size_t>(c)));
+            out[static_cast<std::size_t>(3 * c + r)] =
+                static_cast<float>(m(static_cast<std::size_t>(r), static_cast<std::size_t>(c)));
     return out;
 }
 

@@ -12,9 +12,9 @@
 // docs/viewer.md lists the controls and options. Errors print one line to stderr and exit with 1 (a
 // file cannot be read or written), 2 (a bad command line) or 3 (no display, or no OpenGL 3.3).
 #include <GLFW/glfw3.h>
-#include <OpenMesh/Core/System/omstream.hh>
 #include <stb_easy_font.h>
 #include <stb_image_write.h>
+#include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
 #include <cmath>
@@ -176,8 +176,8 @@ mesh_t load_mesh(const options& o) {
         if (const auto problem = rota_examples::read_mesh(m, o.mesh_path, opt))
             fail(1, "cannot read '" + o.mesh_path + "': " + *problem);
         if (m.n_faces() == 0) fail(1, "cannot read '" + o.mesh_path + "': the mesh has no faces");
-        file_normals = opt.check(OpenMesh::IO::Options::VertexNormal) &&
-                       rota_examples::extension_of(o.mesh_path) != ".stl";
+        file_normals =
+            opt.check(OpenMesh::IO::Options::VertexNormal) && rota_examples::extension_of(o.mesh_path) != ".stl";
         m.update_face_normals();
         if (!file_normals) m.update_vertex_normals();
     }
@@ -231,8 +231,8 @@ void add_text(std::vector<gl_vertex>& out, const std::string& text, double x, do
             for (int k = 0; k < 4; ++k) std::memcpy(corner[k], buffer.data() + (q * 4 + k) * 16, sizeof corner[k]);
             for (const int k : {0, 1, 2, 0, 2, 3})
                 out.push_back({static_cast<float>(x + shadow + scale * double(corner[k][0])),
-                               static_cast<float>(y + shadow + scale * double(corner[k][1])), 0.0f, static_cast<float>(c.x),
-                               static_cast<float>(c.y), static_cast<float>(c.z)});
+                               static_cast<float>(y + shadow + scale * double(corner[k][1])), 0.0f,
+                               static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z)});
         }
     }
 }
@@ -345,12 +345,15 @@ struct viewer {
                 else
                     (void)cam.ball.drag(rota::pixel_to_ball(viewport(), p));
                 break;
-            case drag_kind::pan: cam.pan(viewport(), last_mouse, p, aspect()); break;
+            case drag_kind::pan:
+                cam.pan(viewport(), last_mouse, p, aspect());
+                break;
             case drag_kind::deform:
                 live = drag->at(p);
                 dirty = true;
                 break;
-            default: break;
+            default:
+                break;
         }
         last_mouse = p;
         hover.reset();
@@ -398,16 +401,21 @@ struct viewer {
                                                  ? rota::arcball_constraint::body_axes
                                                  : rota::arcball_constraint::none);
                 break;
-            case GLFW_KEY_I: cam.ball.incremental = !cam.ball.incremental; break;
+            case GLFW_KEY_I:
+                cam.ball.incremental = !cam.ball.incremental;
+                break;
             case GLFW_KEY_O:
                 cancel_drags();
                 cam.set_orbit_mode(!cam.orbit_mode);
                 break;
             case GLFW_KEY_K:
-                tilt = rota::angle(tilt) > 0 ? quatd{}
-                                             : rota::from_axis_angle(rota::normalize(vec3d{1, 1, 0}), rota::radians(55.0));
+                tilt = rota::angle(tilt) > 0
+                           ? quatd{}
+                           : rota::from_axis_angle(rota::normalize(vec3d{1, 1, 0}), rota::radians(55.0));
                 break;
-            case GLFW_KEY_HOME: reset_camera(); break;
+            case GLFW_KEY_HOME:
+                reset_camera();
+                break;
             case GLFW_KEY_T:
                 deform.twist_deg += 15 * sign;
                 deformed();
@@ -433,7 +441,9 @@ struct viewer {
                 deformed();
                 break;
             }
-            case GLFW_KEY_L: deform.fold_free = !deform.fold_free; break;
+            case GLFW_KEY_L:
+                deform.fold_free = !deform.fold_free;
+                break;
             case GLFW_KEY_R: {
                 cancel_drags();
                 const double radius = deform.radius;
@@ -442,11 +452,18 @@ struct viewer {
                 deformed();
                 break;
             }
-            case GLFW_KEY_M: set_mode(mode == view_mode::view ? view_mode::compare : view_mode::view); break;
-            case GLFW_KEY_SPACE: animate = !animate; break;
+            case GLFW_KEY_M:
+                set_mode(mode == view_mode::view ? view_mode::compare : view_mode::view);
+                break;
+            case GLFW_KEY_SPACE:
+                animate = !animate;
+                break;
             case GLFW_KEY_H:
-            case GLFW_KEY_F1: help = !help; break;
-            default: break;
+            case GLFW_KEY_F1:
+                help = !help;
+                break;
+            default:
+                break;
         }
     }
 
@@ -527,9 +544,9 @@ struct viewer {
         if (!text) return;
         std::ostringstream s;
         s.precision(3);
-        s << (cam.orbit_mode ? "orbit camera" : (cam.ball.style == rota::arcball_style::trackball
-                                                     ? "arcball: trackball (lecture)"
-                                                     : "arcball: Shoemake rim"));
+        s << (cam.orbit_mode ? "orbit camera"
+                             : (cam.ball.style == rota::arcball_style::trackball ? "arcball: trackball (lecture)"
+                                                                                 : "arcball: Shoemake rim"));
         if (!cam.orbit_mode) {
             const auto c = cam.ball.constraint;
             s << (c == rota::arcball_constraint::none
@@ -537,11 +554,12 @@ struct viewer {
                       : (c == rota::arcball_constraint::camera_axes ? ", camera axes" : ", body axes"))
               << (cam.ball.incremental ? ", incremental" : "");
         }
-        s << "   twist " << deform.twist_deg << "  taper " << deform.taper << "  bend " << deform.bend_deg << "  axis "
-          << axis_name(deform.axis) << " [" << std::min(deform.lo, deform.hi) << ", "
+        s << "   H: help\ntwist " << deform.twist_deg << "  taper " << deform.taper << "  bend " << deform.bend_deg
+          << "  axis " << axis_name(deform.axis) << " [" << std::min(deform.lo, deform.hi) << ", "
           << std::max(deform.lo, deform.hi) << "]   drags " << deform.drags.size() << "  radius " << deform.radius
-          << (deform.fold_free ? " (fold-free)" : "") << "   H: help";
-        add_text(text_out, s.str(), 10, height - 24.0, 1.5, {0.85, 0.87, 0.9});
+          << (deform.fold_free ? " (fold-free)" : "");
+        const double scale = width < 800 ? 1.0 : 1.5;
+        add_text(text_out, s.str(), 10, height - 26 * scale, scale, {0.85, 0.87, 0.9});
     }
 
     void draw_compare_mode(std::vector<gl_vertex>& text_out) {
@@ -576,8 +594,9 @@ struct viewer {
                 add_text(text_out, label, w.x - text_width(label, scale) / 2, height - w.y - 8 * scale, scale,
                          method_color(methods[k]) * 0.6 + vec3d{0.4, 0.4, 0.4});
         }
+        const double scale = width < 800 ? 1.0 : 1.5;
         add_text(text_out, "the same two key poses; interpolate_affine: a pair with scale and shear", 10,
-                 height - 24.0, 1.5, {0.85, 0.87, 0.9});
+                 height - 16 * scale, scale, {0.85, 0.87, 0.9});
     }
 
     void draw() {
@@ -594,7 +613,8 @@ struct viewer {
         if (text && help) {
             std::istringstream lines(help_text);
             double y = 12;
-            for (std::string line; std::getline(lines, line); y += 18) add_text(text_out, line, 10, y, 1.5, {1, 1, 0.8});
+            for (std::string line; std::getline(lines, line); y += 18)
+                add_text(text_out, line, 10, y, 1.5, {1, 1, 0.8});
         }
         glDisable(GL_DEPTH_TEST);
         draw_batch(text_out, rota::ortho(0.0, double(width), double(height), 0.0, -1.0, 1.0), GL_TRIANGLES);
@@ -604,9 +624,13 @@ struct viewer {
 // ---- GLFW --------------------------------------------------------------------------------------------------
 
 std::string glfw_error;
-void on_glfw_error(int, const char* description) { glfw_error = description ? description : "unknown error"; }
+void on_glfw_error(int, const char* description) {
+    glfw_error = description ? description : "unknown error";
+}
 
-viewer* from(GLFWwindow* w) { return static_cast<viewer*>(glfwGetWindowUserPointer(w)); }
+viewer* from(GLFWwindow* w) {
+    return static_cast<viewer*>(glfwGetWindowUserPointer(w));
+}
 
 // Mouse positions in framebuffer pixels (y down), which differ from window units on HiDPI screens.
 vec2d cursor(GLFWwindow* w) {
@@ -626,13 +650,13 @@ void install_callbacks(GLFWwindow* window) {
             from(w)->release();
     });
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) {
-        const bool ctrl = glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
-                          glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+        const bool ctrl =
+            glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
         from(w)->move(cursor(w), ctrl);
     });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
-        const bool ctrl = glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
-                          glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+        const bool ctrl =
+            glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
         from(w)->scroll(dy, ctrl);
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
@@ -691,7 +715,9 @@ int run(const std::vector<std::string>& args) {
     glfwWindowHint(GLFW_SAMPLES, 4);
     if (shot) glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
     GLFWwindow* window = glfwCreateWindow(shot ? 64 : o.width, shot ? 64 : o.height, "rota-viewer", nullptr, nullptr);
-    if (!window) fail(3, "cannot create an OpenGL 3.3 core window: " + glfw_error);
+    if (!window)
+        fail(3, "no OpenGL 3.3 core context: " + glfw_error +
+                    " (rota-viewer needs OpenGL 3.3; Mesa's software driver has it: apt-get install libgl1-mesa-dri)");
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
     std::string error;

@@ -134,7 +134,8 @@ inline void apply_deformers(const deformers& d, const mesh_t& rest, mesh_t& mesh
     const double hi = b.lo[s] + std::max(d.lo, d.hi) * extent - origin[s];
     const rota::twist<double> tw{rota::ramp(lo, 0.0, hi, rota::radians(d.twist_deg)), d.axis, origin, lo, hi};
     const rota::taper<double> tp{rota::ramp(lo, 1.0, hi, d.taper), d.axis, origin, lo, hi};
-    const rota::bend<double> bn{rota::rate_from_total(rota::radians(d.bend_deg), lo, hi), d.axis, d.axis, origin, lo, hi};
+    const rota::bend<double> bn{
+        rota::rate_from_total(rota::radians(d.bend_deg), lo, hi), d.axis, d.axis, origin, lo, hi};
     rota::deform_from(rest, mesh, rota::chain(tw, tp, bn));
     for (const auto& drag : d.drags) rota::deform(mesh, drag);
     if (live) rota::deform(mesh, *live);
@@ -174,24 +175,34 @@ constexpr rota::euler_order compare_order = rota::euler_order::extrinsic_xyz;
 
 inline const char* method_label(method m) {
     switch (m) {
-        case method::matrix_lerp: return "matrix lerp";
-        case method::euler_lerp: return "Euler lerp (xyz)";
-        case method::slerp: return "quaternion slerp";
-        default: return "interpolate_affine";
+        case method::matrix_lerp:
+            return "matrix lerp";
+        case method::euler_lerp:
+            return "Euler lerp (xyz)";
+        case method::slerp:
+            return "quaternion slerp";
+        default:
+            return "interpolate_affine";
     }
 }
 // Pure, well separated hues (the tests look for them in each column).
 inline vec3d method_color(method m) {
     switch (m) {
-        case method::matrix_lerp: return {0.9, 0.18, 0.15};
-        case method::euler_lerp: return {0.2, 0.8, 0.25};
-        case method::slerp: return {0.25, 0.45, 1.0};
-        default: return {0.95, 0.72, 0.1};
+        case method::matrix_lerp:
+            return {0.9, 0.18, 0.15};
+        case method::euler_lerp:
+            return {0.2, 0.8, 0.25};
+        case method::slerp:
+            return {0.25, 0.45, 1.0};
+        default:
+            return {0.95, 0.72, 0.1};
     }
 }
 
 // The column of each method: x of its centre (world, z up; the compare camera looks along +y).
-inline double column_x(std::size_t k) { return (static_cast<double>(k) - 1.5) * 4.2; }
+inline double column_x(std::size_t k) {
+    return (static_cast<double>(k) - 1.5) * 4.2;
+}
 
 // The two key poses, shared by the three rigid methods: 150 degrees apart about an oblique axis, so
 // that the matrix lerp visibly shrinks (det of the in-between 3x3 drops to cos^2(75 deg) = 0.07) and
