@@ -158,6 +158,17 @@ struct vertex_array {
     }
 };
 
+// The pixels of the bound read framebuffer as RGB rows, top row first (GL gives them bottom-up).
+inline std::vector<unsigned char> read_pixels(int width, int height) {
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    const std::size_t w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
+    std::vector<unsigned char> rgb(w * h * 3), flipped(w * h * 3);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    for (std::size_t y = 0; y < h; ++y)
+        std::copy_n(rgb.data() + (h - 1 - y) * w * 3, w * 3, flipped.data() + y * w * 3);
+    return flipped;
+}
+
 // The offscreen target of --screenshot: a multisampled colour + depth framebuffer that is resolved
 // into a plain one and read back (rows bottom-up, as glReadPixels gives them).
 struct offscreen_target {
@@ -191,18 +202,12 @@ struct offscreen_target {
         return msaa_ok && resolve_ok;
     }
     // RGB rows, top row first.
-    std::vector<unsigned char> read() const {
+    [[nodiscard]] std::vector<unsigned char> read() const {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
         glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        const std::size_t w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
-        std::vector<unsigned char> rgb(w * h * 3), flipped(w * h * 3);
-        glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-        for (std::size_t y = 0; y < h; ++y)
-            std::copy_n(rgb.data() + (h - 1 - y) * w * 3, w * 3, flipped.data() + y * w * 3);
-        return flipped;
+        return read_pixels(width, height);
     }
 };
 

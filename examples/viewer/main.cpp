@@ -69,7 +69,7 @@ constexpr const char* help_text =
     "ctrl+left drag on the surface: Gaussian drag   ctrl+wheel: its radius   L: fold-free drags\n"
     "T / shift+T: twist +-15   P / shift+P: taper -+0.1   B / shift+B: bend +-15   X: axis\n"
     "[ ]: move the lower bound   shift+[ ]: the upper bound   R: reset the deformers\n"
-    "M: view / compare mode   space: animate the comparison   H: this help   Esc: quit";
+    "M: view / compare mode   space: animate the comparison   S: save a PNG   H: this help   Esc: quit";
 
 // A failure to report: one line, and the exit status.
 struct failure {
@@ -252,7 +252,8 @@ struct viewer {
     deformers deform{};
     camera cam{};
     quatd tilt{};
-    bool text = true, help = false, animate = true, dirty = true;
+    bool text = true, help = false, animate = true, dirty = true, save_requested = false;
+    int saved = 0;
     double anim_t = 0.5;
 
     // input state
@@ -273,6 +274,21 @@ struct viewer {
     [[nodiscard]] mat4d view() const { return cam.view(); }
     [[nodiscard]] mat4d projection() const { return cam.projection(aspect()); }
 
+    // The distance at which the comparison's four columns (x in [-8.8, 8.8], z in [-3.7, 4] with the
+    // labels) fill the view.
+    [[nodiscard]] double compare_distance() const {
+        const double t = std::tan(cam.fovy / 2);
+        return 1.05 * std::max(8.8 / (t * aspect()), 4.1 / t);
+    }
+
+    // A new window shape: the projection follows the aspect every frame; the comparison is refitted.
+    void resize(int w, int h) {
+        if (w == width && h == height) return;
+        width = w;
+        height = h;
+        if (mode == view_mode::compare && !opt.camera) cam.orbit.distance = compare_distance();
+    }
+
     void reset_camera() {
         if (mode == view_mode::view) {
             // The bounding sphere fills the shorter side of the view.
@@ -281,9 +297,7 @@ struct viewer {
                     1.1 * rest_box.radius() / std::sin(cam.fovy / 2) / std::min(1.0, aspect()));
         } else {
             cam.orbit.target = {0, 0, 0.2};
-            // The four columns span x in [-8.8, 8.8] and z in [-3.7, 4] (labels included).
-            const double t = std::tan(cam.fovy / 2);
-            cam.set(0.0, rota::radians(82.0), 1.05 * std::max(8.8 / (t * aspect()), 4.1 / t));
+            cam.set(0.0, rota::radians(82.0), compare_distance());
         }
         if (opt.camera) {
             const vec3d c = *opt.camera;
@@ -461,6 +475,10 @@ struct viewer {
             case GLFW_KEY_H:
             case GLFW_KEY_F1:
                 help = !help;
+                break;
+            case GLFW_KEY_S:
+            case GLFW_KEY_F12:
+                save_requested = true;
                 break;
             default:
                 break;
@@ -762,10 +780,18 @@ int run(const std::vector<std::string>& args) {
         int w = 0, h = 0;
         glfwGetFramebufferSize(window, &w, &h);
         if (w == 0 || h == 0) continue;  // minimised: nothing to draw, and no aspect
-        v.width = w;
-        v.height = h;
+        v.resize(w, h);
         v.anim_t = 0.5 - 0.5 * std::cos(0.8 * (glfwGetTime() - start));
         v.draw();
+        if (v.save_requested) {  // S or F12: the frame just drawn, before it is shown
+            v.save_requested = false;
+            const std::string path = "rota-viewer-" + std::to_string(++v.saved) + ".png";
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+            glReadBuffer(GL_BACK);
+            const std::vector<unsigned char> rgb = read_pixels(w, h);
+            const bool ok = stbi_write_png(path.c_str(), w, h, 3, rgb.data(), w * 3) != 0;
+            std::cout << (ok ? "rota-viewer: wrote " : "rota-viewer: cannot write ") << path << std::endl;
+        }
         glfwSwapBuffers(window);
     }
     glfwDestroyWindow(window);
