@@ -40,3 +40,11 @@ if(ROTA_BUILD_TESTS)
   set_tests_properties(${rota_viewer_tests} PROPERTIES TIMEOUT 60
     ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
+
+if(ROTA_BUILD_TESTS)
+  # The scene without OpenGL: camera modes, deformers from the rest mesh, picking, the comparison.
+  add_executable(test_viewer_scene "${PROJECT_SOURCE_DIR}/tests/viewer/test_viewer_scene.cpp")
+  target_link_libraries(test_viewer_scene PRIVATE rota_test_main OpenMeshCore)
+  target_compile_options(test_viewer_scene PRIVATE ${rota_openmesh_flags})
+  add_test(NAME viewer.scene COMMAND test_viewer_scene)
+endif()

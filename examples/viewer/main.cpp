@@ -176,6 +176,8 @@ mesh_t load_mesh(const options& o) {
         if (const auto problem = rota_examples::read_mesh(m, o.mesh_path, opt))
             fail(1, "cannot read '" + o.mesh_path + "': " + *problem);
         if (m.n_faces() == 0) fail(1, "cannot read '" + o.mesh_path + "': the mesh has no faces");
+        if (!(bounding_box(m).radius() > 0))
+            fail(1, "cannot read '" + o.mesh_path + "': all its vertices are at the same point");
         file_normals =
             opt.check(OpenMesh::IO::Options::VertexNormal) && rota_examples::extension_of(o.mesh_path) != ".stl";
         m.update_face_normals();

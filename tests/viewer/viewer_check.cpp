@@ -113,6 +113,8 @@ void scenario_errors() {
     const std::string png = out_dir + "/error.png";
     const std::string bad_off = out_dir + "/bad.off";
     std::ofstream(bad_off) << "OFF\n3 1 0\n0 0 0\n1 0 0\n";  // a vertex and the face are missing
+    const std::string point_off = out_dir + "/point.off";
+    std::ofstream(point_off) << "OFF\n3 1 0\n1 1 1\n1 1 1\n1 1 1\n3 0 1 2\n";  // no extent
     struct error_case {
         std::vector<std::string> args;
         int status;
@@ -128,6 +130,7 @@ void scenario_errors() {
         {{"a.obj", "b.obj"}, 2, "unexpected argument 'b.obj'", ""},
         {{out_dir + "/missing.obj", "--screenshot", png}, 1, "missing.obj': no such file", ""},
         {{bad_off, "--screenshot", png}, 1, "bad.off': ", ""},
+        {{point_off, "--screenshot", png}, 1, "point.off': all its vertices are at the same point", ""},
         {{"--screenshot", out_dir + "/no/such/dir/x.png"}, 1, "no such directory", ""},
         {{"--screenshot", png}, 3, "cannot open a window", "env -u DISPLAY -u WAYLAND_DISPLAY "},
     };
