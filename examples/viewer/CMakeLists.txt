@@ -16,6 +16,7 @@ if(ROTA_BUILD_TESTS)
   # no display; the pictures run under xvfb-run (Mesa's llvmpipe), or are skipped with a message.
   add_executable(rota_viewer_check "${PROJECT_SOURCE_DIR}/tests/viewer/viewer_check.cpp")
   target_link_libraries(rota_viewer_check PRIVATE PkgConfig::rota_stb rota_warnings)
+  target_compile_features(rota_viewer_check PRIVATE cxx_std_17)
   add_dependencies(rota_viewer_check rota-viewer)
   set(rota_viewer_check_command $<TARGET_FILE:rota_viewer_check> --viewer $<TARGET_FILE:rota-viewer>
     --out "${CMAKE_CURRENT_BINARY_DIR}/check" --data "${PROJECT_SOURCE_DIR}/tests/data")
