@@ -35,9 +35,10 @@ if(ROTA_BUILD_TESTS)
     endif()
     list(APPEND rota_viewer_tests viewer.${scenario})
   endforeach()
-  # Under the asan preset, LeakSanitizer reports allocations that Mesa, libX11 and GLFW's X11 code keep
-  # until exit (not rota's: the viewer frees what it owns); leak checking is off for these processes
-  # only, every other AddressSanitizer and UBSan check stays on.
+  # Under the asan preset LeakSanitizer reports 112 bytes in two calloc'd objects of the OpenGL driver
+  # (Mesa, loaded by libGLX and unloaded at exit, so its frames cannot even be symbolised and a
+  # suppression file has nothing to match): not rota's. Leak checking is off for these processes only;
+  # every other AddressSanitizer and UBSan check stays on.
   set_tests_properties(${rota_viewer_tests} PROPERTIES TIMEOUT 60
     ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
