@@ -609,7 +609,7 @@ struct viewer {
         for (std::size_t k = 0; k < 4; ++k) {
             const vec3d w = rota::project(vec3d{column_x(k), 0, 3.6}, view(), projection(), viewport());
             const std::string label = method_label(methods[k]);
-            const double scale = std::max(1.5, std::min(2.5, width / 480.0));
+            const double scale = std::max(1.0, std::min(2.5, width / 480.0));
             if (w.z > 0 && w.z < 1)
                 add_text(text_out, label, w.x - text_width(label, scale) / 2, height - w.y - 8 * scale, scale,
                          method_color(methods[k]) * 0.6 + vec3d{0.4, 0.4, 0.4});
@@ -632,9 +632,10 @@ struct viewer {
             draw_compare_mode(text_out);
         if (text && help) {
             std::istringstream lines(help_text);
-            double y = 12;
-            for (std::string line; std::getline(lines, line); y += 18)
-                add_text(text_out, line, 10, y, 1.5, {1, 1, 0.8});
+            const double scale = width < 800 ? 1.0 : 1.5;
+            double y = 8 * scale;
+            for (std::string line; std::getline(lines, line); y += 12 * scale)
+                add_text(text_out, line, 10, y, scale, {1, 1, 0.8});
         }
         glDisable(GL_DEPTH_TEST);
         draw_batch(text_out, rota::ortho(0.0, double(width), double(height), 0.0, -1.0, 1.0), GL_TRIANGLES);
