@@ -579,7 +579,11 @@ TEST_CASE_TEMPLATE("accurate 2x2 minors: Kahan's and Dekker's a d - b c to a few
         dispatch = std::max(dispatch, rota_test::abs_diff(x, exact) / (2 * u * std::fabs(exact)));
     }
     CHECK(kahan <= 1);  // <= 2u (Jeannerod, Louvet and Muller 2013)
-    CHECK(dekker <= 1);
     CHECK(dispatch <= 1);
-    CHECK(between <= 1);
+    // Dekker's products assume no FP contraction, which an FMA target in GNU mode applies; rota
+    // only uses them on targets without fast FMA (accurate_minor), so they are checked there.
+    if (!(detail::fast_fma_float || detail::fast_fma_double || detail::fast_fma_long_double)) {
+        CHECK(dekker <= 1);
+        CHECK(between <= 1);
+    }
 }

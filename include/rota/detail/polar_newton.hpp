@@ -121,7 +121,10 @@ inline constexpr bool fast_fma_long_double = false;
 
 // p + e = a * b exactly (Dekker, "A floating-point technique for extending the available
 // precision", Numer. Math. 18, 1971: Veltkamp's split into half-width parts, whose products are
-// exact). Valid without overflow, i.e. for the |a|, |b| <= 1 used here.
+// exact). Valid without overflow, i.e. for the |a|, |b| <= 1 used here. It needs every product
+// rounded on its own: a compiler that contracts ah * bh - p into an FMA (GNU mode on an FMA target)
+// breaks it. accurate_minor uses it only where the target has no fast FMA, so nothing can be
+// contracted there.
 template <class T>
 ROTA_KERNEL constexpr void two_product(T a, T b, T& p, T& e) noexcept {
     constexpr T split = T((1ULL << ((std::numeric_limits<T>::digits + 1) / 2)) + 1);
@@ -162,9 +165,6 @@ template <class T>
     } else if constexpr (std::numeric_limits<T>::digits * 2 <= std::numeric_limits<double>::digits) {
         return static_cast<T>(static_cast<double>(a) * static_cast<double>(d) -
                               static_cast<double>(b) * static_cast<double>(c));
-    } else if constexpr ((std::is_same_v<T, double> && fast_fma_double) ||
-                         (std::is_same_v<T, long double> && fast_fma_long_double)) {
-        return minor_kahan(a, d, b, c);
     } else {
         return minor_dekker(a, d, b, c);
     }
