@@ -2,13 +2,16 @@
 // Command-line parsing shared by rota-deform and rota-viewer: finite numbers, comma-separated lists,
 // 3-vectors, deformation axes and the lecture's Gaussian "CX,CY,CZ:TX,TY,TZ:SIGMA". A bad value
 // throws usage_failure with a one-line message naming the option; the programs print it and exit
-// with status 2.
+// with status 2. run_reporting_errors turns every failure into that one line and an exit status.
 #pragma once
 
 #include <cerrno>
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <exception>
+#include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -22,6 +25,33 @@ struct usage_failure {
 };
 [[noreturn]] inline void usage_error(const std::string& message) {
     throw usage_failure{message};
+}
+
+// Any other failure to report: one line, and the exit status.
+struct failure {
+    int status;
+    std::string message;
+};
+
+// The programs' main: runs run(), and reports what it throws as "PROGRAM: error: ..." on stderr with
+// its exit status (2 for a bad command line, 1 for files and memory unless the failure says otherwise).
+template <class Run>
+int run_reporting_errors(const char* program, Run&& run) {
+    try {
+        return run();
+    } catch (const usage_failure& f) {
+        std::cerr << program << ": error: " << f.message << "\n";
+        return 2;
+    } catch (const failure& f) {
+        std::cerr << program << ": error: " << f.message << "\n";
+        return f.status;
+    } catch (const std::bad_alloc&) {
+        std::cerr << program << ": error: out of memory\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << program << ": error: " << e.what() << "\n";
+        return 1;
+    }
 }
 
 inline double parse_number(const std::string& text, const std::string& what) {

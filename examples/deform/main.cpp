@@ -71,11 +71,7 @@ constexpr const char* usage_text =
     "twist-then-bend deformations as OBJ files into OUTDIR.\n"
     "exit status: 0 success, 1 a file could not be read or written, 2 a bad command line\n";
 
-// A failure to report: one line, and the exit status.
-struct failure {
-    int status;
-    std::string message;
-};
+using rota_examples::failure;
 using rota_examples::usage_error;
 [[noreturn]] void file_error(const std::string& message) {
     throw failure{1, message};
@@ -335,19 +331,6 @@ int main(int argc, char** argv) {
     omerr().disable();
     omout().disable();
     omlog().disable();
-    try {
-        return run(std::vector<std::string>(argv + 1, argv + argc));
-    } catch (const rota_examples::usage_failure& f) {
-        std::cerr << "rota-deform: error: " << f.message << "\n";
-        return 2;
-    } catch (const failure& f) {
-        std::cerr << "rota-deform: error: " << f.message << "\n";
-        return f.status;
-    } catch (const std::bad_alloc&) {
-        std::cerr << "rota-deform: error: out of memory\n";
-        return 1;
-    } catch (const std::exception& e) {
-        std::cerr << "rota-deform: error: " << e.what() << "\n";
-        return 1;
-    }
+    return rota_examples::run_reporting_errors("rota-deform",
+                                               [&] { return run(std::vector<std::string>(argv + 1, argv + argc)); });
 }

@@ -71,11 +71,7 @@ constexpr const char* help_text =
     "[ ]: move the lower bound   shift+[ ]: the upper bound   R: reset the deformers\n"
     "M: view / compare mode   space: animate the comparison   S: save a PNG   H: this help   Esc: quit";
 
-// A failure to report: one line, and the exit status.
-struct failure {
-    int status;
-    std::string message;
-};
+using rota_examples::failure;
 [[noreturn]] void fail(int status, const std::string& message) {
     throw failure{status, message};
 }
@@ -807,19 +803,6 @@ int main(int argc, char** argv) {
     omerr().disable();
     omout().disable();
     omlog().disable();
-    try {
-        return run(std::vector<std::string>(argv + 1, argv + argc));
-    } catch (const rota_examples::usage_failure& f) {
-        std::cerr << "rota-viewer: error: " << f.message << "\n";
-        return 2;
-    } catch (const failure& f) {
-        std::cerr << "rota-viewer: error: " << f.message << "\n";
-        return f.status;
-    } catch (const std::bad_alloc&) {
-        std::cerr << "rota-viewer: error: out of memory\n";
-        return 1;
-    } catch (const std::exception& e) {
-        std::cerr << "rota-viewer: error: " << e.what() << "\n";
-        return 1;
-    }
+    return rota_examples::run_reporting_errors("rota-viewer",
+                                               [&] { return run(std::vector<std::string>(argv + 1, argv + argc)); });
 }
