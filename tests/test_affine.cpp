@@ -17,6 +17,8 @@
 #include "support/test.hpp"
 
 using namespace rota;
+using rota_test::all_nan;
+using rota_test::frobenius_ld;
 using rota_test::ld;
 using rota_test::rng;
 using L = long double;
@@ -30,13 +32,6 @@ L max_error(const M& a, const M& b) {
         for (std::size_t r = 0; r < M::dimension; ++r) e = std::fmax(e, rota_test::abs_diff(a(r, c), b(r, c)));
     return e;
 }
-template <class T>
-L frobenius(const mat3<T>& a) {
-    L s = 0;
-    for (std::size_t c = 0; c < 3; ++c)
-        for (std::size_t r = 0; r < 3; ++r) s += ld(a(r, c)) * ld(a(r, c));
-    return std::sqrt(s);
-}
 // The top three rows all NaN and the last (0, 0, 0, 1): affine_inverse's "not invertible".
 template <class T>
 bool nan_affine(const mat4<T>& a) {
@@ -44,13 +39,6 @@ bool nan_affine(const mat4<T>& a) {
         for (std::size_t r = 0; r < 3; ++r)
             if (!std::isnan(a(r, c))) return false;
     return row(a, 3) == vec4<T>{0, 0, 0, 1};
-}
-template <class T>
-bool all_nan(const mat4<T>& a) {
-    for (std::size_t c = 0; c < 4; ++c)
-        for (std::size_t r = 0; r < 4; ++r)
-            if (!std::isnan(a(r, c))) return false;
-    return true;
 }
 template <class T>
 vec3<T> random_scale(rng& g, T lo, T hi) {
@@ -78,7 +66,7 @@ glm_parts<T> glm_decompose(const mat4<T>& m) {
 // products (~6 u). Measured: 12.5 u on random affine maps.
 template <class T>
 L round_trip_bound(const mat3<T>& linear) {
-    return 64 * rota_test::unit_roundoff<T> * frobenius(linear);
+    return 64 * rota_test::unit_roundoff<T> * frobenius_ld(linear);
 }
 
 // The builders without a square root or a trigonometric function are constexpr.
@@ -250,7 +238,7 @@ TEST_CASE_TEMPLATE("compose_affine(decompose_affine(M)) rebuilds random affine m
         const affine_parts<T> p = decompose_affine(m);
         REQUIRE(p.valid);
         const mat4<T> back = compose_affine(p);
-        CHECK(frobenius(to_mat3(back) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
+        CHECK(frobenius_ld(to_mat3(back) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
         CHECK(xyz(back.col[3]) == xyz(m.col[3]));
         CHECK(row(back, 3) == vec4<T>{0, 0, 0, 1});
         // the parts are what they say: unit quaternions with w >= 0, scale >= 0, sign +-1 by det
@@ -266,7 +254,7 @@ TEST_CASE_TEMPLATE("compose_affine(decompose_affine(M)) rebuilds random affine m
         if (pr.sign == p.sign) {
             const svd_result<L> d = svd(cast<L>(to_mat3(m)));
             const L kappa_r = 2 * d.singular_values.x / (d.singular_values.y + std::fabs(d.singular_values.z));
-            CHECK(frobenius(cast<L>(to_mat3(p.rotation)) - cast<L>(pr.rotation)) <=
+            CHECK(frobenius_ld(cast<L>(to_mat3(p.rotation)) - cast<L>(pr.rotation)) <=
                   (16 + 64 + 16) * rota_test::unit_roundoff<T> * kappa_r);
         }
         // w != 1 is the affine map M / w: the same parts when w is a power of two
@@ -303,7 +291,7 @@ TEST_CASE_TEMPLATE("decompose_affine of T R S with positive scales matches glm::
         CHECK(rota_test::abs_diff(p.scale.y, e.scale.y) <= 2 * 64 * u * s_max);
         CHECK(rota_test::abs_diff(p.scale.z, e.scale.z) <= 2 * 64 * u * s_max);
         CHECK(ld(angle(p.stretch_rotation)) <= 2 * 64 * u * kappa_r);
-        CHECK(frobenius(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
+        CHECK(frobenius_ld(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
     }
 }
 
@@ -321,7 +309,7 @@ TEST_CASE_TEMPLATE("negative scales: the reflection is sign = -1; GLM's 'negate 
             REQUIRE(p.valid);
             const T det_sign = s.x * s.y * s.z < T(0) ? T(-1) : T(1);
             CHECK(p.sign == det_sign);
-            CHECK(frobenius(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
+            CHECK(frobenius_ld(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
             // |s| as the scale factors, each along its own axis (the frame snuggles to a signed
             // permutation, and to the identity for distinct or equal factors)
             CHECK(rota_test::abs_diff(p.scale.x, std::fabs(s.x)) <= 128 * u * 3);
@@ -360,7 +348,7 @@ TEST_CASE_TEMPLATE("zero scale: rota decomposes it, glm::decompose refuses", T, 
             const affine_parts<T> p = decompose_affine(m);
             REQUIRE(p.valid);
             CHECK(!glm_decompose(m).ok);
-            CHECK(frobenius(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)) + 8 * u);
+            CHECK(frobenius_ld(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)) + 8 * u);
             CHECK(rota_test::abs_diff(p.scale.x, s.x) <= 128 * u * 3);
             CHECK(rota_test::abs_diff(p.scale.y, s.y) <= 128 * u * 3);
             CHECK(rota_test::abs_diff(p.scale.z, s.z) <= 128 * u * 3);
@@ -384,7 +372,7 @@ TEST_CASE_TEMPLATE("shear: a round trip, and a rotation nearer to M than GLM's G
             to_mat4(to_mat3(q) * shear * mat3<T>::diagonal(random_scale(g, T(0.5), T(2))), g.vec3_in(T(-10), T(10)));
         const affine_parts<T> p = decompose_affine(m);
         REQUIRE(p.valid);
-        CHECK(frobenius(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
+        CHECK(frobenius_ld(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
         // The stretch S = U diag(k) U^T carries the shear: it is not diagonal in x, y, z
         const glm_parts<T> e = glm_decompose(m);
         REQUIRE(e.ok);
@@ -392,7 +380,7 @@ TEST_CASE_TEMPLATE("shear: a round trip, and a rotation nearer to M than GLM's G
         const mat3<L> linear = cast<L>(to_mat3(m));
         const L ours = trace(transpose(cast<L>(to_mat3(p.rotation))) * linear);
         const L theirs = trace(transpose(cast<L>(to_mat3(from_glm(e.orientation)))) * linear);
-        CHECK(ours >= theirs - 64 * u * frobenius(linear));
+        CHECK(ours >= theirs - 64 * u * frobenius_ld(linear));
         glm_less_near += theirs < ours - L(1e-3);
     }
     CHECK(glm_less_near > 5000);

@@ -13,6 +13,7 @@
 #include "support/test.hpp"
 
 using namespace rota;
+using rota_test::frobenius_ld;
 using rota_test::ld;
 using rota_test::rng;
 using L = long double;
@@ -252,11 +253,6 @@ TEST_CASE_TEMPLATE("detail::newton_sqrt: a few ulps for normal x, 0 -> 0, NaN ->
     CHECK(!std::isfinite(detail::newton_sqrt{}(std::numeric_limits<T>::infinity())));
 }
 
-template <class T>
-L frobenius(const mat3<T>& a) {
-    return frobenius_norm(cast<L>(a));
-}
-
 // The worst ratios to the documented bounds of polar.hpp (b = 16 on the Newton path, u the unit
 // roundoff, kappa_R = 2 s1 / (s2 + |s3|)): |R^T R - I| <= b u; |M - sign R S| <= b u |M|; and, as
 // both the batch and the scalar result are within b u kappa_R (R) and b u |M| (S) of the exact
@@ -283,10 +279,10 @@ void check_polar_lane(const mat3<T>& m, const polar_result<T>& p, polar_worst& w
     const svd_result<L> d = svd(M);
     const L s1 = d.singular_values.x, s2 = d.singular_values.y, s3 = std::fabs(d.singular_values.z);
     const L kappa_r = 2 * s1 / (s2 + s3);
-    w.orthogonality = std::fmax(w.orthogonality, frobenius(transpose(R) * R - mat3<L>::identity()) / b);
-    w.backward = std::fmax(w.backward, frobenius(M - R * S * ld(p.sign)) / (b * frobenius(M)));
-    w.rotation = std::fmax(w.rotation, frobenius(R - cast<L>(s.rotation)) / (2 * b * kappa_r));
-    w.stretch = std::fmax(w.stretch, frobenius(S - cast<L>(s.stretch)) / (2 * b * frobenius(M)));
+    w.orthogonality = std::fmax(w.orthogonality, frobenius_ld(transpose(R) * R - mat3<L>::identity()) / b);
+    w.backward = std::fmax(w.backward, frobenius_ld(M - R * S * ld(p.sign)) / (b * frobenius_ld(M)));
+    w.rotation = std::fmax(w.rotation, frobenius_ld(R - cast<L>(s.rotation)) / (2 * b * kappa_r));
+    w.stretch = std::fmax(w.stretch, frobenius_ld(S - cast<L>(s.stretch)) / (2 * b * frobenius_ld(M)));
     w.sign_or_symmetry += !(p.sign == s.sign) + !(p.stretch == transpose(p.stretch));
 }
 

@@ -16,6 +16,7 @@
 #include "support/test.hpp"
 
 using namespace rota;
+using rota_test::all_nan;
 using rota_test::gamma;
 using rota_test::rng;
 
@@ -71,21 +72,6 @@ long double inverse_bound(const rota_test::inverse_ld<N>& ref, std::size_t r, st
     const long double x = std::abs(ref.inverse[r][c]);
     return (gamma_a * ref.adjugate_scale[r][c] + x * gamma_d * ref.det_scale) / std::abs(ref.det) * 2 +
            divisions * u * x;
-}
-
-template <class T>
-bool all_nan(const mat3<T>& m) {
-    for (std::size_t c = 0; c < 3; ++c)
-        for (std::size_t r = 0; r < 3; ++r)
-            if (!std::isnan(m(r, c))) return false;
-    return true;
-}
-template <class T>
-bool all_nan(const mat4<T>& m) {
-    for (std::size_t c = 0; c < 4; ++c)
-        for (std::size_t r = 0; r < 4; ++r)
-            if (!std::isnan(m(r, c))) return false;
-    return true;
 }
 
 }  // namespace

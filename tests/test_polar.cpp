@@ -21,6 +21,8 @@
 #include "support/test.hpp"
 
 using namespace rota;
+using rota_test::all_nan;
+using rota_test::frobenius_ld;
 using rota_test::ld;
 using rota_test::rng;
 using L = long double;
@@ -30,22 +32,8 @@ namespace {
 using matL = Eigen::Matrix<L, 3, 3>;
 
 template <class T>
-L frobenius(const mat3<T>& a) {
-    L s = 0;
-    for (std::size_t c = 0; c < 3; ++c)
-        for (std::size_t r = 0; r < 3; ++r) s += ld(a(r, c)) * ld(a(r, c));
-    return std::sqrt(s);
-}
-template <class T>
 L distance(const mat3<T>& a, const mat3<T>& b) {
-    return frobenius(cast<L>(a) - cast<L>(b));
-}
-template <class T>
-bool all_nan(const mat3<T>& a) {
-    for (std::size_t c = 0; c < 3; ++c)
-        for (std::size_t r = 0; r < 3; ++r)
-            if (!std::isnan(a(r, c))) return false;
-    return true;
+    return frobenius_ld(cast<L>(a) - cast<L>(b));
 }
 
 // The documented bound factor b of polar.hpp: 16 on the Newton path, 64 on the SVD path.
@@ -110,7 +98,7 @@ template <class T>
 void measure(const mat3<T>& m, const polar_result<T>& p, L b, worst& w, L backward_extra = 0) {
     const L u = rota_test::unit_roundoff<T>, u_ref = rota_test::unit_roundoff<L>;
     const mat3<L> M = cast<L>(m), R = cast<L>(p.rotation), S = cast<L>(p.stretch);
-    const L norm = frobenius(M);
+    const L norm = frobenius_ld(M);
     const svd_result<L> d = svd(M);  // the oracle's singular values (64 u_L |M|, negligible here)
     const L s1 = d.singular_values.x, s2 = d.singular_values.y, s3 = std::fabs(d.singular_values.z);
     const auto keep = [&w, &m](L& slot, L ratio) {
@@ -120,7 +108,7 @@ void measure(const mat3<T>& m, const polar_result<T>& p, L b, worst& w, L backwa
         }
     };
     // |R^T R - I| <= b u and |det R - 1| <= b u (polar.hpp)
-    keep(w.orthogonality, frobenius(transpose(R) * R - mat3<L>::identity()) / (b * u));
+    keep(w.orthogonality, frobenius_ld(transpose(R) * R - mat3<L>::identity()) / (b * u));
     keep(w.determinant, std::fabs(determinant(R) - 1) / (b * u));
     // stretch exactly symmetric; eigenvalues >= -b u |M|
     keep(w.symmetry, p.stretch == transpose(p.stretch) ? L(0) : L(2));
@@ -128,7 +116,7 @@ void measure(const mat3<T>& m, const polar_result<T>& p, L b, worst& w, L backwa
          positive_definite(S + mat3<L>::identity() * ((b + backward_extra) * u * norm + 1e-4900L)) ? L(0) : L(2));
     // |M - sign R S| <= b u |M|, computed in long double (its own error is ~1e-19 |M|)
     keep(w.backward,
-         norm == 0 ? frobenius(R * S) : frobenius(M - R * S * ld(p.sign)) / ((b + backward_extra) * u * norm));
+         norm == 0 ? frobenius_ld(R * S) : frobenius_ld(M - R * S * ld(p.sign)) / ((b + backward_extra) * u * norm));
     // sign = -1 iff det M < 0: decidable when |s3| is above the rounding level of M (b u s1)
     const bool decidable = s3 > 2 * b * u * s1;
     const L det_sign = d.singular_values.z < 0 ? -1 : 1;
@@ -141,8 +129,9 @@ void measure(const mat3<T>& m, const polar_result<T>& p, L b, worst& w, L backwa
         const mat3<L> ref_stretch = d.v * mat3<L>::diagonal({s1, s2, s3}) * transpose(d.v);
         if (det_sign == ld(p.sign)) {
             const L kappa_r = s1 == 0 ? L(1) : 2 * s1 / (s2 + s3);
-            keep(w.rotation, s2 + s3 == 0 ? L(0) : frobenius(R - ref_rotation) / ((b * u + 64 * u_ref) * kappa_r));
-            keep(w.stretch, norm == 0 ? frobenius(S) : frobenius(S - ref_stretch) / ((b * u + 64 * u_ref) * norm));
+            keep(w.rotation, s2 + s3 == 0 ? L(0) : frobenius_ld(R - ref_rotation) / ((b * u + 64 * u_ref) * kappa_r));
+            keep(w.stretch,
+                 norm == 0 ? frobenius_ld(S) : frobenius_ld(S - ref_stretch) / ((b * u + 64 * u_ref) * norm));
         }
     }
 }
@@ -278,7 +267,7 @@ TEST_CASE_TEMPLATE("polar agrees with Eigen's JacobiSVD polar, and polar_svd<lon
             const eigen_polar e = eigen_polar_of(to_eigen_L(M * ld(p.sign)));
             const L kappa_r = 2 * s1 / s23;
             // rota within b u kappa_R of the exact factor, Eigen's long double SVD within 64 u_L kappa_R
-            worst_rota = std::max(worst_rota, frobenius(cast<L>(p.rotation) - from_eigen_L(e.rotation)) /
+            worst_rota = std::max(worst_rota, frobenius_ld(cast<L>(p.rotation) - from_eigen_L(e.rotation)) /
                                                   ((bound_factor(m) * u + 64 * u_ref) * kappa_r));
             const polar_result<L> ref = polar_svd(M);
             const eigen_polar e_ref = eigen_polar_of(to_eigen_L(M * ref.sign));
@@ -369,8 +358,8 @@ TEST_CASE_TEMPLATE("polar is exactly invariant under power-of-two scaling, down 
                 measure(ms, q, bound_factor(ms), w);
                 CHECK(w.orthogonality <= 1);
                 const L spacing = ld(std::numeric_limits<T>::denorm_min());
-                CHECK(frobenius(cast<L>(ms) - cast<L>(q.rotation) * cast<L>(q.stretch) * ld(q.sign)) <=
-                      64 * rota_test::unit_roundoff<T> * frobenius(ms) + 64 * spacing);
+                CHECK(frobenius_ld(cast<L>(ms) - cast<L>(q.rotation) * cast<L>(q.stretch) * ld(q.sign)) <=
+                      64 * rota_test::unit_roundoff<T> * frobenius_ld(ms) + 64 * spacing);
             }
         }
     }
@@ -404,12 +393,12 @@ TEST_CASE_TEMPLATE("svd: M = U diag(s) V^T with U, V rotations, s sorted, s3 sig
             const svd_result<T> d = svd(m);
             const mat3<L> M = cast<L>(m), U = cast<L>(d.u), V = cast<L>(d.v);
             const vec3<L> s = cast<L>(d.singular_values);
-            const L norm = frobenius(M);
+            const L norm = frobenius_ld(M);
             // 64 u bounds (polar.hpp)
-            backward = std::max(backward, frobenius(M - U * mat3<L>::diagonal(s) * transpose(V)) / (64 * u * norm));
+            backward = std::max(backward, frobenius_ld(M - U * mat3<L>::diagonal(s) * transpose(V)) / (64 * u * norm));
             orthogonality =
-                std::max({orthogonality, frobenius(transpose(U) * U - mat3<L>::identity()) / (64 * u),
-                          frobenius(transpose(V) * V - mat3<L>::identity()) / (64 * u),
+                std::max({orthogonality, frobenius_ld(transpose(U) * U - mat3<L>::identity()) / (64 * u),
+                          frobenius_ld(transpose(V) * V - mat3<L>::identity()) / (64 * u),
                           std::fabs(determinant(U) - 1) / (64 * u), std::fabs(determinant(V) - 1) / (64 * u)});
             order = std::max(order, (s.x >= s.y && s.y >= std::fabs(s.z)) ? L(0) : L(2));
             // singular values within 64 u |M| of Eigen's long double JacobiSVD (Weyl: backward error bounds them)
@@ -445,7 +434,7 @@ TEST_CASE_TEMPLATE("orthonormalize: the nearest rotation; equal to polar's for d
         const mat3<T> m = g.mat3_in(T(-1), T(1));
         const mat3<T> r = orthonormalize(m);
         const L b = bound_factor(m) == 16 && polar(m).sign > 0 ? 16 : 64;  // Newton path, else the SVD's
-        CHECK(frobenius(transpose(cast<L>(r)) * cast<L>(r) - mat3<L>::identity()) <= b * u);
+        CHECK(frobenius_ld(transpose(cast<L>(r)) * cast<L>(r) - mat3<L>::identity()) <= b * u);
         CHECK(std::fabs(determinant(cast<L>(r)) - 1) <= b * u);
         if (b == 16) {
             CHECK(r == polar(m).rotation);  // the same code path, bit for bit
@@ -457,7 +446,7 @@ TEST_CASE_TEMPLATE("orthonormalize: the nearest rotation; equal to polar's for d
         if ((uk * jacobi.matrixV().transpose()).determinant() < 0) uk.col(2) = -uk.col(2);
         const mat3<L> kabsch = from_eigen_L(uk * jacobi.matrixV().transpose());
         const L best = trace(transpose(kabsch) * cast<L>(m)), ours = trace(transpose(cast<L>(r)) * cast<L>(m));
-        CHECK(ours >= best - 4 * b * u * frobenius(m));
+        CHECK(ours >= best - 4 * b * u * frobenius_ld(m));
     }
 }
 
@@ -532,8 +521,8 @@ TEST_CASE("Eigen's computeDirect polar fails for kappa ~1e3 in float; rota's doe
             es.eigenvectors() * es.eigenvalues().cwiseSqrt().asDiagonal() * es.eigenvectors().transpose();
         const mat3f r_eigen = from_eigen(Eigen::Matrix3f(a * s.inverse()));
         const mat3<L> exact = polar_svd(cast<L>(m)).rotation;
-        eigen_bad += !(frobenius(cast<L>(r_eigen) - exact) <= 1e-2L);  // NaN counts as bad
-        worst_rota = std::max(worst_rota, frobenius(cast<L>(polar(m).rotation) - exact));
+        eigen_bad += !(frobenius_ld(cast<L>(r_eigen) - exact) <= 1e-2L);  // NaN counts as bad
+        worst_rota = std::max(worst_rota, frobenius_ld(cast<L>(polar(m).rotation) - exact));
     }
     CHECK(eigen_bad > 100);
     // b u kappa_R (polar.hpp) plus the oracle's 64 u_L kappa_R

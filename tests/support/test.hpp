@@ -4,6 +4,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <rota/io.hpp>
@@ -33,6 +35,21 @@ template <class A, class B>
 constexpr long double abs_diff(A a, B b) {
     const long double d = ld(a) - ld(b);
     return d < 0 ? -d : d;
+}
+
+// The Frobenius norm of a matrix, computed in long double.
+template <class M, rota::detail::enable_if_matrix<M> = 0>
+long double frobenius_ld(const M& m) {
+    return rota::frobenius_norm(rota::cast<long double>(m));
+}
+
+// True when every element of a matrix is NaN (the documented "no answer" of inverse, polar, ...).
+template <class M, rota::detail::enable_if_matrix<M> = 0>
+bool all_nan(const M& m) {
+    for (std::size_t c = 0; c < M::dimension; ++c)
+        for (std::size_t r = 0; r < M::dimension; ++r)
+            if (!std::isnan(m(r, c))) return false;
+    return true;
 }
 
 // Machine epsilon of T as a long double, for bounds computed in long double.
