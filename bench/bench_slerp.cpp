@@ -7,6 +7,7 @@
 // libm path), measured on the benchmark's own outputs (the first 2^16 of them out of cache).
 // Out-of-cache rows also count bytes (2 quaternions + t read, 1 quaternion written per slerp).
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <glm/gtc/quaternion.hpp>
@@ -67,17 +68,25 @@ const pairs<T>& data(std::size_t n) {
     return *slot;
 }
 
-// Max and mean rotation angle between out[i] and the reference (rota::angular_distance in long
-// double: 4 atan2 of the chords, accurate at every angle).
+// Max and mean rotation angle between out[i] and the reference, and the largest distance of |out[i]|
+// from 1: the angle is that between the rotations the two quaternions stand for (both normalised
+// in long double, then rota::angular_distance: 4 atan2 of the chords, accurate at every angle);
+// the length is reported on its own (a slerp that is off unit length by e is not turned by it,
+// but an angle measured on the raw quaternions would count about 2e).
 template <class T>
 void report_accuracy(benchmark::State& state, const pairs<T>& d, const std::vector<rota::quat<T>>& out) {
-    double worst = 0, sum = 0;
+    double worst = 0, sum = 0, worst_norm = 0;
     for (std::size_t i = 0; i < d.reference.size(); ++i) {
-        const double e = static_cast<double>(rota::angular_distance(rota::cast<L>(out[i]), d.reference[i]));
+        const rota::quat<L> q = rota::cast<L>(out[i]), r = d.reference[i];
+        const L q_norm = rota::norm(q);
+        const double e = static_cast<double>(rota::angular_distance(q / q_norm, r / rota::norm(r)));
         worst = e > worst ? e : worst;
         sum += e;
+        const double n = static_cast<double>(std::fabs(q_norm - 1));
+        worst_norm = n > worst_norm ? n : worst_norm;
     }
     rota_bench::report_error(state, worst, sum / static_cast<double>(d.reference.size()));
+    state.counters["norm_err"] = benchmark::Counter(worst_norm);
 }
 
 template <class T>

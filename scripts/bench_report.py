@@ -37,6 +37,7 @@ def load_benchmarks(path):
             "bytes_per_second": b.get("bytes_per_second"),
             "max_err": b.get("max_err"),
             "mean_err": b.get("mean_err"),
+            "norm_err": b.get("norm_err"),
             "orth_err": b.get("orth_err"),
             "back_err": b.get("back_err"),
             "dist_err": b.get("dist_err"),
@@ -55,16 +56,20 @@ def fmt_err(e):
 
 
 ERROR_COLUMNS = {
-    "slerp": [("max_err", "max angle error (rad)"), ("mean_err", "mean angle error (rad)")],
+    "slerp": [("max_err", "max angle error (rad)"), ("mean_err", "mean angle error (rad)"),
+              ("norm_err", "max ||q| − 1|")],
     "polar": [("orth_err", "max ‖QᵀQ − I‖"), ("back_err", "max ‖M − QS‖/‖M‖"), ("dist_err", "max ‖Q − Q_ref‖")],
 }
 
-# The targets: (what, group, variant, baseline variant, minimum ratio, error key, maximum error).
+# The targets: (what, group, variant, baseline variant, minimum ratio, error key, maximum error);
+# a maximum error of "baseline" means: no more than the baseline variant's own error in this run.
 TARGETS = [
     ("batch slerp float in cache >= 15x glm::slerp, max err <= 3e-7 rad", "slerp/float/1024", "rota_batch", "glm", 15,
      "max_err", 3e-7),
-    ("slerp float per call >= 2x GLM", "slerp/float/1024", "rota", "glm", 2, "max_err", None),
-    ("slerp float per call >= 2x Eigen", "slerp/float/1024", "rota", "eigen", 2, "max_err", None),
+    ("slerp float per call >= 2x GLM at <= its angle error", "slerp/float/1024", "rota", "glm", 2, "max_err",
+     "baseline"),
+    ("slerp float per call >= 2x Eigen at <= its angle error", "slerp/float/1024", "rota", "eigen", 2, "max_err",
+     "baseline"),
     ("slerp double per call >= 1.5x GLM, err <= 1e-15", "slerp/double/1024", "rota", "glm", 1.5, "max_err", 1e-15),
     ("batch polar float >= 40x Eigen (random)", "polar_random/float/1024", "rota_batch", "eigen", 40, "orth_err", 1e-6),
     ("batch polar float >= 40x Eigen (kappa <= 1e3), orth <= 1e-6", "polar_stretch/float/1024", "rota_batch", "eigen",
@@ -115,8 +120,12 @@ def markdown(context, rows, compile_cost):
                 continue
             ratio = b["ns"] / r["ns"]
             err = r.get(key)
+            shown = fmt_err(err)
+            if limit == "baseline":
+                limit = b.get(key)
+                shown += f" ({base}: {fmt_err(limit)})"
             ok = ratio >= minimum and (limit is None or (err is not None and err <= limit))
-            out.append(f"| {what} | {ratio:.1f}x | {fmt_err(err)} | {'yes' if ok else 'no'} |")
+            out.append(f"| {what} | {ratio:.1f}x | {shown} | {'yes' if ok else 'no'} |")
     for group, members in groups.items():
         by_variant = {m["variant"]: m for m in members}
         glm = by_variant.get("glm", {}).get("ns")

@@ -36,6 +36,23 @@ rota_add_test(dual_quat LIBS glm::glm)
 rota_add_test(interpolate_glm_init LIBS glm::glm)
 rota_add_test(deform)
 rota_add_test(batch)
+# batch.hpp's explicit AVX2 path is compiled only for AVX2 + FMA targets (the presets build for the
+# baseline x86-64): build its tests a second time for x86-64-v3 when this machine can run them.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mfma" ROTA_CXX_HAS_AVX2_FLAGS)
+if(ROTA_CXX_HAS_AVX2_FLAGS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING)
+  try_run(rota_avx2_runs rota_avx2_compiles SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/support/has_avx2.cpp"
+          COMPILE_OUTPUT_VARIABLE rota_avx2_compile_output)
+  if(rota_avx2_compiles AND rota_avx2_runs EQUAL 0)
+    add_executable(test_batch_avx2 test_batch.cpp)
+    target_link_libraries(test_batch_avx2 PRIVATE rota_test_main)
+    target_compile_options(test_batch_avx2 PRIVATE -mavx2 -mfma)
+    target_compile_definitions(test_batch_avx2 PRIVATE ROTA_TEST_EXPECT_AVX2)
+    add_test(NAME batch_avx2 COMMAND test_batch_avx2)
+  else()
+    message(STATUS "rota: this CPU lacks AVX2 or FMA: test batch_avx2 is not built")
+  endif()
+endif()
 # OpenMesh is required by the examples; the tests use it whenever it is there.
 if(NOT TARGET OpenMeshCore)
   find_package(OpenMesh CONFIG QUIET)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Tests of rota/batch.hpp: batch::slerp (per-pair t and shared t) and batch::polar against the
 // scalar functions and a long double reference, with the scalar functions' documented bounds:
-// n = 0, 1, block - 1, block, block + 1 and large random n; pointers off any vector alignment;
+// n = 0, 1, around the block, the SIMD register and the SIMD group sizes, large random n; pointers
+// off any vector alignment;
 // in place; NaN, infinite and out-of-range lanes among good ones; float, double, long double.
 #include <cmath>
 #include <cstddef>
@@ -25,6 +26,29 @@ constexpr L u = rota_test::unit_roundoff<T>;
 
 template <class T>
 constexpr std::size_t block = detail::batch_vectorised<T> ? detail::batch_lanes<T> : 8;
+
+// The explicit SIMD path's register width and its largest group of registers (1 and block
+// without it), whose edges the sizes below straddle.
+#if ROTA_SIMD_AVX2
+template <class T>
+constexpr std::size_t simd_width = [] {
+    if constexpr (detail::batch_vectorised<T>)
+        return detail::simd_of<T>::lanes;
+    else
+        return std::size_t(1);
+}();
+template <class T>
+constexpr std::size_t simd_group = detail::batch_vectorised<T> ? simd_width<T>* detail::batch_simd_registers : block<T>;
+#else
+template <class T>
+constexpr std::size_t simd_width = 1;
+template <class T>
+constexpr std::size_t simd_group = block<T>;
+#endif
+
+#ifdef ROTA_TEST_EXPECT_AVX2
+static_assert(ROTA_SIMD_AVX2 == 1, "this build of the tests must exercise batch.hpp's AVX2 path");
+#endif
 
 template <class T>
 T nan_v() {
@@ -123,8 +147,9 @@ void check_slerp(const quat<T>* a, const quat<T>* b, const T* t, const quat<T>* 
 TEST_CASE_TEMPLATE("batch::slerp equals slerp within its bound for every n around the block size", T,
                    ROTA_TEST_SCALARS) {
     rng g(701);
-    const std::size_t k = block<T>;
-    for (const std::size_t n : {std::size_t(0), std::size_t(1), k - 1, k, k + 1, 2 * k + 3, std::size_t(1000)}) {
+    const std::size_t k = block<T>, w = simd_width<T>, r = simd_group<T>;
+    for (const std::size_t n : {std::size_t(0), std::size_t(1), w - 1 + (w == 1), w, w + 1, k - 1, k, k + 1, 2 * k + 3,
+                                r - 1, r, r + 1, r + w, 2 * r + w + 1, std::size_t(1000)}) {
         CAPTURE(n);
         const slerp_case<T> c = random_pairs<T>(g, n);
         std::vector<quat<T>> out(n, quat<T>{nan_v<T>(), nan_v<T>(), nan_v<T>(), nan_v<T>()});
@@ -190,10 +215,11 @@ TEST_CASE_TEMPLATE("batch::slerp: any alignment and in place (out == a, out == b
 TEST_CASE_TEMPLATE("batch::slerp: NaN, infinite and out-of-range lanes go the scalar way, the others are unharmed", T,
                    ROTA_TEST_SCALARS) {
     rng g(704);
-    const std::size_t n = 4 * block<T> + 7;
+    const std::size_t n = 4 * block<T> + 3 * simd_group<T> + 7;
     slerp_case<T> c = random_pairs<T>(g, n);
     const T inf = std::numeric_limits<T>::infinity();
-    c.t[1] = T(-0.5);  // extrapolation on the libm path
+    c.t[n - simd_group<T> - 2] = T(1) + std::numeric_limits<T>::epsilon();  // just outside
+    c.t[1] = T(-0.5);                                                       // extrapolation on the libm path
     c.t[2] = T(1.5);
     c.t[3] = nan_v<T>();
     c.t[block<T>] = inf;

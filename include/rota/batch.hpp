@@ -37,10 +37,12 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 
 #include "config.hpp"
 #include "detail/polar_newton.hpp"
+#include "detail/simd.hpp"
 #include "detail/slerp_kernel.hpp"
 #include "interpolate.hpp"
 #include "mat.hpp"
@@ -88,11 +90,9 @@ ROTA_FUNC void batch_slerp_run_block(const quat<T>* a, const quat<T>* b, TAt t_a
     }
     T wa[lanes], wb[lanes];
     // The exact kernel's weights for every lane (t taken as it is: lanes outside [0, 1] are redone).
-    for (std::size_t i = 0; i < lanes; ++i) {
-        T d, chord2;
-        slerp_dot_chord(s.ax[i], s.ay[i], s.az[i], s.aw[i], s.bx[i], s.by[i], s.bz[i], s.bw[i], d, chord2);
-        slerp_weights(d, chord2, s.t[i], wa[i], wb[i]);
-    }
+    for (std::size_t i = 0; i < lanes; ++i)
+        slerp_weights_signed<true>(s.ax[i], s.ay[i], s.az[i], s.aw[i], s.bx[i], s.by[i], s.bz[i], s.bw[i], s.t[i],
+                                   wa[i], wb[i]);
     int outside = 0;  // some lane has t outside [0, 1] or NaN: the scalar slerp's libm path
     for (std::size_t i = 0; i < lanes; ++i)
         outside |= static_cast<int>(!(s.t[i] >= T(0))) | static_cast<int>(!(s.t[i] <= T(1)));
@@ -113,14 +113,149 @@ ROTA_FUNC void batch_slerp_run_block(const quat<T>* a, const quat<T>* b, TAt t_a
     }
 }
 
-template <class T, class TAt>
-ROTA_FUNC void batch_slerp_run(const quat<T>* a, const quat<T>* b, TAt t_at, quat<T>* out, std::size_t n) noexcept {
-    constexpr std::size_t lanes = batch_lanes<T>;
-    for (std::size_t base = 0; base < n; base += lanes) {
-        const std::size_t count = n - base < lanes ? n - base : lanes;
-        batch_slerp_run_block(
-            a + base, b + base, [&t_at, base](std::size_t i) { return t_at(base + i); }, out + base, count);
+#if ROTA_SIMD_AVX2
+// The x86-64-v3 path: up to 16 registers of lanes per call (128 floats or 64 doubles; more
+// measured no faster, 4 measured 7% slower), `registers` of them here, t_lanes(i) giving t for the
+// register starting at element i. Four passes, each a short chain of dependent instructions
+// that the processor overlaps across the registers (the whole kernel in one pass, a chain of ~100
+// cycles per register, measured 35% slower: it fills the out-of-order window; three passes, the
+// first two here fused, 7% slower): (1) load and transpose a and b, turn b to a's side (b' = -b
+// where a . b < 0, one xor per component), the chord |a - b'|^2; (2) W^2 from the chord; (3) the
+// weights; (4) wa a + wb b', transposed back and stored. Returns
+// false, having written nothing, when a lane's t is outside [0, 1] or NaN: the caller then takes
+// the portable blocks, which route those lanes to the scalar slerp.
+inline constexpr std::size_t batch_simd_registers = 16;
+
+template <class T, class TLanes>
+ROTA_FUNC bool batch_slerp_simd(const quat<T>* a, const quat<T>* b, TLanes t_lanes, quat<T>* out,
+                                std::size_t registers) noexcept {
+    using V = typename simd_of<T>::type;
+    constexpr std::size_t width = simd_of<T>::lanes;
+    V t[batch_simd_registers];
+    int outside = 0;
+    for (std::size_t g = 0; g < registers; ++g) {
+        t[g] = t_lanes(g * width);
+        outside |= lanes_outside_unit_interval(t[g]);
     }
+    if (outside != 0) return false;
+    alignas(32) T ab[batch_simd_registers][8][width], w2[batch_simd_registers][width];
+    for (std::size_t g = 0; g < registers; ++g) {
+        V ax, ay, az, aw, bx, by, bz, bw;
+        load_quats(a + g * width, ax, ay, az, aw);
+        load_quats(b + g * width, bx, by, bz, bw);
+        const V d = mul_add(ax, bx, ay * by) + mul_add(az, bz, aw * bw);
+        bx = flip_sign_where_negative(bx, d), by = flip_sign_where_negative(by, d);
+        bz = flip_sign_where_negative(bz, d), bw = flip_sign_where_negative(bw, d);
+        const V mx = ax - bx, my = ay - by, mz = az - bz, mw = aw - bw;
+        store_lanes(w2[g], mul_add(mx, mx, my * my) + mul_add(mz, mz, mw * mw));  // the chord, for now
+        store_lanes(ab[g][0], ax), store_lanes(ab[g][1], ay), store_lanes(ab[g][2], az), store_lanes(ab[g][3], aw);
+        store_lanes(ab[g][4], bx), store_lanes(ab[g][5], by), store_lanes(ab[g][6], bz), store_lanes(ab[g][7], bw);
+    }
+    for (std::size_t g = 0; g < registers; ++g) store_lanes(w2[g], slerp_angle_squared(load_aligned(w2[g]), t[g]));
+    alignas(32) T wa[batch_simd_registers][width], wb[batch_simd_registers][width];
+    for (std::size_t g = 0; g < registers; ++g) {
+        V weight_a, weight_b;
+        slerp_weights(load_aligned(w2[g]), t[g], weight_a, weight_b);
+        slerp_exact_ends(t[g], weight_a, weight_b);
+        store_lanes(wa[g], weight_a);
+        store_lanes(wb[g], weight_b);
+    }
+    for (std::size_t g = 0; g < registers; ++g) {
+        const V weight_a = load_aligned(wa[g]), weight_b = load_aligned(wb[g]);
+        const auto component = [&](std::size_t c) {
+            return mul_add(weight_a, load_aligned(ab[g][c]), weight_b * load_aligned(ab[g][c + 4]));
+        };
+        store_quats(out + g * width, component(0), component(1), component(2), component(3));
+    }
+    return true;
+}
+#endif
+
+// Where the t values come from: one per pair, or one for all. at(i) is element i's t; lanes(i),
+// for the SIMD path, t for the register starting at element i.
+template <class T>
+struct batch_t_per_pair {
+    const T* t;
+    [[nodiscard]] ROTA_FUNC T at(std::size_t i) const noexcept { return t[i]; }
+#if ROTA_SIMD_AVX2
+    [[nodiscard]] ROTA_KERNEL typename simd_of<T>::type lanes(std::size_t i) const noexcept {
+        return load_lanes(t + i);
+    }
+#endif
+};
+template <class T>
+struct batch_t_shared {
+    T t;
+    [[nodiscard]] ROTA_FUNC T at(std::size_t) const noexcept { return t; }
+#if ROTA_SIMD_AVX2
+    [[nodiscard]] ROTA_KERNEL typename simd_of<T>::type lanes(std::size_t) const noexcept {
+        return t;
+    }
+#endif
+};
+
+// Elements [first, last) through the portable blocks.
+template <class T, class TSource>
+ROTA_FUNC void batch_slerp_portable(const quat<T>* a, const quat<T>* b, TSource t, quat<T>* out, std::size_t first,
+                                    std::size_t last) noexcept {
+    constexpr std::size_t lanes = batch_lanes<T>;
+    for (std::size_t base = first; base < last; base += lanes) {
+        const std::size_t count = last - base < lanes ? last - base : lanes;
+        batch_slerp_run_block(
+            a + base, b + base, [&t, base](std::size_t i) { return t.at(base + i); }, out + base, count);
+    }
+}
+
+#if ROTA_SIMD_AVX2
+// Elements [base, base + count), count <= one register, through one padded register of the SIMD
+// path (the same code as the others, so that every element's result is the same wherever the
+// register boundaries fall). False, having written nothing, if a t is outside [0, 1] or NaN.
+template <class T, class TSource>
+ROTA_FUNC bool batch_slerp_simd_partial(const quat<T>* a, const quat<T>* b, const TSource& t, quat<T>* out,
+                                        std::size_t base, std::size_t count) noexcept {
+    constexpr std::size_t width = simd_of<T>::lanes;
+    quat<T> in_a[width], in_b[width], result[width];
+    T in_t[width];
+    for (std::size_t i = 0; i < width; ++i) {
+        const std::size_t j = base + (i < count ? i : 0);  // the missing lanes repeat the first
+        in_a[i] = a[j], in_b[i] = b[j], in_t[i] = t.at(j);
+    }
+    if (!batch_slerp_simd(
+            in_a, in_b, [&in_t](std::size_t i) { return load_lanes(in_t + i); }, result, 1))
+        return false;
+    for (std::size_t i = 0; i < count; ++i) out[base + i] = result[i];
+    return true;
+}
+#endif
+
+template <class T, class TSource>
+ROTA_FUNC void batch_slerp_run(const quat<T>* a, const quat<T>* b, TSource t, quat<T>* out, std::size_t n) noexcept {
+#if ROTA_SIMD_AVX2
+    constexpr std::size_t width = simd_of<T>::lanes;
+    std::size_t base = 0;
+    // A load or store that straddles two cache lines costs about two, and half of the 32-byte ones
+    // into a 16-byte-aligned array of float quaternions (std::vector's usual alignment) do. When
+    // most of a, b and out sit 16 bytes off a 32-byte boundary, element 0 goes first on its own and
+    // the registers start on the boundary (measured on 16 Mi pairs at malloc's alignment: 1.9x
+    // faster; in cache 3-7%).
+    const auto off_boundary = [](const void* p) { return int(reinterpret_cast<std::uintptr_t>(p) % 32 == 16); };
+    if (sizeof(quat<T>) == 16 && n > width && off_boundary(a) + off_boundary(b) + off_boundary(out) >= 2 &&
+        batch_slerp_simd_partial(a, b, t, out, 0, 1))
+        base = 1;
+    while (n - base >= width) {
+        const std::size_t left = (n - base) / width;
+        const std::size_t registers = left < batch_simd_registers ? left : batch_simd_registers;
+        const std::size_t end = base + registers * width;
+        if (!batch_slerp_simd(
+                a + base, b + base, [&t, base](std::size_t i) { return t.lanes(base + i); }, out + base, registers))
+            batch_slerp_portable(a, b, t, out, base, end);
+        base = end;
+    }
+    if (base < n && !batch_slerp_simd_partial(a, b, t, out, base, n - base))
+        batch_slerp_portable(a, b, t, out, base, n);
+#else
+    batch_slerp_portable(a, b, t, out, 0, n);
+#endif
 }
 
 // One block of 3x3 matrices in structure-of-arrays form: e[3 c + r][i] is element (r, c) of lane i.
@@ -187,8 +322,7 @@ namespace batch {
 template <class T>
 ROTA_FUNC void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::size_t n) noexcept {
     if constexpr (detail::batch_vectorised<T>) {
-        detail::batch_slerp_run(
-            a, b, [t](std::size_t i) { return t[i]; }, out, n);
+        detail::batch_slerp_run(a, b, detail::batch_t_per_pair<T>{t}, out, n);
     } else {
         for (std::size_t i = 0; i < n; ++i) out[i] = rota::slerp(a[i], b[i], t[i]);
     }
@@ -200,8 +334,7 @@ template <class T>
 ROTA_FUNC void slerp(const quat<T>* a, const quat<T>* b, T t, quat<T>* out, std::size_t n) noexcept {
     if constexpr (detail::batch_vectorised<T>) {
         if (t >= T(0) && t <= T(1)) {
-            detail::batch_slerp_run(
-                a, b, [t](std::size_t) { return t; }, out, n);
+            detail::batch_slerp_run(a, b, detail::batch_t_shared<T>{t}, out, n);
             return;
         }
     }

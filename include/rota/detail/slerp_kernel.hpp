@@ -13,14 +13,14 @@
 // k = |q1 - q2'|^2 = 4 sin^2(W/2), which keeps full relative accuracy for tiny angles, where
 // 1 - cos W does not:
 //   W^2 = k V(k/2),  V(y) = acos^2(1 - y) / (2y) on y in [0, 1] (analytic there: its nearest
-//   singularity is y = 2), one polynomial of 9 (float) or 19 (double) terms.
+//   singularity is y = 2), one polynomial of 8 (float) or 19 (double) terms.
 // (A split form, W^2 = k A(k/4)^2 for W < pi/3 and W = pi/2 - c A(c^2) otherwise, with
 // A(u) = asin(sqrt u) / sqrt u, needs fewer terms but a longer dependency chain: it measured
 // 10-25% slower.)
 // V and S are minimax polynomials fitted for rota with a Remez exchange in 60-digit arithmetic,
 // for relative error (scripts/fit_slerp_polynomials.py; the tables below; docs/interpolation.md).
-// The same expression gives exactly q1 at t = 0 and exactly q2' at t = 1 (S(1 * W^2) / S(W^2)
-// = 1), and the plain lerp weights when W = 0: no branch, no division by zero.
+// The kernels are written once over a lane type (lanes.hpp): scalars here, SIMD registers in
+// batch.hpp's explicit path (simd.hpp).
 #pragma once
 
 #include <cmath>
@@ -29,6 +29,7 @@
 
 #include "../quat.hpp"
 #include "../scalar.hpp"
+#include "lanes.hpp"
 
 namespace rota::detail {
 
@@ -39,16 +40,13 @@ struct slerp_coefficients;
 
 template <>
 struct slerp_coefficients<float> {
-    static constexpr float angle[9] = {1.000000006e+00f, 1.666657473e-01f,  4.446792386e-02f,
-                                       1.405675651e-02f, 6.183666795e-03f,  -1.007976333e-03f,
-                                       5.177146038e-03f, -3.306827200e-03f, 1.464099996e-03f};  // 5.9e-9
+    static constexpr float angle[8] = {9.999999595e-01f,  1.666716353e-01f, 4.434507407e-02f,
+                                       1.503428104e-02f,  2.360772809e-03f, 7.115996258e-03f,
+                                       -4.391842196e-03f, 2.564623365e-03f};  // 4.1e-8
     static constexpr float sinc[4] = {-1.66666596e-01f, 8.33306625e-03f, -1.98096029e-04f,
-                                      2.60578064e-06f};  // relative error 6.1e-9
-    static constexpr float angle_fast[8] = {9.999999595e-01f,  1.666716353e-01f, 4.434507407e-02f,
-                                            1.503428104e-02f,  2.360772809e-03f, 7.115996258e-03f,
-                                            -4.391842196e-03f, 2.564623365e-03f};  // 4.1e-8
-    static constexpr float sinc_fast[4] = {-1.66666596e-01f, 8.33306625e-03f, -1.98096029e-04f,
-                                           2.60578064e-06f};  // the same as sinc
+                                      2.60578064e-06f};     // relative error 6.1e-9
+    static constexpr const float (&angle_fast)[8] = angle;  // the same fit
+    static constexpr const float (&sinc_fast)[4] = sinc;
 };
 
 template <>
@@ -79,6 +77,8 @@ struct has_slerp_kernel : std::false_type {};
 template <class T>
 struct has_slerp_kernel<T, std::void_t<decltype(slerp_coefficients<T>::sinc)>> : std::true_type {};
 
+// ---- polynomials --------------------------------------------------------------------------------
+
 // x^P for P a power of two, by squaring.
 template <std::size_t P, class T>
 [[nodiscard]] ROTA_FUNC constexpr T power_of_two_power(T x) noexcept {
@@ -97,41 +97,50 @@ template <std::size_t P, class T>
 
 // c[B] + c[B+1] x + ... + c[B+N-1] x^(N-1) in Estrin's scheme: the two halves are independent,
 // so the dependency chain is about log2(N) multiply-adds long instead of N (Horner).
-template <std::size_t B, std::size_t N, class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC constexpr T estrin(const T (&c)[M], T x) noexcept {
+template <std::size_t B, std::size_t N, class S, class T, std::size_t M>
+[[nodiscard]] ROTA_FUNC constexpr T estrin(const S (&c)[M], T x) noexcept {
     static_assert(N >= 1 && B + N <= M, "rota::detail::estrin: coefficient range out of bounds");
     if constexpr (N == 1) {
-        return c[B];
+        return T(c[B]);
     } else {
         constexpr std::size_t low = power_of_two_below(N);
-        return estrin<B, low>(c, x) + power_of_two_power<low>(x) * estrin<B + low, N - low>(c, x);
+        return mul_add(power_of_two_power<low>(x), estrin<B + low, N - low>(c, x), estrin<B, low>(c, x));
     }
 }
-template <class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC constexpr T polynomial(const T (&c)[M], T x) noexcept {
+template <class S, class T, std::size_t M>
+[[nodiscard]] ROTA_FUNC constexpr T polynomial(const S (&c)[M], T x) noexcept {
     return estrin<0, M>(c, x);
 }
+// The same polynomial by Horner's rule: fewer operations (no powers of x), a longer chain.
+template <std::size_t B, class S, class T, std::size_t M>
+[[nodiscard]] ROTA_FUNC constexpr T horner(const S (&c)[M], T x) noexcept {
+    if constexpr (B + 1 == M)
+        return T(c[B]);
+    else
+        return mul_add(horner<B + 1>(c, x), x, T(c[B]));
+}
+template <class S, class T, std::size_t M>
+[[nodiscard]] ROTA_FUNC constexpr T polynomial_horner(const S (&c)[M], T x) noexcept {
+    return horner<0>(c, x);
+}
+
+// c[i] 2^-i: the coefficients of p(x / 2) as a polynomial in x (exact: powers of two).
+template <class S, std::size_t M>
+struct halved_argument {
+    S c[M];
+    constexpr explicit halved_argument(const S (&p)[M]) noexcept : c{} {
+        S scale = 1;
+        for (std::size_t i = 0; i < M; ++i, scale *= S(0.5)) c[i] = p[i] * scale;
+    }
+};
+// V(chord2 / 2) as a polynomial in chord2 (the kernels then need no multiplication by 1/2).
+template <class S>
+inline constexpr halved_argument angle_of_chord{slerp_coefficients<S>::angle};
 
 // Pairwise a . b: a shorter dependency chain than the left-to-right sum.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T dot_pairwise(const quat<T>& a, const quat<T>& b) noexcept {
     return (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w);
-}
-// a < b ? a : b: one minss-style instruction, a lane-wise select when vectorised; if either
-// argument is NaN the result is b.
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr T min_of(T a, T b) noexcept {
-    return a < b ? a : b;
-}
-
-// The constant c, computed as c + 0 * x so that compilers cannot treat it as a constant: for
-// finite x it is exactly c (and NaN for NaN x, which propagates anyway). A clamp against a true
-// constant right before arithmetic lets GCC fold that arithmetic on the clamped branch, and then,
-// under the default -ftrapping-math, it cannot if-convert the branch: a loop calling the kernel
-// would not vectorise.
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr T opaque_constant(T c, T x) noexcept {
-    return c + T(0) * x;
 }
 
 // t clamped to [0, 1] without a branch the compiler could specialise (see opaque_constant);
@@ -143,48 +152,57 @@ template <class T>
     return lower > upper ? lower : upper;
 }
 
-// W^2 for the exact kernel from chord2 = min(|a - b|^2, |a + b|^2), clamped by the caller to
-// [0, 2] (its range for unit inputs), so that V is evaluated on its fitted range and finite
-// inputs give finite results; NaN gives NaN.
+// ---- the exact kernel ---------------------------------------------------------------------------
+
+// W^2 for the exact kernel from chord2 = |a - b'|^2, clamped to [0, 2] (its range for unit
+// inputs; the clamp bounds W^2 by (pi/2)^2 for any input, so that V is evaluated on its fitted
+// range and finite inputs give finite results). NaN chord2 gives 2 (NaN inputs propagate through
+// the final combination anyway). `like` is any finite or NaN value of the lane (see
+// opaque_constant).
 template <class T>
-[[nodiscard]] ROTA_FUNC T slerp_angle_squared(T chord2) noexcept {
-    return chord2 * polynomial(slerp_coefficients<T>::angle, T(0.5) * chord2);
-}
-// The same for slerp_fast, from c = |a . b| clamped to [0, 1]: y = 1 - c is half the chord
-// squared for unit inputs.
-template <class T>
-[[nodiscard]] ROTA_FUNC T slerp_angle_squared_fast(T c) noexcept {
-    const T y = T(1) - c;
-    return (y + y) * polynomial(slerp_coefficients<T>::angle_fast, y);
+[[nodiscard]] ROTA_KERNEL T slerp_angle_squared(T chord2, T like) noexcept {
+    using S = typename lane_scalar<T>::type;
+    const T c = min_of(chord2, opaque_constant(T(S(2)), like));
+    return c * polynomial(angle_of_chord<S>.c, c);
 }
 
-template <class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC T sinc_of_sqrt(T z, const T (&sinc)[M]) noexcept {
-    return T(1) + z * polynomial(sinc, z);
+// S(z) = sin(sqrt z) / sqrt z = 1 + z P(z) on z in [0, (pi/2)^2].
+template <class T, class S, std::size_t M>
+[[nodiscard]] ROTA_KERNEL T sinc_of_sqrt(T z, const S (&sinc)[M]) noexcept {
+    return mul_add(z, polynomial_horner(sinc, z), T(S(1)));
 }
 
-// The weights (wa, wb) of slerp(a, b, t) = wa a + wb b for t in [0, 1], shortest path, unit a and
-// b, from d = a . b and chord2 = min(|a - b|^2, |a + b|^2): the exact kernel. wa = 1, wb = 0 at
-// t = 0 and wa = 0, wb = +-1 at t = 1 exactly. Scalars in, scalars out (through references), so
-// that SoA batch code can call it per lane and compilers vectorise the loop (clang does not
-// vectorise through aggregate-returning code).
+// The weights of q = wa a + wb b' for t in [0, 1] from W^2, W the angle between the unit a and
+// b' (b' = +-b on a's side, W <= pi/2):
+//   wa = sin((1 - t) W) / sin W = s S(s^2 W^2) / S(W^2),   s = 1 - t,
+//   wb = sin(t W) / sin W       = t S(t^2 W^2) / S(W^2).
+// One reciprocal of S(W^2) serves both weights: its rounding scales the result's length, not its
+// direction (two divisions round independently and turn it: 15% more angle error in float). At
+// t = 0 and t = 1 the zero weight is exact (the factor t or s) and the other is within an ulp of
+// 1; callers that promise exact ends set it (slerp_exact_ends, or a branch). W = 0 gives the plain
+// lerp weights: no branch, no division by zero.
 template <class T>
-ROTA_KERNEL void slerp_weights(T d, T chord2, T t, T& wa, T& wb) noexcept {
-    using k = slerp_coefficients<T>;
-    // At most 2 = 4 sin^2(pi/4) for unit inputs; the clamp bounds W^2 by (pi/2)^2 for any input.
-    const T w2 = slerp_angle_squared(min_of(chord2, opaque_constant(T(2), d)));
-    const T s = T(1) - t;
-    const T sa = sinc_of_sqrt(s * s * w2, k::sinc), sb = sinc_of_sqrt(t * t * w2, k::sinc);
-    const T sw = sinc_of_sqrt(w2, k::sinc);  // >= 2/pi: never zero
-    wa = s * sa / sw;
-    wb = std::copysign(t, d) * sb / sw;  // the sign of the dot product flips b: the short way
+ROTA_KERNEL void slerp_weights(T w2, T t, T& wa, T& wb) noexcept {
+    using S = typename lane_scalar<T>::type;
+    using k = slerp_coefficients<S>;
+    const T one = T(S(1));
+    const T s = one - t;
+    const T inv = one / sinc_of_sqrt(w2, k::sinc);  // S(W^2) >= 2/pi: never zero
+    wa = s * sinc_of_sqrt(s * s * w2, k::sinc) * inv;
+    wb = t * sinc_of_sqrt(t * t * w2, k::sinc) * inv;
+}
+// wa = 1 exactly at t = 0 and wb = 1 exactly at t = 1, without a branch (for loops over lanes).
+template <class T>
+ROTA_KERNEL void slerp_exact_ends(T t, T& wa, T& wb) noexcept {
+    using S = typename lane_scalar<T>::type;
+    wa = snap_where(t == T(S(0)), T(S(1)), wa);
+    wb = snap_where(t == T(S(1)), T(S(1)), wb);
 }
 
-// slerp(a, b, t) for t in [0, 1] with the exact kernel: exactly a at t = 0 and exactly +-b at
-// t = 1. Callers route t outside [0, 1] to slerp_arc.
 // The inputs of slerp_weights from the components of a and b: d = a . b and chord2 =
 // min(|a - b|^2, |a + b|^2), the chord on the short side (|a - b| when a . b >= 0, |a + b|
-// otherwise). Written on scalars, pairwise sums (short dependency chains), for SoA lanes too.
+// otherwise). Pairwise sums (short dependency chains). On scalars two chords cost less than
+// flipping b first (four multiplies); the SIMD path flips b with one xor per component instead.
 template <class T>
 ROTA_KERNEL void slerp_dot_chord(T ax, T ay, T az, T aw, T bx, T by, T bz, T bw, T& d, T& chord2) noexcept {
     d = (ax * bx + ay * by) + (az * bz + aw * bw);
@@ -193,18 +211,43 @@ ROTA_KERNEL void slerp_dot_chord(T ax, T ay, T az, T aw, T bx, T by, T bz, T bw,
     chord2 = min_of((mx * mx + my * my) + (mz * mz + mw * mw), (px * px + py * py) + (pz * pz + pw * pw));
 }
 
+// The exact kernel's weights of q = wa a + wb b for t in [0, 1] (b as given: wb carries the sign
+// of a . b), with the ends set exactly when ExactEnds.
+template <bool ExactEnds, class T>
+ROTA_KERNEL void slerp_weights_signed(T ax, T ay, T az, T aw, T bx, T by, T bz, T bw, T t, T& wa, T& wb) noexcept {
+    T d, chord2;
+    slerp_dot_chord(ax, ay, az, aw, bx, by, bz, bw, d, chord2);
+    slerp_weights(slerp_angle_squared(chord2, d), t, wa, wb);
+    if constexpr (ExactEnds) slerp_exact_ends(t, wa, wb);
+    wb = std::copysign(wb, d);  // the sign of the dot product flips b: the short way
+}
+
+// slerp(a, b, t) for t in [0, 1] with the exact kernel: exactly a at t = 0 and exactly +-b at
+// t = 1 (two branches that a loop over a curve predicts; as arithmetic they cost 15% of the call).
+// Callers route t outside [0, 1] to slerp_arc.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
-    T d, chord2, wa, wb;
-    slerp_dot_chord(a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, d, chord2);
-    slerp_weights(d, chord2, t, wa, wb);
+    if (t == T(0)) return a;
+    if (t == T(1)) return std::signbit(dot_pairwise(a, b)) ? -b : b;
+    T wa, wb;
+    slerp_weights_signed<false>(a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, t, wa, wb);
     return {wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
+}
+
+// ---- slerp_fast ---------------------------------------------------------------------------------
+
+// slerp_fast's W^2 from c = |a . b| clamped to [0, 1]: y = 1 - c is half the chord squared for
+// unit inputs.
+template <class T>
+[[nodiscard]] ROTA_FUNC T slerp_angle_squared_fast(T c) noexcept {
+    const T y = T(1) - c;
+    return (y + y) * polynomial(slerp_coefficients<T>::angle_fast, y);
 }
 
 // slerp_fast's weights: the same formula with 1 - |a . b| in place of the chord (which does not
 // change the result's accuracy: the ratio S(t^2 W^2) / S(W^2) depends on W^2 only to second
-// order), one reciprocal instead of two divisions, and shorter polynomials. Endpoints are not
-// exact (a few ulps off).
+// order), one reciprocal, shorter polynomials, and no correction of s or of the ends (which are
+// a few ulps off).
 template <class T>
 ROTA_KERNEL void slerp_fast_weights(T d, T t, T& wa, T& wb) noexcept {
     using k = slerp_coefficients<T>;

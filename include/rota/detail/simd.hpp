@@ -1,0 +1,212 @@
+// SPDX-License-Identifier: MIT
+// rota/detail/simd.hpp: the explicit SIMD types behind batch.hpp's x86-64-v3 path, chosen at
+// compile time: they exist when the compiler targets AVX2 and FMA (-march=x86-64-v3, haswell,
+// znver1 or later, or -mavx2 -mfma) with g++ or clang++ and ROTA_NO_SIMD is not defined; then
+// ROTA_SIMD_AVX2 is 1, otherwise 0 and batch.hpp uses its portable loops alone.
+//
+//   f32x8, f64x4    8 floats / 4 doubles in one AVX register, with + - * / and the lane helpers
+//                   of slerp_kernel.hpp (min_of, mul_add, snap_where, opaque_constant), so that
+//                   the very kernels written for scalars run on them.
+//   load_quats / store_quats   8 float (4 double) quaternions, x y z w each, to and from one
+//                   register per component (a 4 x 4 transpose in registers; float lanes come out
+//                   in the order 0 2 4 6 1 3 5 7, and load_lanes puts t in the same order).
+//   flip_sign_where_negative(x, d)   x with its sign flipped in the lanes where d's sign bit is set.
+//
+// Not public API: the types carry no guarantees beyond what batch.hpp needs.
+#pragma once
+
+#include "../config.hpp"
+
+#if !defined(ROTA_NO_SIMD) && defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
+#define ROTA_SIMD_AVX2 1
+#include <immintrin.h>
+
+#include "../quat.hpp"
+#include "lanes.hpp"
+
+namespace rota::detail {
+
+struct f32x8 {
+    __m256 v;
+    f32x8() = default;
+    ROTA_KERNEL f32x8(float s) noexcept : v(_mm256_set1_ps(s)) {}  // NOLINT: scalars broadcast, as in the kernels
+    ROTA_KERNEL explicit f32x8(__m256 x) noexcept : v(x) {}
+};
+struct f64x4 {
+    __m256d v;
+    f64x4() = default;
+    ROTA_KERNEL f64x4(double s) noexcept : v(_mm256_set1_pd(s)) {}  // NOLINT: scalars broadcast
+    ROTA_KERNEL explicit f64x4(__m256d x) noexcept : v(x) {}
+};
+// A lane mask (all ones or all zeros per lane), the result of a comparison.
+struct f32x8_mask {
+    __m256 v;
+};
+struct f64x4_mask {
+    __m256d v;
+};
+
+template <>
+struct lane_scalar<f32x8> {
+    using type = float;
+};
+template <>
+struct lane_scalar<f64x4> {
+    using type = double;
+};
+
+template <class T>
+struct simd_of;
+template <>
+struct simd_of<float> {
+    using type = f32x8;
+    static constexpr std::size_t lanes = 8;
+};
+template <>
+struct simd_of<double> {
+    using type = f64x4;
+    static constexpr std::size_t lanes = 4;
+};
+
+// Arithmetic through the compilers' vector extensions (the __m256 types are GCC/clang vectors).
+#define ROTA_SIMD_OPERATORS(V)                                    \
+    ROTA_KERNEL V operator+(V a, V b) noexcept {                  \
+        return V(a.v + b.v);                                      \
+    }                                                             \
+    ROTA_KERNEL V operator-(V a, V b) noexcept {                  \
+        return V(a.v - b.v);                                      \
+    }                                                             \
+    ROTA_KERNEL V operator*(V a, V b) noexcept {                  \
+        return V(a.v * b.v);                                      \
+    }                                                             \
+    ROTA_KERNEL V operator/(V a, V b) noexcept {                  \
+        return V(a.v / b.v);                                      \
+    }                                                             \
+    ROTA_KERNEL V opaque_constant(V c, V) noexcept {              \
+        return c;                                                 \
+    } /* no folding to guard */                                   \
+    ROTA_KERNEL V snap_where(V##_mask m, V value, V x) noexcept { \
+        return select_lanes(m, value, x);                         \
+    }
+ROTA_KERNEL f32x8 select_lanes(f32x8_mask m, f32x8 value, f32x8 x) noexcept {
+    return f32x8(_mm256_blendv_ps(x.v, value.v, m.v));
+}
+ROTA_KERNEL f64x4 select_lanes(f64x4_mask m, f64x4 value, f64x4 x) noexcept {
+    return f64x4(_mm256_blendv_pd(x.v, value.v, m.v));
+}
+ROTA_SIMD_OPERATORS(f32x8)
+ROTA_SIMD_OPERATORS(f64x4)
+#undef ROTA_SIMD_OPERATORS
+
+ROTA_KERNEL f32x8_mask operator==(f32x8 a, f32x8 b) noexcept {
+    return {_mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ)};
+}
+ROTA_KERNEL f64x4_mask operator==(f64x4 a, f64x4 b) noexcept {
+    return {_mm256_cmp_pd(a.v, b.v, _CMP_EQ_OQ)};
+}
+// a < b ? a : b per lane (vminps returns its second operand when either is NaN, as the scalar form).
+ROTA_KERNEL f32x8 min_of(f32x8 a, f32x8 b) noexcept {
+    return f32x8(_mm256_min_ps(a.v, b.v));
+}
+ROTA_KERNEL f64x4 min_of(f64x4 a, f64x4 b) noexcept {
+    return f64x4(_mm256_min_pd(a.v, b.v));
+}
+ROTA_KERNEL f32x8 mul_add(f32x8 a, f32x8 b, f32x8 c) noexcept {
+    return f32x8(_mm256_fmadd_ps(a.v, b.v, c.v));
+}
+ROTA_KERNEL f64x4 mul_add(f64x4 a, f64x4 b, f64x4 c) noexcept {
+    return f64x4(_mm256_fmadd_pd(a.v, b.v, c.v));
+}
+ROTA_KERNEL f32x8 flip_sign_where_negative(f32x8 x, f32x8 d) noexcept {
+    return f32x8(_mm256_xor_ps(x.v, _mm256_and_ps(d.v, _mm256_set1_ps(-0.0f))));
+}
+ROTA_KERNEL f64x4 flip_sign_where_negative(f64x4 x, f64x4 d) noexcept {
+    return f64x4(_mm256_xor_pd(x.v, _mm256_and_pd(d.v, _mm256_set1_pd(-0.0))));
+}
+// Lanes where !(0 <= t <= 1) (t outside [0, 1] or NaN), as a bit per lane.
+ROTA_KERNEL int lanes_outside_unit_interval(f32x8 t) noexcept {
+    const __m256 inside = _mm256_and_ps(_mm256_cmp_ps(t.v, _mm256_setzero_ps(), _CMP_GE_OQ),
+                                        _mm256_cmp_ps(t.v, _mm256_set1_ps(1.0f), _CMP_LE_OQ));
+    return _mm256_movemask_ps(inside) ^ 0xff;
+}
+ROTA_KERNEL int lanes_outside_unit_interval(f64x4 t) noexcept {
+    const __m256d inside = _mm256_and_pd(_mm256_cmp_pd(t.v, _mm256_setzero_pd(), _CMP_GE_OQ),
+                                         _mm256_cmp_pd(t.v, _mm256_set1_pd(1.0), _CMP_LE_OQ));
+    return _mm256_movemask_pd(inside) ^ 0xf;
+}
+
+// 8 float quaternions q[0..8) -> one register per component, lanes in the order 0 2 4 6 1 3 5 7
+// (two unpack stages, no cross-lane shuffle; store_quats undoes it).
+ROTA_KERNEL void load_quats(const quat<float>* q, f32x8& x, f32x8& y, f32x8& z, f32x8& w) noexcept {
+    const float* p = &q->x;
+    const __m256 r0 = _mm256_loadu_ps(p), r1 = _mm256_loadu_ps(p + 8);
+    const __m256 r2 = _mm256_loadu_ps(p + 16), r3 = _mm256_loadu_ps(p + 24);
+    const __m256d xy02 = _mm256_castps_pd(_mm256_unpacklo_ps(r0, r1)),
+                  zw02 = _mm256_castps_pd(_mm256_unpackhi_ps(r0, r1));
+    const __m256d xy46 = _mm256_castps_pd(_mm256_unpacklo_ps(r2, r3)),
+                  zw46 = _mm256_castps_pd(_mm256_unpackhi_ps(r2, r3));
+    x.v = _mm256_castpd_ps(_mm256_unpacklo_pd(xy02, xy46));
+    y.v = _mm256_castpd_ps(_mm256_unpackhi_pd(xy02, xy46));
+    z.v = _mm256_castpd_ps(_mm256_unpacklo_pd(zw02, zw46));
+    w.v = _mm256_castpd_ps(_mm256_unpackhi_pd(zw02, zw46));
+}
+ROTA_KERNEL void store_quats(quat<float>* q, f32x8 x, f32x8 y, f32x8 z, f32x8 w) noexcept {
+    float* p = &q->x;
+    const __m256d xy0 = _mm256_castps_pd(_mm256_unpacklo_ps(x.v, y.v)),
+                  xy1 = _mm256_castps_pd(_mm256_unpackhi_ps(x.v, y.v));
+    const __m256d zw0 = _mm256_castps_pd(_mm256_unpacklo_ps(z.v, w.v)),
+                  zw1 = _mm256_castps_pd(_mm256_unpackhi_ps(z.v, w.v));
+    _mm256_storeu_ps(p, _mm256_castpd_ps(_mm256_unpacklo_pd(xy0, zw0)));
+    _mm256_storeu_ps(p + 8, _mm256_castpd_ps(_mm256_unpackhi_pd(xy0, zw0)));
+    _mm256_storeu_ps(p + 16, _mm256_castpd_ps(_mm256_unpacklo_pd(xy1, zw1)));
+    _mm256_storeu_ps(p + 24, _mm256_castpd_ps(_mm256_unpackhi_pd(xy1, zw1)));
+}
+// 8 consecutive floats in load_quats' lane order.
+ROTA_KERNEL f32x8 load_lanes(const float* t) noexcept {
+    return f32x8(_mm256_permutevar8x32_ps(_mm256_loadu_ps(t), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
+}
+
+// 4 double quaternions -> one register per component, lanes in order.
+ROTA_KERNEL void load_quats(const quat<double>* q, f64x4& x, f64x4& y, f64x4& z, f64x4& w) noexcept {
+    const double* p = &q->x;
+    const __m256d r0 = _mm256_loadu_pd(p), r1 = _mm256_loadu_pd(p + 4);
+    const __m256d r2 = _mm256_loadu_pd(p + 8), r3 = _mm256_loadu_pd(p + 12);
+    const __m256d xz01 = _mm256_unpacklo_pd(r0, r1), yw01 = _mm256_unpackhi_pd(r0, r1);
+    const __m256d xz23 = _mm256_unpacklo_pd(r2, r3), yw23 = _mm256_unpackhi_pd(r2, r3);
+    x.v = _mm256_permute2f128_pd(xz01, xz23, 0x20);
+    z.v = _mm256_permute2f128_pd(xz01, xz23, 0x31);
+    y.v = _mm256_permute2f128_pd(yw01, yw23, 0x20);
+    w.v = _mm256_permute2f128_pd(yw01, yw23, 0x31);
+}
+ROTA_KERNEL void store_quats(quat<double>* q, f64x4 x, f64x4 y, f64x4 z, f64x4 w) noexcept {
+    double* p = &q->x;
+    const __m256d xz01 = _mm256_permute2f128_pd(x.v, z.v, 0x20), xz23 = _mm256_permute2f128_pd(x.v, z.v, 0x31);
+    const __m256d yw01 = _mm256_permute2f128_pd(y.v, w.v, 0x20), yw23 = _mm256_permute2f128_pd(y.v, w.v, 0x31);
+    _mm256_storeu_pd(p, _mm256_unpacklo_pd(xz01, yw01));
+    _mm256_storeu_pd(p + 4, _mm256_unpackhi_pd(xz01, yw01));
+    _mm256_storeu_pd(p + 8, _mm256_unpacklo_pd(xz23, yw23));
+    _mm256_storeu_pd(p + 12, _mm256_unpackhi_pd(xz23, yw23));
+}
+ROTA_KERNEL f64x4 load_lanes(const double* t) noexcept {
+    return f64x4(_mm256_loadu_pd(t));
+}
+
+// Aligned spill slots for the batch passes.
+ROTA_KERNEL void store_lanes(float* p, f32x8 x) noexcept {
+    _mm256_store_ps(p, x.v);
+}
+ROTA_KERNEL void store_lanes(double* p, f64x4 x) noexcept {
+    _mm256_store_pd(p, x.v);
+}
+ROTA_KERNEL f32x8 load_aligned(const float* p) noexcept {
+    return f32x8(_mm256_load_ps(p));
+}
+ROTA_KERNEL f64x4 load_aligned(const double* p) noexcept {
+    return f64x4(_mm256_load_pd(p));
+}
+
+}  // namespace rota::detail
+
+#else
+#define ROTA_SIMD_AVX2 0
+#endif
