@@ -262,7 +262,7 @@ ROTA_FUNC void batch_slerp_run(const quat<T>* a, const quat<T>* b, TSource t, qu
 template <class T>
 struct batch_mat3_block {
     static constexpr std::size_t lanes = batch_lanes<T>;
-    T e[9][lanes];
+    alignas(32) T e[9][lanes];
 
     [[nodiscard]] ROTA_FUNC mat3<T> get(std::size_t i) const noexcept {
         return mat3<T>::from_cols({e[0][i], e[1][i], e[2][i]}, {e[3][i], e[4][i], e[5][i]},
@@ -279,9 +279,26 @@ template <class T>
 ROTA_FUNC void batch_polar_run_block(const mat3<T>* m, polar_result<T>* out, std::size_t count) noexcept {
     constexpr std::size_t lanes = batch_lanes<T>;
     batch_mat3_block<T> in, y, stretch;
-    T sign[lanes];
+    alignas(32) T sign[lanes];
     int fast[lanes];
-    for (std::size_t i = 0; i < lanes; ++i) in.set(i, m[i < count ? i : 0]);  // a partial block repeats m[0]
+    // float records in and out by 8 x 8 transposes (element-wise copies cost a quarter of the
+    // block's time), for whole blocks; a partial block repeats m[0] in its missing lanes.
+    bool transposed = false;
+#if ROTA_SIMD_AVX2
+    if constexpr (std::is_same_v<T, float> && sizeof(mat3<T>) == 9 * sizeof(T) &&
+                  sizeof(polar_result<T>) == 19 * sizeof(T)) {
+        if (count == lanes) {
+            for (std::size_t c = 0; c < lanes; c += 8) {
+                float* const rows[9] = {in.e[0] + c, in.e[1] + c, in.e[2] + c, in.e[3] + c, in.e[4] + c,
+                                        in.e[5] + c, in.e[6] + c, in.e[7] + c, in.e[8] + c};
+                load_records<9>(&m[c].col[0].x, rows);
+            }
+            transposed = true;
+        }
+    }
+#endif
+    if (!transposed)
+        for (std::size_t i = 0; i < lanes; ++i) in.set(i, m[i < count ? i : 0]);
     // Step 0 and stage 0 (polar_newton.hpp), then every further stage over all the lanes, then the
     // factors: loops without branches over the lanes, which compilers vectorise.
     int all_fast = 1;
@@ -306,7 +323,22 @@ ROTA_FUNC void batch_polar_run_block(const mat3<T>* m, polar_result<T>* out, std
         y.set(i, r);
         stretch.set(i, s);
     }
-    for (std::size_t i = 0; i < count; ++i) out[i] = {y.get(i), stretch.get(i), sign[i]};
+#if ROTA_SIMD_AVX2
+    if constexpr (std::is_same_v<T, float>) {
+        if (transposed) {
+            for (std::size_t c = 0; c < lanes; c += 8) {
+                const float* const rows[19] = {y.e[0] + c,       y.e[1] + c,       y.e[2] + c,       y.e[3] + c,
+                                               y.e[4] + c,       y.e[5] + c,       y.e[6] + c,       y.e[7] + c,
+                                               y.e[8] + c,       stretch.e[0] + c, stretch.e[1] + c, stretch.e[2] + c,
+                                               stretch.e[3] + c, stretch.e[4] + c, stretch.e[5] + c, stretch.e[6] + c,
+                                               stretch.e[7] + c, stretch.e[8] + c, sign + c};
+                store_records<19>(rows, &out[c].rotation.col[0].x);
+            }
+        }
+    }
+#endif
+    if (!transposed)
+        for (std::size_t i = 0; i < count; ++i) out[i] = {y.get(i), stretch.get(i), sign[i]};
     if (all_fast == 0) {  // singular, numerically singular, zero or non-finite: the SVD, as polar() does
         for (std::size_t i = 0; i < count; ++i)
             if (fast[i] == 0) out[i] = polar_svd(in.get(i));

@@ -11,6 +11,8 @@
 //                   register per component (a 4 x 4 transpose in registers; float lanes come out
 //                   in the order 0 2 4 6 1 3 5 7, and load_lanes puts t in the same order).
 //   flip_sign_where_negative(x, d)   x with its sign flipped in the lanes where d's sign bit is set.
+//   load_records / store_records     8 records of n floats (a mat3, a polar_result) to and from one
+//                   8-lane row per field, by 8 x 8 transposes.
 //
 // Not public API: the types carry no guarantees beyond what batch.hpp needs.
 #pragma once
@@ -21,10 +23,17 @@
 #define ROTA_SIMD_AVX2 1
 #include <immintrin.h>
 
+#include <cstddef>
+#include <cstdint>
+
 #include "../quat.hpp"
 #include "lanes.hpp"
 
 namespace rota::detail {
+
+// Fully unroll the next loop (fixed, small trip counts over register arrays, which would otherwise
+// live in memory: GCC's -O2 does not unroll them itself).
+#define ROTA_UNROLL _Pragma("GCC unroll 16")
 
 struct f32x8 {
     __m256 v;
@@ -189,6 +198,67 @@ ROTA_KERNEL void store_quats(quat<double>* q, f64x4 x, f64x4 y, f64x4 z, f64x4 w
 }
 ROTA_KERNEL f64x4 load_lanes(const double* t) noexcept {
     return f64x4(_mm256_loadu_pd(t));
+}
+
+// The 8 x 8 transpose of r[0..8) in place (r[i] lane j <-> r[j] lane i).
+ROTA_KERNEL void transpose8(__m256 (&r)[8]) noexcept {
+    __m256 t[8], u[8];
+    ROTA_UNROLL for (int i = 0; i < 8; i += 2) {
+        t[i] = _mm256_unpacklo_ps(r[i], r[i + 1]);
+        t[i + 1] = _mm256_unpackhi_ps(r[i], r[i + 1]);
+    }
+    ROTA_UNROLL for (int i = 0; i < 8; i += 4) {
+        u[i] = _mm256_shuffle_ps(t[i], t[i + 2], 0x44);
+        u[i + 1] = _mm256_shuffle_ps(t[i], t[i + 2], 0xee);
+        u[i + 2] = _mm256_shuffle_ps(t[i + 1], t[i + 3], 0x44);
+        u[i + 3] = _mm256_shuffle_ps(t[i + 1], t[i + 3], 0xee);
+    }
+    ROTA_UNROLL for (int i = 0; i < 4; ++i) {
+        r[i] = _mm256_permute2f128_ps(u[i], u[i + 4], 0x20);
+        r[i + 4] = _mm256_permute2f128_ps(u[i], u[i + 4], 0x31);
+    }
+}
+
+// Records of `Fields` floats (9 for a mat3, 19 for a polar_result), 8 of them from `records`, to
+// one 8-lane row per field (rows[k][j] = field k of record j), and back. The loads and stores are
+// 32 bytes wide, 8 fields at a time (masked for the last fields), and never touch memory outside
+// the 8 records.
+template <std::size_t Fields>
+ROTA_KERNEL __m256i first_lanes_mask(std::size_t k0) noexcept {
+    alignas(32) std::int32_t mask[8];
+    ROTA_UNROLL for (std::size_t k = 0; k < 8; ++k) mask[k] = k0 + k < Fields ? -1 : 0;
+    return _mm256_load_si256(reinterpret_cast<const __m256i*>(mask));
+}
+template <std::size_t Fields>
+ROTA_KERNEL void load_records(const float* records, float* const (&rows)[Fields]) noexcept {
+    ROTA_UNROLL for (std::size_t k0 = 0; k0 < Fields; k0 += 8) {
+        __m256 r[8];
+        if (k0 + 8 <= Fields) {
+            ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) r[j] = _mm256_loadu_ps(records + j * Fields + k0);
+        } else {
+            const __m256i m = first_lanes_mask<Fields>(k0);
+            ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) r[j] = _mm256_maskload_ps(records + j * Fields + k0, m);
+        }
+        transpose8(r);
+        ROTA_UNROLL for (std::size_t k = 0; k < 8; ++k) {
+            if (k0 + k < Fields) _mm256_storeu_ps(rows[k0 + k], r[k]);
+        }
+    }
+}
+template <std::size_t Fields>
+ROTA_KERNEL void store_records(const float* const (&rows)[Fields], float* records) noexcept {
+    ROTA_UNROLL for (std::size_t k0 = 0; k0 < Fields; k0 += 8) {
+        __m256 r[8];
+        ROTA_UNROLL for (std::size_t k = 0; k < 8; ++k) r[k] =
+            k0 + k < Fields ? _mm256_loadu_ps(rows[k0 + k]) : _mm256_setzero_ps();
+        transpose8(r);
+        if (k0 + 8 <= Fields) {
+            ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) _mm256_storeu_ps(records + j * Fields + k0, r[j]);
+        } else {
+            const __m256i m = first_lanes_mask<Fields>(k0);
+            ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) _mm256_maskstore_ps(records + j * Fields + k0, m, r[j]);
+        }
+    }
 }
 
 // Aligned spill slots for the batch passes.
