@@ -182,34 +182,37 @@ TEST_CASE_TEMPLATE("batch::slerp on 10^5 random pairs: the scalar bound, and the
 
 TEST_CASE_TEMPLATE("batch::slerp: any alignment and in place (out == a, out == b)", T, ROTA_TEST_SCALARS) {
     rng g(703);
-    const std::size_t n = 3 * block<T> + 5;
-    const slerp_case<T> c = random_pairs<T>(g, n + 3);
-    std::vector<quat<T>> reference(n);
-    batch::slerp(c.a.data(), c.b.data(), c.t.data(), reference.data(), n);
-    // every pointer shifted by 1, 2, 3 elements (4-byte steps for t): none on a 32-byte boundary
-    // in common with the others
-    for (std::size_t shift = 1; shift <= 3; ++shift) {
-        CAPTURE(shift);
-        std::vector<quat<T>> a(c.a.begin(), c.a.end()), b(c.b.begin(), c.b.end()), out(n + 3);
-        std::vector<T> t(c.t.begin(), c.t.end());
-        for (std::size_t i = n; i-- > 0;) {  // move the data up by shift
-            a[i + shift] = c.a[i];
-            b[i + (shift + 1) % 4] = c.b[i];
-            t[i + 4 - shift] = c.t[i];
+    // a short array, and one long enough for the SIMD path's alignment peel (n >= 4096)
+    for (const std::size_t n : {3 * block<T> + 5, std::size_t(4096) + 2 * block<T> + 3}) {
+        CAPTURE(n);
+        const slerp_case<T> c = random_pairs<T>(g, n + 3);
+        std::vector<quat<T>> reference(n);
+        batch::slerp(c.a.data(), c.b.data(), c.t.data(), reference.data(), n);
+        // every pointer shifted by 1, 2, 3 elements (4-byte steps for t): none on a 32-byte boundary
+        // in common with the others
+        for (std::size_t shift = 1; shift <= 3; ++shift) {
+            CAPTURE(shift);
+            std::vector<quat<T>> a(c.a.begin(), c.a.end()), b(c.b.begin(), c.b.end()), out(n + 3);
+            std::vector<T> t(c.t.begin(), c.t.end());
+            for (std::size_t i = n; i-- > 0;) {  // move the data up by shift
+                a[i + shift] = c.a[i];
+                b[i + (shift + 1) % 4] = c.b[i];
+                t[i + 4 - shift] = c.t[i];
+            }
+            batch::slerp(a.data() + shift, b.data() + (shift + 1) % 4, t.data() + 4 - shift, out.data() + 4 - shift, n);
+            std::size_t mismatches = 0;
+            for (std::size_t i = 0; i < n; ++i)
+                if (!same(out[i + 4 - shift], reference[i])) ++mismatches;
+            CHECK(mismatches == 0);  // the same code on the same values: alignment changes nothing
         }
-        batch::slerp(a.data() + shift, b.data() + (shift + 1) % 4, t.data() + 4 - shift, out.data() + 4 - shift, n);
+        // in place: the results equal the out-of-place ones
+        std::vector<quat<T>> a = c.a, b = c.b;
+        batch::slerp(a.data(), c.b.data(), c.t.data(), a.data(), n);
+        batch::slerp(c.a.data(), b.data(), c.t.data(), b.data(), n);
         std::size_t mismatches = 0;
-        for (std::size_t i = 0; i < n; ++i)
-            if (!same(out[i + 4 - shift], reference[i])) ++mismatches;
-        CHECK(mismatches == 0);  // the same code on the same values: alignment changes nothing
+        for (std::size_t i = 0; i < n; ++i) mismatches += !same(a[i], reference[i]) + !same(b[i], reference[i]);
+        CHECK(mismatches == 0);
     }
-    // in place: the results equal the out-of-place ones
-    std::vector<quat<T>> a = c.a, b = c.b;
-    batch::slerp(a.data(), c.b.data(), c.t.data(), a.data(), n);
-    batch::slerp(c.a.data(), b.data(), c.t.data(), b.data(), n);
-    std::size_t mismatches = 0;
-    for (std::size_t i = 0; i < n; ++i) mismatches += !same(a[i], reference[i]) + !same(b[i], reference[i]);
-    CHECK(mismatches == 0);
 }
 
 TEST_CASE_TEMPLATE("batch::slerp: NaN, infinite and out-of-range lanes go the scalar way, the others are unharmed", T,
@@ -235,7 +238,10 @@ TEST_CASE_TEMPLATE("batch::slerp: NaN, infinite and out-of-range lanes go the sc
     CHECK(std::isnan(out[block<T> + 2].x));
     batch::slerp(c.a.data() + n - 1, c.b.data() + n - 1, c.t.data() + n - 1, out.data() + n - 1, 1);
     CHECK(is_finite(out[n - 1]));
-    CHECK(same(out[n - 1], slerp(c.a[n - 1], c.b[n - 1], c.t[n - 1])));
+    // the same formula as the scalar kernel's, up to rounding (the SIMD path evaluates V by Horner's
+    // rule, the scalar one by Estrin's): a few ulps of the unit b
+    const quat<T> scalar = slerp(c.a[n - 1], c.b[n - 1], c.t[n - 1]);
+    CHECK(ld(norm(out[n - 1] - scalar)) <= 16 * u<T>);
 }
 
 TEST_CASE_TEMPLATE("batch::slerp with one t for every pair", T, ROTA_TEST_SCALARS) {

@@ -234,12 +234,12 @@ ROTA_FUNC void batch_slerp_run(const quat<T>* a, const quat<T>* b, TSource t, qu
     constexpr std::size_t width = simd_of<T>::lanes;
     std::size_t base = 0;
     // A load or store that straddles two cache lines costs about two, and half of the 32-byte ones
-    // into a 16-byte-aligned array of float quaternions (std::vector's usual alignment) do. When
-    // most of a, b and out sit 16 bytes off a 32-byte boundary, element 0 goes first on its own and
-    // the registers start on the boundary (measured on 16 Mi pairs at malloc's alignment: 1.9x
-    // faster; in cache 3-7%).
+    // into a 16-byte-aligned array of float quaternions (malloc's usual alignment) do. For arrays
+    // beyond the first-level cache, when most of a, b and out sit 16 bytes off a 32-byte boundary,
+    // element 0 goes first on its own and the registers start on the boundary: 1.9x faster on
+    // 16 Mi pairs (in cache it measured no gain: the extra partial registers eat it).
     const auto off_boundary = [](const void* p) { return int(reinterpret_cast<std::uintptr_t>(p) % 32 == 16); };
-    if (sizeof(quat<T>) == 16 && n > width && off_boundary(a) + off_boundary(b) + off_boundary(out) >= 2 &&
+    if (sizeof(quat<T>) == 16 && n >= 4096 && off_boundary(a) + off_boundary(b) + off_boundary(out) >= 2 &&
         batch_slerp_simd_partial(a, b, t, out, 0, 1))
         base = 1;
     while (n - base >= width) {

@@ -6,6 +6,11 @@
 //   ROTA_KERNEL   ROTA_FUNC plus always_inline (g++, clang++), on the per-element kernels in
 //                 rota/detail that batch.hpp runs per SIMD lane: a call left in a loop (GCC's -O2
 //                 size limits keep large functions out of line) stops the loop from vectorising.
+//   ROTA_SIMD_AVX2  1 when batch.hpp compiles its explicit AVX2 path (g++ or clang++ targeting
+//                 AVX2 and FMA, e.g. -march=x86-64-v3), else 0. Define ROTA_NO_SIMD to keep the
+//                 portable loops only (the results stay within the same bounds).
+//   ROTA_UNROLL   before a loop in rota/detail: unroll it fully (fixed trip counts over register
+//                 arrays, which GCC's -O2 would otherwise keep in memory).
 //   ROTA_ASSERT   precondition checks, on by default unless NDEBUG is defined. Force them with
 //                 ROTA_ENABLE_ASSERTS, remove them with ROTA_DISABLE_ASSERTS.
 //                 A failed check calls ROTA_ASSERT_HANDLER(expression, message, file, line) when you
@@ -28,6 +33,18 @@
 #else
 #define ROTA_KERNEL ROTA_FUNC
 #endif
+#endif
+
+#if !defined(ROTA_NO_SIMD) && defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
+#define ROTA_SIMD_AVX2 1
+#else
+#define ROTA_SIMD_AVX2 0
+#endif
+
+#if defined(__GNUC__)
+#define ROTA_UNROLL _Pragma("GCC unroll 16")
+#else
+#define ROTA_UNROLL
 #endif
 
 #if !defined(ROTA_DISABLE_ASSERTS) && (defined(ROTA_ENABLE_ASSERTS) || !defined(NDEBUG))

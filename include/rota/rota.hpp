@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// rota/rota.hpp: everything in rota except the opt-in headers (io.hpp and interop/*.hpp).
+// rota/rota.hpp: everything in rota except the opt-in headers: io.hpp, interop/*.hpp and batch.hpp
+// (whose x86-64-v3 path brings in <immintrin.h>, ~80k lines: 5x the compile time of the rest).
 //
 // Conventions, the same in every header: column vectors (v' = M v), column-major storage
 // (m.col[c], m(r, c)), right-handed coordinates with the camera looking down -z, active rotations,
@@ -10,7 +11,6 @@
 #include "affine.hpp"
 #include "arcball.hpp"
 #include "axis_angle.hpp"
-#include "batch.hpp"
 #include "camera.hpp"
 #include "config.hpp"
 #include "deform.hpp"

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // rota/detail/simd.hpp: the explicit SIMD types behind batch.hpp's x86-64-v3 path, chosen at
-// compile time: they exist when the compiler targets AVX2 and FMA (-march=x86-64-v3, haswell,
-// znver1 or later, or -mavx2 -mfma) with g++ or clang++ and ROTA_NO_SIMD is not defined; then
-// ROTA_SIMD_AVX2 is 1, otherwise 0 and batch.hpp uses its portable loops alone.
+// compile time: they exist when config.hpp's ROTA_SIMD_AVX2 is 1 (g++ or clang++ targeting AVX2
+// and FMA: -march=x86-64-v3, haswell, znver1 or later, or -mavx2 -mfma; ROTA_NO_SIMD not
+// defined), otherwise batch.hpp uses its portable loops alone.
 //
 //   f32x8, f64x4    8 floats / 4 doubles in one AVX register, with + - * / and the lane helpers
 //                   of slerp_kernel.hpp (min_of, mul_add, snap_where, opaque_constant), so that
@@ -19,8 +19,7 @@
 
 #include "../config.hpp"
 
-#if !defined(ROTA_NO_SIMD) && defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
-#define ROTA_SIMD_AVX2 1
+#if ROTA_SIMD_AVX2
 #include <immintrin.h>
 
 #include <cstddef>
@@ -30,10 +29,6 @@
 #include "lanes.hpp"
 
 namespace rota::detail {
-
-// Fully unroll the next loop (fixed, small trip counts over register arrays, which would otherwise
-// live in memory: GCC's -O2 does not unroll them itself).
-#define ROTA_UNROLL _Pragma("GCC unroll 16")
 
 struct f32x8 {
     __m256 v;
@@ -78,34 +73,44 @@ struct simd_of<double> {
 };
 
 // Arithmetic through the compilers' vector extensions (the __m256 types are GCC/clang vectors).
-#define ROTA_SIMD_OPERATORS(V)                                    \
-    ROTA_KERNEL V operator+(V a, V b) noexcept {                  \
-        return V(a.v + b.v);                                      \
-    }                                                             \
-    ROTA_KERNEL V operator-(V a, V b) noexcept {                  \
-        return V(a.v - b.v);                                      \
-    }                                                             \
-    ROTA_KERNEL V operator*(V a, V b) noexcept {                  \
-        return V(a.v * b.v);                                      \
-    }                                                             \
-    ROTA_KERNEL V operator/(V a, V b) noexcept {                  \
-        return V(a.v / b.v);                                      \
-    }                                                             \
-    ROTA_KERNEL V opaque_constant(V c, V) noexcept {              \
-        return c;                                                 \
-    } /* no folding to guard */                                   \
-    ROTA_KERNEL V snap_where(V##_mask m, V value, V x) noexcept { \
-        return select_lanes(m, value, x);                         \
-    }
-ROTA_KERNEL f32x8 select_lanes(f32x8_mask m, f32x8 value, f32x8 x) noexcept {
+ROTA_KERNEL f32x8 operator+(f32x8 a, f32x8 b) noexcept {
+    return f32x8(a.v + b.v);
+}
+ROTA_KERNEL f32x8 operator-(f32x8 a, f32x8 b) noexcept {
+    return f32x8(a.v - b.v);
+}
+ROTA_KERNEL f32x8 operator*(f32x8 a, f32x8 b) noexcept {
+    return f32x8(a.v * b.v);
+}
+ROTA_KERNEL f32x8 operator/(f32x8 a, f32x8 b) noexcept {
+    return f32x8(a.v / b.v);
+}
+ROTA_KERNEL f64x4 operator+(f64x4 a, f64x4 b) noexcept {
+    return f64x4(a.v + b.v);
+}
+ROTA_KERNEL f64x4 operator-(f64x4 a, f64x4 b) noexcept {
+    return f64x4(a.v - b.v);
+}
+ROTA_KERNEL f64x4 operator*(f64x4 a, f64x4 b) noexcept {
+    return f64x4(a.v * b.v);
+}
+ROTA_KERNEL f64x4 operator/(f64x4 a, f64x4 b) noexcept {
+    return f64x4(a.v / b.v);
+}
+// No folding to guard against in explicit SIMD code (lanes.hpp: opaque_constant).
+ROTA_KERNEL f32x8 opaque_constant(f32x8 c, f32x8) noexcept {
+    return c;
+}
+ROTA_KERNEL f64x4 opaque_constant(f64x4 c, f64x4) noexcept {
+    return c;
+}
+// value where the mask is set, x elsewhere (lanes.hpp: snap_where).
+ROTA_KERNEL f32x8 snap_where(f32x8_mask m, f32x8 value, f32x8 x) noexcept {
     return f32x8(_mm256_blendv_ps(x.v, value.v, m.v));
 }
-ROTA_KERNEL f64x4 select_lanes(f64x4_mask m, f64x4 value, f64x4 x) noexcept {
+ROTA_KERNEL f64x4 snap_where(f64x4_mask m, f64x4 value, f64x4 x) noexcept {
     return f64x4(_mm256_blendv_pd(x.v, value.v, m.v));
 }
-ROTA_SIMD_OPERATORS(f32x8)
-ROTA_SIMD_OPERATORS(f64x4)
-#undef ROTA_SIMD_OPERATORS
 
 ROTA_KERNEL f32x8_mask operator==(f32x8 a, f32x8 b) noexcept {
     return {_mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ)};
@@ -277,6 +282,4 @@ ROTA_KERNEL f64x4 load_aligned(const double* p) noexcept {
 
 }  // namespace rota::detail
 
-#else
-#define ROTA_SIMD_AVX2 0
 #endif
