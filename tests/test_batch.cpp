@@ -79,7 +79,7 @@ bool same(const polar_result<T>& a, const polar_result<T>& b) {
 
 // The largest |q_i - exact_i| / bound_i over the components, where exact = f1 a + f2 b' is the
 // slerp of the rounded inputs in long double (b' = +-b on the short side, W = 2 atan2(|a - b'|,
-// |a + b'|)) and bound_i = 16 u (|f1 a_i| + |f2 b'_i|) + u + drift is the error estimate of the
+// |a + b'|)) and bound_i = 18 u (|f1 a_i| + |f2 b'_i|) + u + drift is the error estimate of the
 // scalar kernel (derived in tests/test_interpolate.cpp, slerp_tolerance; drift = the inputs'
 // distance from unit length, which moves the result by as much). <= 1 passes.
 template <class T>
@@ -95,7 +95,7 @@ L slerp_error_ratio(const quat<T>& q, const quat<T>& a_in, const quat<T>& b_in, 
     const L ea[4] = {e.x, e.y, e.z, e.w}, aa[4] = {a.x, a.y, a.z, a.w}, ba[4] = {b.x, b.y, b.z, b.w};
     L worst = 0;
     for (int i = 0; i < 4; ++i) {
-        const L bound = 16 * u<T> * (std::fabs(f1 * aa[i]) + std::fabs(f2 * ba[i])) + u<T> + drift;
+        const L bound = 18 * u<T> * (std::fabs(f1 * aa[i]) + std::fabs(f2 * ba[i])) + u<T> + drift;
         worst = std::fmax(worst, std::fabs(ea[i]) / bound);
     }
     return worst;

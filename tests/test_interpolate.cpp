@@ -72,18 +72,18 @@ slerp_reference reference_slerp(const quat<T>& a_in, const quat<T>& b_in, ldoubl
 
 // Error estimate for rota's slerp kernel, per component i (first order in the unit roundoff u):
 //   - the combination f1 a_i + f2 b_i rounds both products and the sum: 2u (|f1 a_i| + |f2 b_i|);
-//   - each weight f = s S(s^2 W^2) / S(W^2) carries the rounding of two S values and a division;
-//     S = 1 + z P(z) with |z P(z)| / S <= 0.6 on the fitted range, so each S is within
-//     (1 + 0.6 * 5) u = 4u (z = s^2 W^2 and the Estrin sum of P contribute about 5u before the
-//     damping), the quotient within 8u and the product by s within 9u;
+//   - each weight f = s S(s^2 W^2) (1 / S(W^2)) carries the rounding of two S values, a
+//     reciprocal and two products; S = 1 + z P(z) with |z P(z)| / S <= 0.6 on the fitted range,
+//     so each S is within (1 + 0.6 * 5) u = 4u (z = s^2 W^2 and the sum of P contribute about 5u
+//     before the damping), and f within 4u + 4u + 3u = 11u;
 //   - W^2's own error (chord, A polynomial: about 10u relative) moves f by
 //     |d ln f / d W^2| <= 0.2 times it (S'/S <= 0.2 on the range), i.e. 2u W^2 <= 5u;
 //   - inputs off unit length by delta move the result by about delta.
-// Hence |q_i - q_ref,i| <= (2 + 9 + 5) u (|f1 a_i| + |f2 b_i|) + u + delta: about 12 eps in the
+// Hence |q_i - q_ref,i| <= (2 + 11 + 5) u (|f1 a_i| + |f2 b_i|) + u + delta: about 13 eps in the
 // worst component of the worst case; the measured maximum is 2.5 eps (docs/interpolation.md).
 template <class T>
 ldouble slerp_tolerance(const slerp_reference& r, ldouble component_a, ldouble component_b, ldouble drift) {
-    return 16 * u<T> * (std::fabs(r.f1 * component_a) + std::fabs(r.f2 * component_b)) + u<T> + drift;
+    return 18 * u<T> * (std::fabs(r.f1 * component_a) + std::fabs(r.f2 * component_b)) + u<T> + drift;
 }
 template <class T>
 ldouble input_drift(const quat<T>& a, const quat<T>& b) {
@@ -330,9 +330,9 @@ TEST_CASE_TEMPLATE("slerp at dot = +-1, q against -q, and the sign symmetries", 
         for (T t : {T(0.125), T(0.5), T(0.9)}) {
             const quat<T> q = slerp(quat<T>::identity(), r, t);
             // The angle 2 atan2(|s|, w) (in long double: |s|^2 underflows in T) with |s| = f2 r.x:
-            // the relative error of f2 (16u, as above) and of the product.
+            // the relative error of f2 (18u, as above) and of the product.
             CHECK(rota_test::abs_diff(rotation_angle_between(quat<T>::identity(), q), ld(t) * exact_theta) <=
-                  16 * u<T> * ld(t) * exact_theta);
+                  18 * u<T> * ld(t) * exact_theta);
         }
     }
 }
@@ -347,9 +347,9 @@ TEST_CASE_TEMPLATE("slerp extrapolates outside [0, 1] on the same great circle, 
         const quat<T> q = slerp(a, b, t);
         // The libm path: W = 2 atan2(...) within 2u relative, each sinc within 2u. An error dW
         // moves the weights by |df / dW| dW <= (1 + |t|) / sin(W) * W * 2u (|t cos(tW)| / sin W and
-        // |f cot W| are both below that), on top of the 16u (|f1| + |f2|) of the interpolation case.
+        // |f cot W| are both below that), on top of the 18u (|f1| + |f2|) of the interpolation case.
         const ldouble sensitivity = (1 + std::fabs(ld(t))) * r.w / std::sin(r.w) * 2 * u<T>;
-        const ldouble tolerance = 16 * u<T> * (std::fabs(r.f1) + std::fabs(r.f2)) + 4 * sensitivity +
+        const ldouble tolerance = 18 * u<T> * (std::fabs(r.f1) + std::fabs(r.f2)) + 4 * sensitivity +
                                   input_drift(a, b) * (1 + std::fabs(ld(t)));
         CHECK(max_abs(cast<ldouble>(q) - r.q) <= tolerance);
         CHECK(rota_test::abs_diff(norm(q), 1) <= 2 * tolerance);

@@ -81,14 +81,15 @@ template <class T>
 //     from acos of the dot product);
 //   - t outside [0, 1] extrapolates along the same great circle at the same angular speed
 //     (through the libm path below, as accurate);
-//   - error (unit inputs, against a long double reference, measured on 10^5-10^6 cases):
-//     float 3.0e-7 rad of rotation and 2.7e-7 per component (GLM and Eigen: 2.9e-7 rad),
-//     double 5.0e-16 rad and 5.3e-16 per component (the tests check <= 1e-15);
+//   - error (unit inputs, against a long double reference, measured on 10^6 cases; the angle
+//     between the rotations, and the length error apart): float 2.7e-7 rad of rotation, 2.5e-7
+//     per component, 2.8e-7 off unit length (GLM 2.6e-7 rad, Eigen 2.7e-7), double 5.1e-16 rad
+//     and 5.2e-16 per component (the tests check <= 1e-15);
 //   - NaN in q1, q2 or t gives NaN; finite non-unit inputs give finite results that drift from
 //     unit length by about as much as the inputs do.
-// float and double use the branch-free polynomial kernel of detail/slerp_kernel.hpp (per call
-// about 1.4x glm::slerp's speed at -O2 and 1.75-1.9x at -O3 -march=haswell,
-// docs/interpolation.md); long double uses atan2/sin from libm.
+// float and double use the polynomial kernel of detail/slerp_kernel.hpp (per call 1.9x
+// glm::slerp's speed in float and 2.5x in double at -O2 -march=x86-64-v3, docs/interpolation.md);
+// long double uses atan2/sin from libm.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     if constexpr (detail::has_slerp_kernel<T>::value) {
