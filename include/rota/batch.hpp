@@ -10,19 +10,28 @@
 // M = sign * rotation * stretch); the lecture sections are theirs ("Interpolation of Quaternion -
 // SLERP", "Handling affine transformation: Polar Decomposition").
 //
-// How. Each call works through the arrays in blocks of 32 (float) or 16 (double) elements: a block
-// is copied into structure-of-arrays form (one array per component), the per-element kernels of
-// rota/detail/slerp_kernel.hpp and rota/detail/polar_newton.hpp -- the very code behind the scalar
-// functions -- run over the block's lanes in plain loops with fixed trip counts, which GCC and
-// clang vectorise at -O2 (x86-64-v3: 8 floats or 4 doubles per instruction) without -ffast-math
-// or -fno-math-errno, and the results are copied back. Lanes the fast path does not cover are
-// redone one by one with the scalar function: slerp lanes whose t is outside [0, 1] or NaN (the
-// scalar slerp's libm path), polar lanes whose matrix is singular, numerically singular, zero or
-// not finite (polar_svd, as polar() does). So the results are the scalar function's, to within its
-// documented error bound (they are not always bit-identical: the vectorised code may contract
-// a * b + c into a fused multiply-add where the scalar code does not, and the batch polar takes
-// its square roots by arithmetic, detail::newton_sqrt, because std::sqrt does not vectorise under
-// strict IEEE flags; the roots only set the Newton scaling, see polar_newton.hpp).
+// How. Two paths, chosen at compile time, both running the per-element kernels of
+// rota/detail/slerp_kernel.hpp and rota/detail/polar_newton.hpp -- the very code behind the
+// scalar functions -- per SIMD lane, without -ffast-math or -fno-math-errno:
+//   - x86-64-v3 (config.hpp's ROTA_SIMD_AVX2: g++ or clang++ targeting AVX2 + FMA): batch::slerp
+//     runs the kernel on AVX registers (rota/detail/simd.hpp: 8 floats or 4 doubles), 8 (4)
+//     quaternions transposed in registers per load, in four short passes over up to 16 registers;
+//     batch::polar moves float records in and out of its structure-of-arrays blocks by 8 x 8
+//     transposes;
+//   - otherwise (and for whatever the first path hands back), blocks of 32 (float) or 16 (double)
+//     elements are copied into structure-of-arrays form (one array per component), the kernels
+//     run over the block's lanes in plain loops with fixed trip counts, which GCC and clang
+//     vectorise at -O2, and the results are copied back.
+// Lanes the fast path does not cover are redone one by one with the scalar function: slerp lanes
+// whose t is outside [0, 1] or NaN (the scalar slerp's libm path), polar lanes whose matrix is
+// singular, numerically singular, zero or not finite (polar_svd, as polar() does). So the results
+// are the scalar function's, to within its documented error bound (they are not always
+// bit-identical: the vectorised code may contract a * b + c into a fused multiply-add where the
+// scalar code does not, the SIMD slerp evaluates one polynomial by Horner's rule where the scalar
+// one uses Estrin's, and the batch polar takes its square roots by arithmetic,
+// detail::newton_sqrt, because std::sqrt does not vectorise under strict IEEE flags; the roots
+// only set the Newton scaling, see polar_newton.hpp). Not included by rota.hpp (the SIMD path
+// brings in <immintrin.h>).
 //
 // Arrays: any n (0 does nothing; a partial last block is padded internally), any alignment (the
 // pointers need only the alignment of their element type), results hold under strict IEEE
