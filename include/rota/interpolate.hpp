@@ -87,8 +87,8 @@ template <class T>
 //     and 5.2e-16 per component (the tests check <= 1e-15);
 //   - NaN in q1, q2 or t gives NaN; finite non-unit inputs give finite results that drift from
 //     unit length by about as much as the inputs do.
-// float and double use the polynomial kernel of detail/slerp_kernel.hpp (per call 1.9x
-// glm::slerp's speed in float and 2.5x in double at -O2 -march=x86-64-v3, docs/interpolation.md);
+// float and double use the polynomial kernel of detail/slerp_kernel.hpp (per call 2.2x
+// glm::slerp's speed in float and 2.4x in double at -O2 -march=x86-64-v3, docs/interpolation.md);
 // long double uses atan2/sin from libm.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
