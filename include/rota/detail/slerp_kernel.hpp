@@ -227,11 +227,19 @@ ROTA_KERNEL void slerp_weights_signed(T ax, T ay, T az, T aw, T bx, T by, T bz, 
     wb = std::copysign(wb, d);  // the sign of the dot product flips b: the short way
 }
 
-#if defined(__GNUC__)
-// One call's work packed four-wide with the compilers' vector extensions (g++ and clang++, any
-// target; no intrinsics header): the quaternions' components for the dot product, the chords and
-// the combination, and the three sinc values S(s^2 W^2), S(t^2 W^2), S(W^2) as one polynomial
-// evaluation. About half the instructions of the scalar form: 12-15% faster per call.
+#if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
+// One call's work packed four-wide with the compilers' vector extensions (g++ and clang++; no
+// intrinsics header): the quaternions' components for the dot product, the chords and the
+// combination, and the three sinc values S(s^2 W^2), S(t^2 W^2), S(W^2) as one polynomial
+// evaluation. About half the instructions of the scalar form: 12-15% faster per call. For float
+// wherever 16-byte vectors are native (SSE2, NEON); for double only with AVX (32-byte vectors
+// passed without it make g++ print ABI notes, and split in two they gain nothing).
+inline constexpr bool packed_slerp_float = true;
+#if defined(__AVX__)
+inline constexpr bool packed_slerp_double = true;
+#else
+inline constexpr bool packed_slerp_double = false;
+#endif
 template <class T>
 struct four_lanes;
 template <>
@@ -264,15 +272,11 @@ struct lane_scalar<quad<T>> {
 };
 #endif
 
-// slerp(a, b, t) for t in [0, 1] with the exact kernel: exactly a at t = 0 and exactly +-b at
-// t = 1 (two branches that a loop over a curve predicts; as arithmetic they cost 15% of the call).
-// Callers route t outside [0, 1] to slerp_arc.
+#if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
+// slerp_kernel's work for t in (0, 1), four-wide: the same formulas as slerp_dot_chord,
+// slerp_angle_squared and slerp_weights.
 template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> slerp_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
-    if (t == T(0)) return a;
-    if (t == T(1)) return std::signbit(dot_pairwise(a, b)) ? -b : b;
-#if defined(__GNUC__)
-    // The same formulas as slerp_dot_chord, slerp_angle_squared and slerp_weights, four-wide.
+[[nodiscard]] ROTA_KERNEL quat<T> slerp_kernel_packed(const quat<T>& a, const quat<T>& b, T t) noexcept {
     using V = typename four_lanes<T>::type;
     const V va = {a.x, a.y, a.z, a.w}, vb = {b.x, b.y, b.z, b.w};
     const V minus = va - vb, plus = va + vb, ab = va * vb, mm = minus * minus, pp = plus * plus;
@@ -286,11 +290,24 @@ template <class T>
     const T wa = s * sinc.v[0] * inv, wb = std::copysign(t * sinc.v[1] * inv, d);
     const V q = wa * va + wb * vb;
     return {q[0], q[1], q[2], q[3]};
-#else
+}
+#endif
+
+// slerp(a, b, t) for t in [0, 1] with the exact kernel: exactly a at t = 0 and exactly +-b at
+// t = 1 (two branches that a loop over a curve predicts; as arithmetic they cost 15% of the call).
+// Callers route t outside [0, 1] to slerp_arc.
+template <class T>
+[[nodiscard]] ROTA_FUNC quat<T> slerp_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
+    if (t == T(0)) return a;
+    if (t == T(1)) return std::signbit(dot_pairwise(a, b)) ? -b : b;
+#if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
+    if constexpr ((std::is_same_v<T, float> && packed_slerp_float) ||
+                  (std::is_same_v<T, double> && packed_slerp_double))
+        return slerp_kernel_packed(a, b, t);
+#endif
     T wa, wb;
     slerp_weights_signed<false>(a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, t, wa, wb);
     return {wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
-#endif
 }
 
 // ---- slerp_fast ---------------------------------------------------------------------------------
