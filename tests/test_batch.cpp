@@ -238,10 +238,12 @@ TEST_CASE_TEMPLATE("batch::slerp: NaN, infinite and out-of-range lanes go the sc
     CHECK(std::isnan(out[block<T> + 2].x));
     batch::slerp(c.a.data() + n - 1, c.b.data() + n - 1, c.t.data() + n - 1, out.data() + n - 1, 1);
     CHECK(is_finite(out[n - 1]));
-    // the same formula as the scalar kernel's, up to rounding (the SIMD path evaluates V by Horner's
-    // rule, the scalar one by Estrin's): a few ulps of the unit b
+    // The same formula as the scalar kernel's, up to rounding (the SIMD path evaluates V by Horner's
+    // rule, the scalar one by Estrin's). With a = 0 both are wb b for the unit b: each within the
+    // kernel's estimate 18u |wb b_i| + u per component of the exact value (|wb| <= 1), so their
+    // difference has a norm below 2 (18u + 2u) = 40u.
     const quat<T> scalar = slerp(c.a[n - 1], c.b[n - 1], c.t[n - 1]);
-    CHECK(ld(norm(out[n - 1] - scalar)) <= 16 * u<T>);
+    CHECK(ld(norm(out[n - 1] - scalar)) <= 40 * u<T>);
 }
 
 TEST_CASE_TEMPLATE("batch::slerp with one t for every pair", T, ROTA_TEST_SCALARS) {

@@ -30,78 +30,71 @@
 
 namespace rota::detail {
 
-struct f32x8 {
-    __m256 v;
-    f32x8() = default;
-    ROTA_KERNEL f32x8(float s) noexcept : v(_mm256_set1_ps(s)) {}  // NOLINT: scalars broadcast, as in the kernels
-    ROTA_KERNEL explicit f32x8(__m256 x) noexcept : v(x) {}
+// The AVX register of T, and a broadcast into it.
+template <class T>
+struct avx_register;
+template <>
+struct avx_register<float> {
+    using type = __m256;
+    [[nodiscard]] static ROTA_KERNEL type broadcast(float s) noexcept { return _mm256_set1_ps(s); }
 };
-struct f64x4 {
-    __m256d v;
-    f64x4() = default;
-    ROTA_KERNEL f64x4(double s) noexcept : v(_mm256_set1_pd(s)) {}  // NOLINT: scalars broadcast
-    ROTA_KERNEL explicit f64x4(__m256d x) noexcept : v(x) {}
-};
-// A lane mask (all ones or all zeros per lane), the result of a comparison.
-struct f32x8_mask {
-    __m256 v;
-};
-struct f64x4_mask {
-    __m256d v;
+template <>
+struct avx_register<double> {
+    using type = __m256d;
+    [[nodiscard]] static ROTA_KERNEL type broadcast(double s) noexcept { return _mm256_set1_pd(s); }
 };
 
-template <>
-struct lane_scalar<f32x8> {
-    using type = float;
+// T's lanes in one AVX register (8 floats, 4 doubles), with + - * / through the compilers' vector
+// extensions (the __m256 types are GCC/clang vectors).
+template <class T>
+struct avx_lanes {
+    using register_type = typename avx_register<T>::type;
+    static constexpr std::size_t count = 32 / sizeof(T);
+    register_type v;
+    avx_lanes() = default;
+    ROTA_KERNEL avx_lanes(T s) noexcept : v(avx_register<T>::broadcast(s)) {}  // NOLINT: scalars broadcast
+    ROTA_KERNEL explicit avx_lanes(register_type x) noexcept : v(x) {}
 };
-template <>
-struct lane_scalar<f64x4> {
-    using type = double;
+// A lane mask (all ones or all zeros per lane), the result of a comparison.
+template <class T>
+struct avx_mask {
+    typename avx_register<T>::type v;
+};
+using f32x8 = avx_lanes<float>;
+using f64x4 = avx_lanes<double>;
+using f32x8_mask = avx_mask<float>;
+using f64x4_mask = avx_mask<double>;
+
+template <class T>
+struct lane_scalar<avx_lanes<T>> {
+    using type = T;
 };
 
 template <class T>
-struct simd_of;
-template <>
-struct simd_of<float> {
-    using type = f32x8;
-    static constexpr std::size_t lanes = 8;
-};
-template <>
-struct simd_of<double> {
-    using type = f64x4;
-    static constexpr std::size_t lanes = 4;
+struct simd_of {
+    using type = avx_lanes<T>;
+    static constexpr std::size_t lanes = avx_lanes<T>::count;
 };
 
-// Arithmetic through the compilers' vector extensions (the __m256 types are GCC/clang vectors).
-ROTA_KERNEL f32x8 operator+(f32x8 a, f32x8 b) noexcept {
-    return f32x8(a.v + b.v);
+template <class T>
+ROTA_KERNEL avx_lanes<T> operator+(avx_lanes<T> a, avx_lanes<T> b) noexcept {
+    return avx_lanes<T>(a.v + b.v);
 }
-ROTA_KERNEL f32x8 operator-(f32x8 a, f32x8 b) noexcept {
-    return f32x8(a.v - b.v);
+template <class T>
+ROTA_KERNEL avx_lanes<T> operator-(avx_lanes<T> a, avx_lanes<T> b) noexcept {
+    return avx_lanes<T>(a.v - b.v);
 }
-ROTA_KERNEL f32x8 operator*(f32x8 a, f32x8 b) noexcept {
-    return f32x8(a.v * b.v);
+template <class T>
+ROTA_KERNEL avx_lanes<T> operator*(avx_lanes<T> a, avx_lanes<T> b) noexcept {
+    return avx_lanes<T>(a.v * b.v);
 }
-ROTA_KERNEL f32x8 operator/(f32x8 a, f32x8 b) noexcept {
-    return f32x8(a.v / b.v);
-}
-ROTA_KERNEL f64x4 operator+(f64x4 a, f64x4 b) noexcept {
-    return f64x4(a.v + b.v);
-}
-ROTA_KERNEL f64x4 operator-(f64x4 a, f64x4 b) noexcept {
-    return f64x4(a.v - b.v);
-}
-ROTA_KERNEL f64x4 operator*(f64x4 a, f64x4 b) noexcept {
-    return f64x4(a.v * b.v);
-}
-ROTA_KERNEL f64x4 operator/(f64x4 a, f64x4 b) noexcept {
-    return f64x4(a.v / b.v);
+template <class T>
+ROTA_KERNEL avx_lanes<T> operator/(avx_lanes<T> a, avx_lanes<T> b) noexcept {
+    return avx_lanes<T>(a.v / b.v);
 }
 // No folding to guard against in explicit SIMD code (lanes.hpp: opaque_constant).
-ROTA_KERNEL f32x8 opaque_constant(f32x8 c, f32x8) noexcept {
-    return c;
-}
-ROTA_KERNEL f64x4 opaque_constant(f64x4 c, f64x4) noexcept {
+template <class T>
+ROTA_KERNEL avx_lanes<T> opaque_constant(avx_lanes<T> c, avx_lanes<T>) noexcept {
     return c;
 }
 // value where the mask is set, x elsewhere (lanes.hpp: snap_where).

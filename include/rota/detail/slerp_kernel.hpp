@@ -234,7 +234,6 @@ ROTA_KERNEL void slerp_weights_signed(T ax, T ay, T az, T aw, T bx, T by, T bz, 
 // evaluation. About half the instructions of the scalar form: 12-15% faster per call. For float
 // wherever 16-byte vectors are native (SSE2, NEON); for double only with AVX (32-byte vectors
 // passed without it make g++ print ABI notes, and split in two they gain nothing).
-inline constexpr bool packed_slerp_float = true;
 #if defined(__AVX__)
 inline constexpr bool packed_slerp_double = true;
 #else
@@ -301,8 +300,7 @@ template <class T>
     if (t == T(0)) return a;
     if (t == T(1)) return std::signbit(dot_pairwise(a, b)) ? -b : b;
 #if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
-    if constexpr ((std::is_same_v<T, float> && packed_slerp_float) ||
-                  (std::is_same_v<T, double> && packed_slerp_double))
+    if constexpr (std::is_same_v<T, float> || (std::is_same_v<T, double> && packed_slerp_double))
         return slerp_kernel_packed(a, b, t);
 #endif
     T wa, wb;
