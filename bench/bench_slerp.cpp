@@ -48,7 +48,7 @@ const pairs<T>& data(std::size_t n) {
         const auto unit = [&g] {
             for (;;) {
                 const rota::quatd q{g.uniform(-1, 1), g.uniform(-1, 1), g.uniform(-1, 1), g.uniform(-1, 1)};
-                const double n2 = rota::norm_squared(q);
+                const double n2 = rota::length_squared(q);
                 if (n2 > 1e-4 && n2 <= 1) return rota::cast<T>(q / std::sqrt(n2));
             }
         };
@@ -78,8 +78,8 @@ void report_accuracy(benchmark::State& state, const pairs<T>& d, const std::vect
     double worst = 0, sum = 0, worst_norm = 0;
     for (std::size_t i = 0; i < d.reference.size(); ++i) {
         const rota::quat<L> q = rota::cast<L>(out[i]), r = d.reference[i];
-        const L q_norm = rota::norm(q);
-        const double e = static_cast<double>(rota::angular_distance(q / q_norm, r / rota::norm(r)));
+        const L q_norm = rota::length(q);
+        const double e = static_cast<double>(rota::angle_between(q / q_norm, r / rota::length(r)));
         worst = e > worst ? e : worst;
         sum += e;
         const double n = static_cast<double>(std::fabs(q_norm - 1));

@@ -45,8 +45,8 @@ int main() {
               << "   (z-turn takes y to -x, x-turn keeps -x)\n";
 
     section("the lecture's gimbal lock: Rx(a) Ry(pi/2) Rz(c) depends on a + c only");
-    const mat3d first = rotation_x(0.3) * rotation_y(half_pi<double>) * rotation_z(0.5);
-    const mat3d second = rotation_x(0.6) * rotation_y(half_pi<double>) * rotation_z(0.2);
+    const mat3d first = to_mat3(rotation_x(0.3)) * to_mat3(rotation_y(half_pi<double>)) * to_mat3(rotation_z(0.5));
+    const mat3d second = to_mat3(rotation_x(0.6)) * to_mat3(rotation_y(half_pi<double>)) * to_mat3(rotation_z(0.2));
     std::cout << "a = 0.3, c = 0.5   " << first << '\n'
               << "a = 0.6, c = 0.2   " << second << '\n'
               << "same rotation: " << (approx_equal(first, second, 1e-12) ? "yes" : "no")
@@ -67,7 +67,7 @@ int main() {
     const quatd halfway_slerp = slerp(q_start, q_end, 0.5);
     std::cout << "det lerp(R0, R1, 1/2) = " << determinant(halfway_lerp) << "   (a rotation has det 1)\n"
               << "slerp(q0, q1, 1/2)    = " << halfway_slerp << "   angle " << degrees(angle(halfway_slerp))
-              << " deg, unit length " << norm(halfway_slerp) << '\n';
+              << " deg, unit length " << length(halfway_slerp) << '\n';
 
     section("polar decomposition: M = sign R S");
     const mat3d m = to_mat3(q) * mat3d::diagonal({2, 1, 0.5}) * transpose(to_mat3(q_end));

@@ -5,6 +5,8 @@
 add_library(rota_test_main STATIC support/main.cpp)
 target_link_libraries(rota_test_main PUBLIC rota::rota doctest::doctest rota_warnings)
 target_include_directories(rota_test_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# rota's precondition checks report to the runner (support/asserts.hpp), in every test program.
+target_compile_options(rota_test_main PUBLIC -include "${CMAKE_CURRENT_SOURCE_DIR}/support/asserts.hpp")
 
 # rota_add_test(<name> [LIBS <targets...>]) builds test_<name>.cpp into its own executable.
 function(rota_add_test name)

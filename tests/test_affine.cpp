@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Tests of rota/affine.hpp: the builders against GLM, the lecture's order cautions (T R vs R T),
-// its exercises (rotate_about, rotation about a barycenter, inverse_trs), and decompose_affine /
+// its exercises (rotate_about, rotation about a barycenter, trs_inverse), and decompose_affine /
 // compose_affine: round trips for random affine maps, negative scales (-1, 1, 1), (-1, -1, -1),
 // zero scale (0, 1, 1), shear, w != 1 and projective refusal, against glm::decompose where GLM
 // has the feature (TRS without negative scale) and where its convention differs.
@@ -10,8 +10,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
 #include <limits>
-#include <rota/affine.hpp>
 #include <rota/interop/glm.hpp>
+#include <rota/transform/affine.hpp>
 #include <vector>
 
 #include "support/test.hpp"
@@ -72,10 +72,10 @@ L round_trip_bound(const mat3<T>& linear) {
 // The builders without a square root or a trigonometric function are constexpr.
 static_assert(translation(vec3d{1, 2, 3})(1, 3) == 2);
 static_assert(scaling(vec3d{1, 2, 3})(2, 2) == 3 && scaling(2.0)(0, 0) == 2);
-static_assert(rotation(mat3d::diagonal({1, -1, -1}))(1, 1) == -1);
+static_assert(to_mat4(mat3d::diagonal({1, -1, -1}))(1, 1) == -1);
 static_assert(trs(vec3d{1, 2, 3}, mat3d::identity(), vec3d{4, 5, 6})(1, 1) == 5);
-static_assert(inverse_trs(vec3d{1, 2, 3}, mat3d::identity(), vec3d{2, 4, 8})(2, 3) == -3.0 / 8);
-static_assert(rotate_about(mat3d::diagonal({-1, -1, 1}), vec3d{1, 0, 0})(0, 3) == 2);
+static_assert(trs_inverse(vec3d{1, 2, 3}, mat3d::identity(), vec3d{2, 4, 8})(2, 3) == -3.0 / 8);
+static_assert(rotation_about(mat3d::diagonal({-1, -1, 1}), vec3d{1, 0, 0})(0, 3) == 2);
 constexpr vec3d three_points[] = {{0, 0, 0}, {3, 0, 0}, {0, 3, 0}};
 static_assert(barycenter(three_points, 3) == vec3d{1, 1, 0});
 
@@ -90,19 +90,17 @@ TEST_CASE_TEMPLATE("builders: translation, scaling, rotation, trs match GLM", T,
         CHECK(translation(t) == from_glm(glm::translate(id, to_glm(t))));
         CHECK(scaling(s) == from_glm(glm::scale(id, to_glm(s))));
         CHECK(scaling(s.x) == scaling(vec3<T>{s.x, s.x, s.x}));
-        CHECK(rotation(q) == to_mat4(to_mat3(q)));
-        CHECK(rotation(to_mat3(q)) == to_mat4(to_mat3(q)));
+        CHECK(to_mat4(q) == to_mat4(to_mat3(q)));
         // GLM's rotate builds the matrix from the axis and angle directly: a few ulps apart
         const axis_angle<T> aa{g.unit_vec3<T>(), g.uniform(-pi<T>, pi<T>)};
-        CHECK(max_error(rotation(aa), from_glm(glm::rotate(id, aa.angle, to_glm(aa.axis)))) <= 8 * epsilon<T>);
-        CHECK(rotation(aa.axis, aa.angle) == rotation(aa));
+        CHECK(max_error(to_mat4(to_mat3(aa)), from_glm(glm::rotate(id, aa.angle, to_glm(aa.axis)))) <= 8 * epsilon<T>);
         // T R S: each element of R S is one product, then the translation is added: GLM's
         // product of three 4x4 matrices rounds a few times more.
         const mat4<T> m = trs(t, q, s);
         const mat4<T> expected =
             from_glm(glm::translate(id, to_glm(t)) * glm::mat4_cast(to_glm(q)) * glm::scale(id, to_glm(s)));
         CHECK(max_error(m, expected) <= 8 * epsilon<T> * 3);
-        CHECK(m == translation(t) * rotation(q) * scaling(s));  // the products are exact here
+        CHECK(m == translation(t) * to_mat4(q) * scaling(s));  // the products are exact here
         CHECK(trs(t, q, s.x) == trs(t, q, vec3<T>{s.x, s.x, s.x}));
     }
 }
@@ -114,31 +112,31 @@ TEST_CASE_TEMPLATE("order cautions: T R rotates then translates, R T translates 
         const vec3<T> t = g.vec3_in(T(-10), T(10)), p = g.vec3_in(T(-10), T(10));
         const quat<T> q = g.unit_quat<T>();
         const mat3<T> r = to_mat3(q);
-        const mat4<T> tr = translation(t) * rotation(q), rt = rotation(q) * translation(t);
+        const mat4<T> tr = translation(t) * to_mat4(q), rt = to_mat4(q) * translation(t);
         // M1 = T R = [R t; 0 1]  and  M2 = R T = [R R t; 0 1]  (lecture, exactly)
         CHECK(tr == to_mat4(r, t));
         CHECK(tr == to_mat4(q, t));
-        CHECK(to_mat3(rt) == r);
+        CHECK(linear_part(rt) == r);
         CHECK(xyz(rt.col[3]) == r * t);
         // applied to a point: R p + t versus R (p + t); 20 is the scale of |R p| + |t|
         CHECK(approx_equal(transform_point(tr, p), r * p + t, T(ld(tol_base) * 20)));
         CHECK(approx_equal(transform_point(rt, p), r * (p + t), T(ld(tol_base) * 40)));
         // they differ by R t - t, unless t is on the axis: rotation always happens about the origin
         CHECK(approx_equal(transform_point(rt, p) - transform_point(tr, p), r * t - t, T(ld(tol_base) * 80)));
-        CHECK(transform_point(rotation(q), vec3<T>{}) == vec3<T>{});
+        CHECK(transform_point(to_mat4(q), vec3<T>{}) == vec3<T>{});
     }
 }
 
-TEST_CASE_TEMPLATE("rotate_about(R, p0) = T(p0) R T(-p0): p0 stays, the rest turns about it", T, ROTA_TEST_SCALARS) {
+TEST_CASE_TEMPLATE("rotation_about(R, p0) = T(p0) R T(-p0): p0 stays, the rest turns about it", T, ROTA_TEST_SCALARS) {
     rng g(0xaff3);
     for (int i = 0; i < 10000; ++i) {
         const vec3<T> p0 = g.vec3_in(T(-10), T(10)), p = g.vec3_in(T(-10), T(10));
         const quat<T> q = g.unit_quat<T>();
         const mat3<T> r = to_mat3(q);
-        const mat4<T> m = rotate_about(r, p0);
+        const mat4<T> m = rotation_about(r, p0);
         // the composition rounds its translation column differently: |p0| + |R p0| ~ 35 at most
-        CHECK(max_error(m, translation(p0) * rotation(r) * translation(-p0)) <= 8 * rota_test::eps<T> * 35);
-        CHECK(m == rotate_about(q, p0));
+        CHECK(max_error(m, translation(p0) * to_mat4(r) * translation(-p0)) <= 8 * rota_test::eps<T> * 35);
+        CHECK(m == rotation_about(q, p0));
         CHECK(approx_equal(transform_point(m, p0), p0, T(8) * epsilon<T> * T(35)));
         CHECK(approx_equal(transform_point(m, p), p0 + r * (p - p0), T(8) * epsilon<T> * T(70)));
     }
@@ -159,9 +157,8 @@ TEST_CASE_TEMPLATE("rotating a point set about its barycenter keeps the barycent
         const L n = ld(points.size());
         CHECK(std::fabs(ld(center.x) - exact.x) <= (n + 2) * rota_test::eps<T> * 2 + rota_test::eps<T> * 200);
         const quat<T> q = g.unit_quat<T>();
-        const mat4<T> m = rotate_about_barycenter(q, points.data(), points.size());
-        CHECK(m == rotate_about(q, center));
-        CHECK(m == rotate_about_barycenter(to_mat3(q), points.data(), points.size()));
+        const mat4<T> m = rotation_about(q, barycenter(points.data(), points.size()));
+        CHECK(m == rotation_about(to_mat3(q), center));
         std::vector<vec3<T>> moved(points.size());
         transform_points(m, points.data(), moved.data(), points.size());
         // The barycenter is fixed and every distance to it kept, to the rounding of |p| ~ 175
@@ -179,7 +176,7 @@ TEST_CASE_TEMPLATE("rotating a point set about its barycenter keeps the barycent
     // No points: the barycenter is the origin, the transform the plain rotation.
     CHECK(barycenter(static_cast<const vec3<T>*>(nullptr), 0) == vec3<T>{});
     const quat<T> q = from_axis_angle(vec3<T>{0, 0, 1}, T(0.5));
-    CHECK(rotate_about_barycenter(q, static_cast<const vec3<T>*>(nullptr), 0) == rotation(q));
+    CHECK(rotation_about(q, barycenter(static_cast<const vec3<T>*>(nullptr), 0)) == to_mat4(q));
 }
 
 TEST_CASE("the barycenter keeps the precision of a cloud far from the origin") {
@@ -195,7 +192,7 @@ TEST_CASE("the barycenter keeps the precision of a cloud far from the origin") {
     CHECK(rota_test::abs_diff(c.x, exact.x) <= 1e4L * rota_test::eps<float> + 1e4L * rota_test::eps<float>);
 }
 
-TEST_CASE_TEMPLATE("inverse_trs is the closed-form inverse of trs", T, ROTA_TEST_SCALARS) {
+TEST_CASE_TEMPLATE("trs_inverse is the closed-form inverse of trs", T, ROTA_TEST_SCALARS) {
     rng g(0xaff6);
     const L u = rota_test::unit_roundoff<T>;
     for (int i = 0; i < 10000; ++i) {
@@ -204,10 +201,10 @@ TEST_CASE_TEMPLATE("inverse_trs is the closed-form inverse of trs", T, ROTA_TEST
         if (i % 2) s.y = -s.y;  // a mirror is invertible too
         const quat<T> q = g.unit_quat<T>();
         const mat3<T> r = to_mat3(q);
-        const mat4<T> inv = inverse_trs(t, r, s);
-        CHECK(inv == inverse_trs(t, q, s));
+        const mat4<T> inv = trs_inverse(t, r, s);
+        CHECK(inv == trs_inverse(t, q, s));
         // against the exact inverse of the same [R S t] in long double; R is orthogonal to ~3 u
-        // only, which inverse_trs's R^T assumes: elementwise ~(3 + 2) u |entry| plus the
+        // only, which trs_inverse's R^T assumes: elementwise ~(3 + 2) u |entry| plus the
         // translation's sum of three products, scaled by 1 / s_min.
         const mat4<T> m = trs(t, r, s);
         const mat4<L> exact = affine_inverse(cast<L>(m));
@@ -224,10 +221,10 @@ TEST_CASE_TEMPLATE("inverse_trs is the closed-form inverse of trs", T, ROTA_TEST
     }
     // A zero, non-finite or subnormal scale factor: not invertible, the same NaN as affine_inverse.
     const vec3<T> t{1, 2, 3};
-    CHECK(nan_affine(inverse_trs(t, quat<T>{}, vec3<T>{1, 0, 1})));
-    CHECK(nan_affine(inverse_trs(t, quat<T>{}, vec3<T>{1, std::numeric_limits<T>::infinity(), 1})));
-    CHECK(nan_affine(inverse_trs(t, quat<T>{}, vec3<T>{1, std::numeric_limits<T>::quiet_NaN(), 1})));
-    CHECK(nan_affine(inverse_trs(t, quat<T>{}, vec3<T>{1, std::numeric_limits<T>::denorm_min(), 1})));
+    CHECK(nan_affine(trs_inverse(t, quat<T>{}, vec3<T>{1, 0, 1})));
+    CHECK(nan_affine(trs_inverse(t, quat<T>{}, vec3<T>{1, std::numeric_limits<T>::infinity(), 1})));
+    CHECK(nan_affine(trs_inverse(t, quat<T>{}, vec3<T>{1, std::numeric_limits<T>::quiet_NaN(), 1})));
+    CHECK(nan_affine(trs_inverse(t, quat<T>{}, vec3<T>{1, std::numeric_limits<T>::denorm_min(), 1})));
     CHECK(nan_affine(affine_inverse(trs(t, quat<T>{}, vec3<T>{1, 0, 1}))));
 }
 
@@ -238,21 +235,21 @@ TEST_CASE_TEMPLATE("compose_affine(decompose_affine(M)) rebuilds random affine m
         const affine_parts<T> p = decompose_affine(m);
         REQUIRE(p.valid);
         const mat4<T> back = compose_affine(p);
-        CHECK(frobenius_ld(to_mat3(back) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
+        CHECK(frobenius_ld(linear_part(back) - linear_part(m)) <= round_trip_bound(linear_part(m)));
         CHECK(xyz(back.col[3]) == xyz(m.col[3]));
         CHECK(row(back, 3) == vec4<T>{0, 0, 0, 1});
         // the parts are what they say: unit quaternions with w >= 0, scale >= 0, sign +-1 by det
-        CHECK(detail::abs(norm(p.rotation) - T(1)) <= T(4) * epsilon<T>);
-        CHECK(detail::abs(norm(p.stretch_rotation) - T(1)) <= T(4) * epsilon<T>);
+        CHECK(detail::abs(length(p.rotation) - T(1)) <= T(4) * epsilon<T>);
+        CHECK(detail::abs(length(p.stretch_rotation) - T(1)) <= T(4) * epsilon<T>);
         CHECK(p.rotation.w >= T(0));
         CHECK(p.stretch_rotation.w >= T(0));
         CHECK((p.scale.x >= T(0) && p.scale.y >= T(0) && p.scale.z >= T(0)));
-        if (std::fabs(ld(determinant(to_mat3(m)))) > 64 * rota_test::eps<T> * 64)
-            CHECK(p.sign == (determinant(to_mat3(m)) < T(0) ? T(-1) : T(1)));
+        if (std::fabs(ld(determinant(linear_part(m)))) > 64 * rota_test::eps<T> * 64)
+            CHECK(p.sign == (determinant(linear_part(m)) < T(0) ? T(-1) : T(1)));
         // the rotation is polar's (to the quaternion round trip and the two methods' bounds)
-        const polar_result<T> pr = polar(to_mat3(m));
+        const polar_result<T> pr = polar(linear_part(m));
         if (pr.sign == p.sign) {
-            const svd_result<L> d = svd(cast<L>(to_mat3(m)));
+            const svd_result<L> d = svd(cast<L>(linear_part(m)));
             const L kappa_r = 2 * d.singular_values.x / (d.singular_values.y + std::fabs(d.singular_values.z));
             CHECK(frobenius_ld(cast<L>(to_mat3(p.rotation)) - cast<L>(pr.rotation)) <=
                   (16 + 64 + 16) * rota_test::unit_roundoff<T> * kappa_r);
@@ -284,14 +281,14 @@ TEST_CASE_TEMPLATE("decompose_affine of T R S with positive scales matches glm::
         const L s_max = std::fmax(ld(s.x), std::fmax(ld(s.y), ld(s.z))),
                 s_min = std::fmin(ld(s.x), std::fmin(ld(s.y), ld(s.z)));
         const L kappa_r = 2 * s_max / s_min;
-        CHECK(ld(angular_distance(p.rotation, from_glm(e.orientation))) <= 2 * 64 * u * kappa_r);
-        CHECK(ld(angular_distance(p.rotation, q)) <= 2 * 64 * u * kappa_r);
+        CHECK(ld(angle_between(p.rotation, from_glm(e.orientation))) <= 2 * 64 * u * kappa_r);
+        CHECK(ld(angle_between(p.rotation, q)) <= 2 * 64 * u * kappa_r);
         // Scale factors along x, y, z (the snuggled frame is the identity), to 64 u s_max
         CHECK(rota_test::abs_diff(p.scale.x, e.scale.x) <= 2 * 64 * u * s_max);
         CHECK(rota_test::abs_diff(p.scale.y, e.scale.y) <= 2 * 64 * u * s_max);
         CHECK(rota_test::abs_diff(p.scale.z, e.scale.z) <= 2 * 64 * u * s_max);
         CHECK(ld(angle(p.stretch_rotation)) <= 2 * 64 * u * kappa_r);
-        CHECK(frobenius_ld(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
+        CHECK(frobenius_ld(linear_part(compose_affine(p)) - linear_part(m)) <= round_trip_bound(linear_part(m)));
     }
 }
 
@@ -309,7 +306,7 @@ TEST_CASE_TEMPLATE("negative scales: the reflection is sign = -1; GLM's 'negate 
             REQUIRE(p.valid);
             const T det_sign = s.x * s.y * s.z < T(0) ? T(-1) : T(1);
             CHECK(p.sign == det_sign);
-            CHECK(frobenius_ld(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
+            CHECK(frobenius_ld(linear_part(compose_affine(p)) - linear_part(m)) <= round_trip_bound(linear_part(m)));
             // |s| as the scale factors, each along its own axis (the frame snuggles to a signed
             // permutation, and to the identity for distinct or equal factors)
             CHECK(rota_test::abs_diff(p.scale.x, std::fabs(s.x)) <= 128 * u * 3);
@@ -322,14 +319,14 @@ TEST_CASE_TEMPLATE("negative scales: the reflection is sign = -1; GLM's 'negate 
                 CHECK(rota_test::abs_diff(e.scale.x, p.sign * p.scale.x) <= 128 * u * 3);
                 CHECK(rota_test::abs_diff(e.scale.y, p.sign * p.scale.y) <= 128 * u * 3);
                 CHECK(rota_test::abs_diff(e.scale.z, p.sign * p.scale.z) <= 128 * u * 3);
-                CHECK(ld(angular_distance(p.rotation, from_glm(e.orientation))) <= 128 * u * 6);
+                CHECK(ld(angle_between(p.rotation, from_glm(e.orientation))) <= 128 * u * 6);
             }
         }
     }
     // The exact cases of the lecture's "take care" list
     const affine_parts<T> mirror_x = decompose_affine(scaling(vec3<T>{-1, 1, 1}));
     CHECK(mirror_x.sign == T(-1));
-    CHECK(ld(angular_distance(mirror_x.rotation, quat<T>{1, 0, 0, 0})) <= 64 * u);  // half-turn about x
+    CHECK(ld(angle_between(mirror_x.rotation, quat<T>{1, 0, 0, 0})) <= 64 * u);  // half-turn about x
     CHECK(approx_equal(mirror_x.scale, vec3<T>{1, 1, 1}, T(64) * epsilon<T>));
     const affine_parts<T> inversion = decompose_affine(scaling(T(-1)));
     CHECK(inversion.sign == T(-1));
@@ -348,14 +345,15 @@ TEST_CASE_TEMPLATE("zero scale: rota decomposes it, glm::decompose refuses", T, 
             const affine_parts<T> p = decompose_affine(m);
             REQUIRE(p.valid);
             CHECK(!glm_decompose(m).ok);
-            CHECK(frobenius_ld(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)) + 8 * u);
+            CHECK(frobenius_ld(linear_part(compose_affine(p)) - linear_part(m)) <=
+                  round_trip_bound(linear_part(m)) + 8 * u);
             CHECK(rota_test::abs_diff(p.scale.x, s.x) <= 128 * u * 3);
             CHECK(rota_test::abs_diff(p.scale.y, s.y) <= 128 * u * 3);
             CHECK(rota_test::abs_diff(p.scale.z, s.z) <= 128 * u * 3);
             CHECK(p.sign == T(1));
             // With one zero factor the rotation is still unique: it is q (kappa_R = 2 s_max / s_mid)
             if (s.y * s.z + s.x * s.z + s.x * s.y != T(0))
-                CHECK(ld(angular_distance(p.rotation, q)) <= 2 * (64 + 16) * u * 2 * 3);
+                CHECK(ld(angle_between(p.rotation, q)) <= 2 * (64 + 16) * u * 2 * 3);
         }
     }
 }
@@ -372,12 +370,12 @@ TEST_CASE_TEMPLATE("shear: a round trip, and a rotation nearer to M than GLM's G
             to_mat4(to_mat3(q) * shear * mat3<T>::diagonal(random_scale(g, T(0.5), T(2))), g.vec3_in(T(-10), T(10)));
         const affine_parts<T> p = decompose_affine(m);
         REQUIRE(p.valid);
-        CHECK(frobenius_ld(to_mat3(compose_affine(p)) - to_mat3(m)) <= round_trip_bound(to_mat3(m)));
+        CHECK(frobenius_ld(linear_part(compose_affine(p)) - linear_part(m)) <= round_trip_bound(linear_part(m)));
         // The stretch S = U diag(k) U^T carries the shear: it is not diagonal in x, y, z
         const glm_parts<T> e = glm_decompose(m);
         REQUIRE(e.ok);
         // Polar's rotation maximises trace(R^T L) over all rotations; GLM's depends on the axis order
-        const mat3<L> linear = cast<L>(to_mat3(m));
+        const mat3<L> linear = cast<L>(linear_part(m));
         const L ours = trace(transpose(cast<L>(to_mat3(p.rotation))) * linear);
         const L theirs = trace(transpose(cast<L>(to_mat3(from_glm(e.orientation)))) * linear);
         CHECK(ours >= theirs - 64 * u * frobenius_ld(linear));
@@ -400,7 +398,7 @@ TEST_CASE_TEMPLATE("pure and equal scales give the identity stretch frame", T, R
             CHECK(approx_equal(d.scale, s, T(2) * T(128) * epsilon<T> * T(5)));
             // equal factors: the free rotation in their plane is the smallest one
             CHECK(ld(angle(d.stretch_rotation)) <= 2 * 64 * u * 5);
-            CHECK(ld(angular_distance(d.rotation, q)) <= 2 * (64 + 16) * u * 5);
+            CHECK(ld(angle_between(d.rotation, q)) <= 2 * (64 + 16) * u * 5);
         }
     }
     const affine_parts<T> zero = decompose_affine(to_mat4(mat3<T>::zero(), vec3<T>{1, 2, 3}));
@@ -452,5 +450,5 @@ TEST_CASE("glm::decompose refuses small but regular scales (its det test is abso
     const affine_parts<float> p = decompose_affine(m);
     REQUIRE(p.valid);
     CHECK(approx_equal(p.scale, vec3f{1e-3f, 1e-3f, 1e-3f}, 1e-3f * 1e-5f));
-    CHECK(angular_distance(p.rotation, from_axis_angle(vec3f{0, 0, 1}, 0.5f)) <= 1e-5f);
+    CHECK(angle_between(p.rotation, from_axis_angle(vec3f{0, 0, 1}, 0.5f)) <= 1e-5f);
 }

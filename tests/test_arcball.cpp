@@ -44,7 +44,7 @@ LD max_diff(const mat4<T>& a, const mat4<LD>& b) {
 }
 template <class T>
 LD orthonormality_error(const mat4<T>& view) {
-    const mat3<LD> r = to_mat3(cast<LD>(view));
+    const mat3<LD> r = linear_part(cast<LD>(view));
     const mat3<LD> e = r * transpose(r) - mat3<LD>::identity();
     LD m = 0;
     for (std::size_t c = 0; c < 3; ++c)
@@ -131,7 +131,7 @@ TEST_CASE_TEMPLATE("arcball_rotation maps the press point to the current point b
     CHECK(all_nan_q(arcball_rotation(p, vec2<T>{std::numeric_limits<T>::quiet_NaN(), 0})));
     // A radius scales the ball: the same rotation for p / r on the unit ball.
     const vec2<T> a{T(0.3), T(0.1)}, b{T(-0.2), T(0.5)};
-    CHECK(angular_distance(arcball_rotation(a * T(2), b * T(2), T(2)), arcball_rotation(a, b)) <= T(64) * epsilon<T>);
+    CHECK(angle_between(arcball_rotation(a * T(2), b * T(2), T(2)), arcball_rotation(a, b)) <= T(64) * epsilon<T>);
 }
 
 TEST_CASE_TEMPLATE("shoemake_rotation turns by twice the arc angle: the square of the single-angle rotation", T,
@@ -145,7 +145,7 @@ TEST_CASE_TEMPLATE("shoemake_rotation turns by twice the arc angle: the square o
         // [v1 x v2, v1 . v2] rotates v1 by 2 theta: onto 2 (v1 . v2) v2 - v1, past v2.
         CHECK(length(rotate_ld(q, v1) - (2 * dot(v1, v2) * v2 - v1)) <= gamma<T>(32));
         const quat<T> single = rotation_between(arcball_point(p1), arcball_point(p2));
-        CHECK(angular_distance(q, single * single) <= T(64) * epsilon<T>);
+        CHECK(angle_between(q, single * single) <= T(64) * epsilon<T>);
     }
     const vec2<T> p{T(0.3), T(-0.4)};
     CHECK(shoemake_rotation(p, p) == quat<T>{});
@@ -284,7 +284,7 @@ TEST_CASE_TEMPLATE("arcball controller: end() commits, the next drag composes, b
     arcball<T> sh;
     sh.style = arcball_style::shoemake;
     sh.begin(a);
-    CHECK(angular_distance(sh.drag(vec2<T>{2, 1}), shoemake_rotation(a, vec2<T>{2, 1})) <= T(8) * epsilon<T>);
+    CHECK(angle_between(sh.drag(vec2<T>{2, 1}), shoemake_rotation(a, vec2<T>{2, 1})) <= T(8) * epsilon<T>);
 }
 
 TEST_CASE_TEMPLATE("arcball constraints: the drag turns about the nearest axis only", T, float, double) {
@@ -349,7 +349,7 @@ TEST_CASE_TEMPLATE("view_rotation_to_world turns objects on screen by q; rotate_
         const quat<T> q = g.unit_quat<T>(), obj = g.unit_quat<T>();
         // The object's camera-space orientation R_V R_m turns by R(q): R_V (R_w R_m) = R(q) R_V R_m.
         const quat<T> w = view_rotation_to_world(q, view);
-        const mat3<LD> rv = to_mat3(cast<LD>(view));
+        const mat3<LD> rv = linear_part(cast<LD>(view));
         const mat3<LD> lhs = rv * to_mat3(cast<LD>(w)) * to_mat3(cast<LD>(obj));
         const mat3<LD> rhs = to_mat3(cast<LD>(q)) * rv * to_mat3(cast<LD>(obj));
         CHECK(approx_equal(lhs, rhs, static_cast<LD>(gamma<T>(48) + 2 * orthonormality_error(view))));
@@ -396,7 +396,7 @@ TEST_CASE_TEMPLATE("orbit_camera: three.js spherical coordinates, the eye at the
         // relative to |eye| + |target|: gamma_64 (1 + (|eye| + |target|) / d) / sin(phi) bounds both.
         const mat4<T> v = cam.view();
         bool degenerate = true;
-        const mat4<T> la = look_at(eye, cam.target, cam.up, degenerate);
+        const mat4<T> la = rota_test::take(look_at_checked(eye, cam.target, cam.up), degenerate);
         CHECK_FALSE(degenerate);
         const LD axes = gamma<T>(64) * (1 + (2 * lt + d) / d) / std::sin(ld(cam.phi));
         for (std::size_t c = 0; c < 3; ++c)
@@ -425,7 +425,7 @@ TEST_CASE_TEMPLATE("orbit_camera: pole clamp, limits, mouse mapping, pan, degene
         CHECK(clamped >= detail::pole_margin<T>());
         CHECK(clamped <= pi<T> - detail::pole_margin<T>());
         bool degenerate = true;
-        (void)look_at(cam.eye(), cam.target, cam.up, degenerate);
+        (void)rota_test::take(look_at_checked(cam.eye(), cam.target, cam.up), degenerate);
         CHECK_FALSE(degenerate);
         CHECK(is_finite(cam.view()));
     }

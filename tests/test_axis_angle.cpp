@@ -7,22 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 
-// Precondition checks (ROTA_ASSERT) are counted inside asserts_during(...) and abort the test
-// program anywhere else, as they would by default.
-namespace {
-int asserts_expected = 0;
-int asserts_seen = 0;
-}  // namespace
-static void on_rota_assert(const char* expression, const char* message) noexcept {
-    if (asserts_expected == 0) {
-        std::fprintf(stderr, "unexpected rota assertion: %s (failed: %s)\n", message, expression);
-        std::abort();
-    }
-    ++asserts_seen;
-}
-#define ROTA_ENABLE_ASSERTS
-#define ROTA_ASSERT_HANDLER(expression, message, file, line) on_rota_assert(expression, message)
-
 #define GLM_ENABLE_EXPERIMENTAL
 #include <Eigen/Geometry>
 #include <cmath>
@@ -52,15 +36,7 @@ vec3<long double> rotate_ld(const quat<T>& q, const vec3<T>& a) {
     return rotate(p, cast<long double>(a));
 }
 
-// How many rota precondition checks fail while f runs.
-template <class F>
-int asserts_during(F f) {
-    ++asserts_expected;
-    const int before = asserts_seen;
-    f();
-    --asserts_expected;
-    return asserts_seen - before;
-}
+using rota_test::asserts_during;
 
 using vld = vec3<long double>;
 
@@ -117,7 +93,7 @@ TEST_CASE_TEMPLATE("from_axis_angle matches glm::angleAxis and Eigen::AngleAxis"
         CHECK(approx_equal(q, from_glm(glm::angleAxis(a, to_glm(n))), 2 * epsilon<T>));
         const Eigen::Quaternion<T> e(Eigen::AngleAxis<T>(a, to_eigen(n)));
         CHECK(approx_equal(q, from_eigen(e), 2 * epsilon<T>));
-        CHECK(std::abs(ld(norm(q)) - 1) <= gamma<T>(6));
+        CHECK(std::abs(ld(length(q)) - 1) <= gamma<T>(6));
     }
     CHECK(from_axis_angle(vec3<T>{}, T(1)) == quat<T>::identity());
 }
@@ -161,8 +137,8 @@ TEST_CASE_TEMPLATE("angular_distance is the rotation angle between q1 and q2, si
         for (int i = 0; i < 200; ++i) {
             const quat<T> a = g.unit_quat<T>();
             const quat<T> b = a * from_axis_angle(g.unit_vec3<T>(), static_cast<T>(theta));
-            CHECK(rota_test::abs_diff(angular_distance(a, b), theta) <= 16 * rota_test::eps<T>);
-            CHECK(rota_test::abs_diff(angular_distance(a, -b), theta) <= 16 * rota_test::eps<T>);
+            CHECK(rota_test::abs_diff(angle_between(a, b), theta) <= 16 * rota_test::eps<T>);
+            CHECK(rota_test::abs_diff(angle_between(a, -b), theta) <= 16 * rota_test::eps<T>);
         }
     }
 }
@@ -172,7 +148,7 @@ TEST_CASE_TEMPLATE("rotation_between maps dir(u) to dir(v) for any lengths, on 1
     for (int i = 0; i < 10000; ++i) {
         const vec3<T> u = g.vec3_in(T(-10), T(10)), v = g.vec3_in(T(-10), T(10));
         const quat<T> q = rotation_between(u, v);
-        CHECK(std::abs(ld(norm(q)) - 1) <= gamma<T>(8));
+        CHECK(std::abs(ld(length(q)) - 1) <= gamma<T>(8));
         const vec3<long double> image = rotate_ld(q, u);
         CHECK(length(image / length(image) - normalize(cast<long double>(v))) <= 16 * rota_test::eps<T>);
         // Minimal: the angle is the angle between u and v, and the axis is perpendicular to both.
@@ -184,7 +160,7 @@ TEST_CASE_TEMPLATE("rotation_between maps dir(u) to dir(v) for any lengths, on 1
         if (expected < 2.5L) {
             Eigen::Quaternion<T> e;
             e.setFromTwoVectors(to_eigen(u), to_eigen(v));
-            CHECK(angular_distance(q, from_eigen(e)) <= T(64) * epsilon<T>);
+            CHECK(angle_between(q, from_eigen(e)) <= T(64) * epsilon<T>);
         }
     }
 }
@@ -262,8 +238,8 @@ TEST_CASE_TEMPLATE("to_mat3(axis, angle) is the lecture's closed form: long doub
         CHECK(err <= 10 * eps);
         CHECK(is_rotation(r));
         // GLM and Eigen use 1 - cos and normalise the axis again: ~8u more, so 16 eps apart.
-        CHECK(max_error(r, to_mat3(from_glm(glm::axisAngleMatrix(to_glm(n), a)))) <= 16 * eps);
-        CHECK(max_error(r, to_mat3(from_glm(glm::rotate(glm::mat<4, 4, T>(1), a, to_glm(n))))) <= 16 * eps);
+        CHECK(max_error(r, linear_part(from_glm(glm::axisAngleMatrix(to_glm(n), a)))) <= 16 * eps);
+        CHECK(max_error(r, linear_part(from_glm(glm::rotate(glm::mat<4, 4, T>(1), a, to_glm(n))))) <= 16 * eps);
         const Eigen::Matrix<T, 3, 3> e = Eigen::AngleAxis<T>(a, to_eigen(n)).toRotationMatrix();
         CHECK(max_error(r, from_eigen(e)) <= 16 * eps);
         // Through the quaternion: from_axis_angle (~3u) then to_mat3(q) (2 gamma_6).
@@ -347,7 +323,7 @@ TEST_CASE("glm::axisAngle is acos-based with 0.01 thresholds: 0 below ~5e-3 rad,
     // test `angleCos - 1 < epsilon` is always true, so every angle outside its near-0 / near-pi
     // branch comes out as pi/4.
     for (const float theta : {1e-3f, 3e-4f, 1e-4f}) {
-        const mat3f r = rotation_x(theta);
+        const mat3f r = rota_test::rx(theta);
         glm::vec3 axis_glm;
         float angle_glm = -1;
         glm::axisAngle(to_glm(to_mat4(r)), axis_glm, angle_glm);
@@ -388,8 +364,8 @@ TEST_CASE_TEMPLATE("to_axis_angle(q) and to_axis_angle(R) agree with Eigen::Angl
         if (s > 1e-2L) CHECK(max_error(from_r.axis, ours.axis) <= 32 * eps / s);
         const Eigen::AngleAxis<T> er(to_eigen(r));
         CHECK(rota_test::abs_diff(from_r.angle, er.angle()) <= 32 * eps);
-        CHECK(from_axis_angle(ours) == from_axis_angle(ours.axis, ours.angle));
-        CHECK(angular_distance(from_axis_angle(ours), q) <= T(8) * epsilon<T>);
+        CHECK(to_quat(ours) == from_axis_angle(ours.axis, ours.angle));
+        CHECK(angle_between(to_quat(ours), q) <= T(8) * epsilon<T>);
     }
 }
 
@@ -405,7 +381,7 @@ TEST_CASE_TEMPLATE("to_axis_angle: identity, zero, non-unit, NaN (quaternion and
     CHECK(rota_test::abs_diff(to_axis_angle(q * T(7)).angle, to_axis_angle(q).angle) <= 4 * rota_test::eps<T>);
     CHECK(std::isnan(to_axis_angle(quat<T>{nan, 0, 0, 1}).angle));
     CHECK(std::isnan(to_axis_angle(quat<T>{nan, 0, 0, 1}).axis.x));
-    mat3<T> bad = rotation_z(T(0.5));
+    mat3<T> bad = rota_test::rz(T(0.5));
     bad(0, 1) = nan;
     CHECK(std::isnan(to_axis_angle(bad).angle));
     // Exact half-turns about the basis axes.
@@ -542,8 +518,8 @@ TEST_CASE_TEMPLATE("rotation vectors: series, near and at pi, beyond pi, zero, d
     const quat<T> q = from_rotvec(vec3<T>{T(0.3), T(-0.2), T(0.1)});
     CHECK(approx_equal(to_rotvec(q * T(5)), to_rotvec(q), 4 * eps));
     // From a matrix.
-    CHECK(approx_equal(to_rotvec(rotation_x(T(0.25))), vec3<T>{T(0.25), 0, 0}, 8 * eps));
-    CHECK(approx_equal(to_rotvec(rotation_y(T(1e-6))), vec3<T>{0, T(1e-6), 0}, T(8e-6) * eps));
+    CHECK(approx_equal(to_rotvec(rota_test::rx(T(0.25))), vec3<T>{T(0.25), 0, 0}, 8 * eps));
+    CHECK(approx_equal(to_rotvec(rota_test::ry(T(1e-6))), vec3<T>{0, T(1e-6), 0}, T(8e-6) * eps));
     // Huge but finite: the rescaled length keeps the result finite; NaN and Inf give NaN.
     CHECK(is_finite(from_rotvec(vec3<T>{std::numeric_limits<T>::max() / 4, 0, 0})));
     CHECK(all_nan(from_rotvec(vec3<T>{nan, 0, 0})));
@@ -565,7 +541,7 @@ TEST_CASE_TEMPLATE("rotation_between(u1, v1, u2, v2): u1 -> v1 exactly, u2 as cl
         const vec3<T> u2 = g.unit_vec3<T>() * g.uniform(T(0.1), T(10)),
                       v2 = g.unit_vec3<T>() * g.uniform(T(0.1), T(10));
         const quat<T> q = rotation_between(u1, v1, u2, v2);
-        CHECK(std::abs(ld(norm(q)) - 1) <= gamma<T>(8));
+        CHECK(std::abs(ld(length(q)) - 1) <= gamma<T>(8));
         // Primary: rotation_between's 16 eps, then the twist about dir(v1) itself (~4u) and the product.
         const vld b = normalize(cast<long double>(v1));
         const vld image1 = rotate_ld(q, u1);
@@ -660,13 +636,13 @@ TEST_CASE_TEMPLATE("look_rotation: -z to forward, +y toward up; matches glm::qua
         CHECK(max_error(m.col[1], cross(right, fd)) <= 32 * eps / sin_fu);
         // GLM's quatLookAt (RH) wants a unit direction; with one, it is the same rotation.
         const quat<T> glm_q = from_glm(glm::quatLookAt(to_glm(normalize(f)), to_glm(up)));
-        CHECK(angular_distance(q, glm_q) <= T(64 * eps / sin_fu));
+        CHECK(angle_between(q, glm_q) <= T(64 * eps / sin_fu));
         // A view matrix's rotation is the inverse (transpose) of the camera's orientation.
-        const mat3<T> view = to_mat3(from_glm(glm::lookAt(glm::vec<3, T>(0), to_glm(f), to_glm(up))));
+        const mat3<T> view = linear_part(from_glm(glm::lookAt(glm::vec<3, T>(0), to_glm(f), to_glm(up))));
         CHECK(max_error(transpose(view), m) <= 64 * eps / sin_fu);
         // Models facing +z (glTF, Unity, three.js non-camera lookAt): half a turn about y apart.
         const quat<T> plus_z = rotation_between(vec3<T>{0, 0, 1}, f, vec3<T>{0, 1, 0}, up);
-        CHECK(angular_distance(plus_z, q * quat<T>{0, 1, 0, 0}) <= T(64 * eps / sin_fu));
+        CHECK(angle_between(plus_z, q * quat<T>{0, 1, 0, 0}) <= T(64 * eps / sin_fu));
     }
 }
 
@@ -705,7 +681,7 @@ TEST_CASE("glm::quatLookAt returns a non-unit quaternion when up is parallel to 
     const glm::quat g = glm::quatLookAt(glm::vec3(0, -1, 0), glm::vec3(0, 1, 0));
     CHECK(std::abs(glm::length(g) - 1) > 0.2f);
     const quatf ours = look_rotation(vec3f{0, -1, 0}, vec3f{0, 1, 0});
-    CHECK(std::abs(norm(ours) - 1) <= 4 * epsilon<float>);
+    CHECK(std::abs(length(ours) - 1) <= 4 * epsilon<float>);
     CHECK(approx_equal(rotate(ours, vec3f{0, 0, -1}), vec3f{0, -1, 0}, 4 * epsilon<float>));
     // A non-unit direction: GLM puts it into the matrix unscaled, so quat_cast sees a non-rotation.
     const glm::quat scaled = glm::quatLookAt(glm::vec3(0, 0, -3), glm::vec3(0, 1, 0));
@@ -723,14 +699,14 @@ TEST_CASE_TEMPLATE("swing_twist: q = swing twist, twist about the axis, swing pe
         const quat<T> q = g.unit_quat<T>() * (i % 2 ? T(1) : g.uniform(T(0.01), T(100)));
         const vec3<T> axis_ = g.unit_vec3<T>() * g.uniform(T(0.1), T(10));
         const swing_twist_result<T> st = swing_twist(q, axis_);
-        const long double scale = ld(norm(q));
+        const long double scale = ld(length(q));
         // conjugate(t) t = |t|^2 for any t: the product is q |t|^2 with |t| unit within ~3u, plus
         // the two products' 2 gamma_4: 8 eps |q|.
         CHECK(max_error(vector_part(st.swing * st.twist), vector_part(q)) <= 8 * eps * scale);
         CHECK(rota_test::abs_diff((st.swing * st.twist).w, q.w) <= 8 * eps * scale);
-        CHECK(std::abs(ld(norm(st.twist)) - 1) <= gamma<T>(8));
-        CHECK(rota_test::abs_diff(norm(st.swing), scale) <= 8 * eps * scale);
-        CHECK(st.swing.w >= -4 * epsilon<T> * norm(q));
+        CHECK(std::abs(ld(length(st.twist)) - 1) <= gamma<T>(8));
+        CHECK(rota_test::abs_diff(length(st.swing), scale) <= 8 * eps * scale);
+        CHECK(st.swing.w >= -4 * epsilon<T> * length(q));
         // The twist is about the axis: its vector part is a scalar times dir(axis) (~4u per component).
         const vld a = normalize(cast<long double>(axis_));
         CHECK(length(cross(vector_part(cast<long double>(st.twist)), a)) <= 8 * eps);
@@ -742,7 +718,7 @@ TEST_CASE_TEMPLATE("swing_twist: q = swing twist, twist about the axis, swing pe
         // The swing is the minimal rotation taking the axis where q takes it.
         const quat<T> unit = normalize(q);
         const quat<T> minimal = rotation_between(axis_, rotate(unit, axis_));
-        CHECK(angular_distance(normalize(st.swing), minimal) <= T(32 * eps * (1 + 1 / p)));
+        CHECK(angle_between(normalize(st.swing), minimal) <= T(32 * eps * (1 + 1 / p)));
     }
 }
 
@@ -813,12 +789,13 @@ TEST_CASE_TEMPLATE("unit-axis preconditions are asserted; zero axis, NaN and Inf
     CHECK(q == quat<T>::identity());
     CHECK(to_mat3(o, T(1)) == mat3<T>::identity());
     CHECK(rotate(o, T(1), v) == v);
-    // NaN or Inf in the axis is not a unit axis: the check fires, and the result is NaN.
-    CHECK(asserts_during([&] { q = from_axis_angle(vec3<T>{nan, 0, 0}, T(1)); }) == 1);
+    // NaN or Inf in the axis is not a misuse but bad input with its own result (the bad-input
+    // policy): no assertion, and the result is NaN.
+    CHECK(asserts_during([&] { q = from_axis_angle(vec3<T>{nan, 0, 0}, T(1)); }) == 0);
     CHECK(std::isnan(q.x));
-    CHECK(asserts_during([&] { m = to_mat3(vec3<T>{0, inf, 0}, T(1)); }) == 1);
+    CHECK(asserts_during([&] { m = to_mat3(vec3<T>{0, inf, 0}, T(1)); }) == 0);
     CHECK(std::isnan(m(0, 0)));
-    CHECK(asserts_during([&] { r = rotate(vec3<T>{0, 0, nan}, T(1), v); }) == 1);
+    CHECK(asserts_during([&] { r = rotate(vec3<T>{0, 0, nan}, T(1), v); }) == 0);
     CHECK(all_nan(r));
     // A NaN or infinite angle with a unit axis: NaN, no assertion.
     const vec3<T> z{0, 0, 1};

@@ -87,10 +87,10 @@ L slerp_error_ratio(const quat<T>& q, const quat<T>& a_in, const quat<T>& b_in, 
     const quat<L> a = cast<L>(a_in);
     quat<L> b = cast<L>(b_in);
     if (dot(a, b) < 0) b = -b;
-    const L w = 2 * std::atan2(norm(a - b), norm(a + b));
+    const L w = 2 * std::atan2(length(a - b), length(a + b));
     const L f1 = w == 0 ? 1 - ld(t) : std::sin((1 - ld(t)) * w) / std::sin(w);
     const L f2 = w == 0 ? ld(t) : std::sin(ld(t) * w) / std::sin(w);
-    const L drift = std::fmax(std::fabs(norm(a) - 1), std::fabs(norm(b) - 1));
+    const L drift = std::fmax(std::fabs(length(a) - 1), std::fabs(length(b) - 1));
     const quat<L> e = cast<L>(q) - (f1 * a + f2 * b);
     const L ea[4] = {e.x, e.y, e.z, e.w}, aa[4] = {a.x, a.y, a.z, a.w}, ba[4] = {b.x, b.y, b.z, b.w};
     L worst = 0;
@@ -242,8 +242,9 @@ TEST_CASE_TEMPLATE("batch::slerp: NaN, infinite and out-of-range lanes go the sc
     // rule, the scalar one by Estrin's). With a = 0 both are wb b for the unit b: each within the
     // kernel's estimate 18u |wb b_i| + u per component of the exact value (|wb| <= 1), so their
     // difference has a norm below 2 (18u + 2u) = 40u.
-    const quat<T> scalar = slerp(c.a[n - 1], c.b[n - 1], c.t[n - 1]);
-    CHECK(ld(norm(out[n - 1] - scalar)) <= 40 * u<T>);
+    quat<T> scalar;
+    CHECK(rota_test::asserts_during([&] { scalar = slerp(c.a[n - 1], c.b[n - 1], c.t[n - 1]); }) == 1);
+    CHECK(ld(length(out[n - 1] - scalar)) <= 40 * u<T>);
 }
 
 TEST_CASE_TEMPLATE("batch::slerp with one t for every pair", T, ROTA_TEST_SCALARS) {

@@ -86,7 +86,7 @@ LD max_diff(const mat4<A>& a, const mat4<B>& b) {
 // max |R R^T - I| of the rotation block, in long double: how far from rigid a view is.
 template <class T>
 LD orthonormality_error(const mat4<T>& view) {
-    const mat3<LD> r = to_mat3(ldm(view));
+    const mat3<LD> r = linear_part(ldm(view));
     const mat3<LD> e = r * transpose(r) - mat3<LD>::identity();
     LD m = 0;
     for (std::size_t c = 0; c < 3; ++c)
@@ -178,8 +178,8 @@ TEST_CASE_TEMPLATE("look_at and look_at_lh match glm::lookAt and glm::lookAtLH o
             }
             CHECK(row(r, 3) == vec4<T>{0, 0, 0, 1});
             bool degenerate = true;
-            const mat4<T> flagged =
-                lh ? look_at_lh(c.eye, c.center, c.up, degenerate) : look_at(c.eye, c.center, c.up, degenerate);
+            const mat4<T> flagged = lh ? rota_test::take(look_at_lh_checked(c.eye, c.center, c.up), degenerate)
+                                       : rota_test::take(look_at_checked(c.eye, c.center, c.up), degenerate);
             CHECK(flagged == r);
             CHECK(degenerate == (sin_theta <= 8 * rota_test::eps<T>));
         }
@@ -223,7 +223,7 @@ TEST_CASE_TEMPLATE("look_at's rotation is the transpose of look_rotation's (axis
     rng g(0xcae);
     for (int i = 0; i < 10000; ++i) {
         const camera_input<T> c = random_camera<T>(g);
-        const mat3<T> from_view = transpose(to_mat3(look_at(c.eye, c.center, c.up)));
+        const mat3<T> from_view = transpose(linear_part(look_at(c.eye, c.center, c.up)));
         const mat3<T> from_quat = to_mat3(look_rotation(c.center - c.eye, c.up));
         // Two computations of the same frame, each within gamma_64 / sin(theta) of the exact one
         // (the roll's conditioning, see the GLM comparison above).
@@ -233,7 +233,7 @@ TEST_CASE_TEMPLATE("look_at's rotation is the transpose of look_rotation's (axis
     }
     // Straight down and straight up with up = +y: both pick screen-up -z and +z (right = +x).
     for (const T s : {T(-1), T(1)}) {
-        const mat3<T> v = transpose(to_mat3(look_at(vec3<T>{}, vec3<T>{0, s, 0}, vec3<T>{0, 1, 0})));
+        const mat3<T> v = transpose(linear_part(look_at(vec3<T>{}, vec3<T>{0, s, 0}, vec3<T>{0, 1, 0})));
         const mat3<T> q = to_mat3(look_rotation(vec3<T>{0, s, 0}, vec3<T>{0, 1, 0}));
         CHECK(approx_equal(v, q, T(4) * epsilon<T>));
     }
@@ -243,23 +243,27 @@ TEST_CASE_TEMPLATE("look_at with up parallel to forward: GLM gives NaN, rota the
                    double) {
     bool degenerate = false;
     // Looking straight down with up = +y: right = +x, screen up = -z (the top view of modelling tools).
-    const mat4<T> down = look_at(vec3<T>{0, 5, 0}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0}, degenerate);
+    const mat4<T> down =
+        rota_test::take(look_at_checked(vec3<T>{0, 5, 0}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0}), degenerate);
     CHECK(degenerate);
     CHECK(approx_equal(down, mat4<T>::from_rows({1, 0, 0, 0}, {0, 0, -1, 0}, {0, 1, 0, -5}, {0, 0, 0, 1}), T(0)));
     const mat4<T> gl_down = from_glm(glm::lookAt(glm::vec<3, T>(0, 5, 0), glm::vec<3, T>(0), glm::vec<3, T>(0, 1, 0)));
     CHECK(std::isnan(gl_down(0, 0)));  // glm#881: normalize(f x up) = normalize(0)
     // Looking straight up: right = +x, screen up = +z; up = -y gives the same views.
-    const mat4<T> upward = look_at(vec3<T>{0, -5, 0}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0}, degenerate);
+    const mat4<T> upward =
+        rota_test::take(look_at_checked(vec3<T>{0, -5, 0}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0}), degenerate);
     CHECK(degenerate);
     CHECK(approx_equal(upward, mat4<T>::from_rows({1, 0, 0, 0}, {0, 0, 1, 0}, {0, -1, 0, -5}, {0, 0, 0, 1}), T(0)));
     CHECK(look_at(vec3<T>{0, 5, 0}, vec3<T>{0, 0, 0}, vec3<T>{0, -3, 0}) == down);
     CHECK(look_at(vec3<T>{0, -5, 0}, vec3<T>{0, 0, 0}, vec3<T>{0, -1, 0}) == upward);
     // The fallback is the limit of the regular matrix as the camera comes over the pole from +z.
-    const mat4<T> near_pole = look_at(vec3<T>{0, 5, T(5e-3)}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0}, degenerate);
+    const mat4<T> near_pole =
+        rota_test::take(look_at_checked(vec3<T>{0, 5, T(5e-3)}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0}), degenerate);
     CHECK_FALSE(degenerate);
     CHECK(max_diff(near_pole, down) <= 2e-3L);  // the view turns by the 1e-3 rad left to the pole
     // Left-handed: looking down with up = +y gives right = +x, screen up = +z (Unity's top view).
-    const mat4<T> down_lh = look_at_lh(vec3<T>{0, 5, 0}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0}, degenerate);
+    const mat4<T> down_lh =
+        rota_test::take(look_at_lh_checked(vec3<T>{0, 5, 0}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0}), degenerate);
     CHECK(degenerate);
     CHECK(approx_equal(down_lh, mat4<T>::from_rows({1, 0, 0, 0}, {0, 0, 1, 0}, {0, -1, 0, 5}, {0, 0, 0, 1}), T(0)));
     // Any direction, up exactly or nearly (anti)parallel: a finite rigid view that looks at the target.
@@ -275,7 +279,8 @@ TEST_CASE_TEMPLATE("look_at with up parallel to forward: GLM gives NaN, rota the
             const vec3<T> up = (center - eye) * k + wobble * (std::fabs(k) * length(center - eye));
             for (const bool lh : {false, true}) {
                 degenerate = false;
-                const mat4<T> v = lh ? look_at_lh(eye, center, up, degenerate) : look_at(eye, center, up, degenerate);
+                const mat4<T> v = lh ? rota_test::take(look_at_lh_checked(eye, center, up), degenerate)
+                                     : rota_test::take(look_at_checked(eye, center, up), degenerate);
                 CHECK(degenerate);
                 CHECK(is_finite(v));
                 CHECK(orthonormality_error(v) <= gamma<T>(16));
@@ -296,7 +301,7 @@ TEST_CASE_TEMPLATE("look_at just above the parallel threshold stays regular and 
     for (const T s : {T(1e-3), T(100) * epsilon<T>}) {
         const vec3<T> up{s, T(1), T(0)};
         bool degenerate = true;
-        const mat4<T> v = look_at(vec3<T>{0, 5, 0}, vec3<T>{0, 0, 0}, up, degenerate);
+        const mat4<T> v = rota_test::take(look_at_checked(vec3<T>{0, 5, 0}, vec3<T>{0, 0, 0}, up), degenerate);
         CHECK_FALSE(degenerate);
         CHECK(orthonormality_error(v) <= gamma<T>(16));
         // The right axis is f x up: (0, -1, 0) x (s, 1, 0) = (0, 0, s) -> +z.
@@ -308,32 +313,34 @@ TEST_CASE_TEMPLATE("look_at with eye == center, zero up, NaN and infinite input"
     bool degenerate = false;
     // eye == center: the camera looks down world -z (the identity orientation); the view is a translation.
     const vec3<T> eye{1, 2, 3};
-    CHECK(look_at(eye, eye, vec3<T>{0, 1, 0}, degenerate) ==
+    CHECK(rota_test::take(look_at_checked(eye, eye, vec3<T>{0, 1, 0}), degenerate) ==
           mat4<T>::from_rows({1, 0, 0, -1}, {0, 1, 0, -2}, {0, 0, 1, -3}, {0, 0, 0, 1}));
     CHECK(degenerate);
     // ... and with up = +z (parallel to that default direction) the fallback gives the same identity.
     CHECK(look_at(eye, eye, vec3<T>{0, 0, 1}) == look_at(eye, eye, vec3<T>{0, 1, 0}));
     // Left-handed: the default direction is +z, again the identity rotation.
-    CHECK(look_at_lh(eye, eye, vec3<T>{0, 1, 0}, degenerate) ==
+    CHECK(rota_test::take(look_at_lh_checked(eye, eye, vec3<T>{0, 1, 0}), degenerate) ==
           mat4<T>::from_rows({1, 0, 0, -1}, {0, 1, 0, -2}, {0, 0, 1, -3}, {0, 0, 0, 1}));
     CHECK(degenerate);
     // up = 0 is taken as +y, and reported.
     const vec3<T> center{4, 0, -1};
-    CHECK(look_at(eye, center, vec3<T>{}, degenerate) == look_at(eye, center, vec3<T>{0, 1, 0}));
+    CHECK(rota_test::take(look_at_checked(eye, center, vec3<T>{}), degenerate) ==
+          look_at(eye, center, vec3<T>{0, 1, 0}));
     CHECK(degenerate);
-    (void)look_at(eye, center, vec3<T>{0, 1, 0}, degenerate);
+    (void)rota_test::take(look_at_checked(eye, center, vec3<T>{0, 1, 0}), degenerate);
     CHECK_FALSE(degenerate);
     // NaN or infinity anywhere: the all-NaN matrix, reported.
     const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
     for (const vec3<T>& bad : {vec3<T>{nan, 0, 0}, vec3<T>{0, inf, 0}, vec3<T>{0, 0, -inf}}) {
-        CHECK(all_nan(look_at(bad, center, vec3<T>{0, 1, 0}, degenerate)));
+        CHECK(all_nan(rota_test::take(look_at_checked(bad, center, vec3<T>{0, 1, 0}), degenerate)));
         CHECK(degenerate);
         CHECK(all_nan(look_at(eye, bad, vec3<T>{0, 1, 0})));
         CHECK(all_nan(look_at_lh(eye, center, bad)));
     }
     // Huge coordinates whose difference overflows still give the right direction.
     const T big = std::numeric_limits<T>::max() / T(2) * T(1.5);
-    const mat4<T> far_apart = look_at(vec3<T>{-big, 0, 0}, vec3<T>{big, 0, 0}, vec3<T>{0, 1, 0}, degenerate);
+    const mat4<T> far_apart =
+        rota_test::take(look_at_checked(vec3<T>{-big, 0, 0}, vec3<T>{big, 0, 0}, vec3<T>{0, 1, 0}), degenerate);
     CHECK_FALSE(degenerate);
     CHECK(camera_forward(far_apart) == vec3<T>{1, 0, 0});
 }
@@ -786,15 +793,16 @@ TEST_CASE_TEMPLATE("pixel_to_ndc and ndc_to_pixel: y down, corners, round trip, 
         CHECK(rota_test::abs_diff(back.x, px.x) <= gamma<T>(8) * (std::fabs(ld(px.x)) + std::fabs(ld(v.x)) + ld(v.z)));
         CHECK(rota_test::abs_diff(back.y, px.y) <= gamma<T>(8) * (std::fabs(ld(px.y)) + std::fabs(ld(v.y)) + ld(v.w)));
     }
-    // Zero-size viewport: no NDC (NaN); the reverse map collapses to the corner.
+    // An empty viewport has no coordinates: NaN both ways (the bad-input policy).
     CHECK(all_nan_v(pixel_to_ndc(vec4<T>{0, 0, 0, 480}, vec2<T>{1, 1})));
     CHECK(all_nan_v(pixel_to_ndc(vec4<T>{0, 0, 640, 0}, vec2<T>{1, 1})));
-    CHECK(ndc_to_pixel(vec4<T>{5, 6, 0, 0}, vec2<T>{T(0.5), T(0.5)}) == vec2<T>{5, 6});
+    CHECK(all_nan_v(ndc_to_pixel(vec4<T>{5, 6, 0, 0}, vec2<T>{T(0.5), T(0.5)})));
+    CHECK(all_nan_v(ndc_to_pixel(vec4<T>{5, 6, 10, std::numeric_limits<T>::quiet_NaN()}, vec2<T>{T(0.5), T(0.5)})));
     const mat4<T> p = perspective(T(1), T(1), T(0.1), T(10));
     CHECK(all_nan_v(unproject(vec3<T>{1, 1, T(0.5)}, mat4<T>{}, p, vec4<T>{0, 0, 0, 0})));
     CHECK(all_nan_v(unproject_zo(vec3<T>{1, 1, T(0.5)}, mat4<T>{}, p, vec4<T>{0, 0, 100, 0})));
-    CHECK(project(vec3<T>{0, 0, -1}, mat4<T>{}, p, vec4<T>{7, 8, 0, 0}) ==
-          vec3<T>{7, 8, project(vec3<T>{0, 0, -1}, mat4<T>{}, p, vec4<T>{0, 0, 1, 1}).z});
+    CHECK(all_nan_v(project(vec3<T>{0, 0, -1}, mat4<T>{}, p, vec4<T>{7, 8, 0, 0})));
+    CHECK(all_nan_v(project_zo(vec3<T>{0, 0, -1}, mat4<T>{}, p, vec4<T>{7, 8, 10, 0})));
     CHECK(all_nan_v(screen_ray(mat4<T>{}, p, vec4<T>{0, 0, 0, 0}, vec2<T>{0, 0}).direction));
     CHECK(
         all_nan_v(drag_to_world(mat4<T>{}, p, vec4<T>{0, 0, 100, 0}, vec3<T>{0, 0, -1}, vec2<T>{0, 0}, vec2<T>{1, 1})));
@@ -971,7 +979,8 @@ TEST_CASE_TEMPLATE("drag_to_world is exact for a general projective matrix too (
         const mat4<T> view = look_at(c.eye, c.center, c.up);
         const lens<T> p = random_lens<T>(g);
         // A projection whose clip w depends on view y: a perspective of a tilted camera.
-        const mat4<T> proj = perspective(p.fovy, p.aspect, p.n, p.f) * to_mat4(rotation_x(g.uniform(T(-0.3), T(0.3))));
+        const mat4<T> proj =
+            perspective(p.fovy, p.aspect, p.n, p.f) * to_mat4(rota_test::rx(g.uniform(T(-0.3), T(0.3))));
         REQUIRE(proj(3, 1) != T(0));
         const vec4<T> vp{0, 0, g.uniform(T(100), T(4000)), g.uniform(T(100), T(4000))};
         const vec2<T> from{g.uniform(T(0), vp.z), g.uniform(T(0), vp.w)},

@@ -10,7 +10,8 @@ static void record_assert(const char* /*expression*/, const char* message) noexc
     ++assert_count;
 }
 
-#define ROTA_ENABLE_ASSERTS
+// This program's own handler replaces the test runner's (support/asserts.hpp, included first).
+#undef ROTA_ASSERT_HANDLER
 #define ROTA_ASSERT_HANDLER(expression, message, file, line) record_assert(expression, message)
 #include "support/test.hpp"
 

@@ -3,7 +3,7 @@
 // normals against the normals of deformed mesh faces, the invariants of twist and taper, the bend
 // as rate -> 0 and its inverse, chains, the fold-over bound of the local translation, Blender's and
 // the lecture's formulas, and every degenerate parameter.
-#include <rota/deform.hpp>
+#include <rota/rota.hpp>
 
 #include <cmath>
 #include <cstdio>

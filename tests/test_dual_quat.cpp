@@ -7,8 +7,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/dual_quaternion.hpp>
 #include <limits>
-#include <rota/dual_quat.hpp>
 #include <rota/interop/glm.hpp>
+#include <rota/transform/dual_quat.hpp>
 #include <vector>
 
 #include "support/test.hpp"
@@ -144,7 +144,7 @@ TEST_CASE_TEMPLATE("conjugates, inverse and normalize", T, float, double) {
         const T s = g.uniform(T(0.5), T(2));
         const dual_quat<T> drifted{q.real * s, q.dual * s + q.real * (n % 2 ? T(0.01) : T(-0.01))};
         const dual_quat<T> fixed = normalize(drifted);
-        CHECK(rota_test::abs_diff(norm(fixed.real), 1) <= gamma<T>(8));
+        CHECK(rota_test::abs_diff(length(fixed.real), 1) <= gamma<T>(8));
         CHECK(std::abs(dot(fixed.real, fixed.dual)) <= 16 * u<T> * 20);
         CHECK(motion_error(fixed, q) <= scale);
         const dual_quat<T> glm_fixed = from_glm_dq(glm::normalize(to_glm_dq(drifted)));
@@ -172,7 +172,7 @@ TEST_CASE_TEMPLATE("sclerp: exact ends, unit, the real part is slerp, and consta
         const dual_quat<T> q = sclerp(a, b, t);
         // a (a* b)^t: log, exp and three products, each a few ulps of the translation's size.
         const ldouble scale = 64 * u<T> * 40;
-        CHECK(rota_test::abs_diff(norm(q.real), 1) <= scale);
+        CHECK(rota_test::abs_diff(length(q.real), 1) <= scale);
         CHECK(std::abs(dot(q.real, q.dual)) <= scale);
         // The rotation part is the quaternion slerp.
         CHECK(max_error(q.real, slerp(a.real, b.real, t)) <= scale);
@@ -193,7 +193,7 @@ TEST_CASE_TEMPLATE("sclerp follows the screw: the closed form for an axis throug
         const vec3<ldouble> axis = g.unit_vec3<ldouble>(), point = g.vec3_in(-5.0L, 5.0L);
         const ldouble angle = g.uniform(-3.0L, 3.0L), slide = g.uniform(-4.0L, 4.0L);
         const mat4<ldouble> m = screw_matrix(axis, point, angle, slide);
-        const dual_quat<T> d = to_dual_quat(cast<T>(to_quat(to_mat3(m))), cast<T>(xyz(m.col[3])));
+        const dual_quat<T> d = to_dual_quat(cast<T>(to_quat(linear_part(m))), cast<T>(xyz(m.col[3])));
         const T t = g.uniform(T(0), T(1));
         // Halfway along the screw: rotation by t angle about the same axis, slide t slide.
         const mat4<ldouble> expected = screw_matrix(axis, point, ld(t) * angle, ld(t) * slide);
@@ -230,12 +230,12 @@ TEST_CASE_TEMPLATE("dlb is glm::lerp normalised (GLM forgets to), hemisphere-saf
         const dual_quat<T> a = random_motion<T>(g), b = random_motion<T>(g);
         const T t = g.uniform(T(0), T(1));
         const dual_quat<T> q = dlb(a, b, t);
-        CHECK(rota_test::abs_diff(norm(q.real), 1) <= gamma<T>(8));
+        CHECK(rota_test::abs_diff(length(q.real), 1) <= gamma<T>(8));
         CHECK(std::abs(dot(q.real, q.dual)) <= 64 * u<T> * 20);
         // glm::lerp (DLB with the same hemisphere flip) without the normalisation: its real part is
         // shorter than 1 between the keys, so it is not a rigid motion.
         const dual_quat<T> glm_sum = from_glm_dq(glm::lerp(to_glm_dq(a), to_glm_dq(b), t));
-        smallest_glm_norm = std::fmin(smallest_glm_norm, ld(norm(glm_sum.real)));
+        smallest_glm_norm = std::fmin(smallest_glm_norm, ld(length(glm_sum.real)));
         CHECK(motion_error(q, normalize(glm_sum)) <= 64 * u<T> * 20);
         // Flipping the sign of a key changes nothing (the same motion).
         CHECK(motion_error(dlb(a, -b, t), q) <= 64 * u<T> * 20);

@@ -19,9 +19,9 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/euler_angles.hpp>
 #include <optional>
-#include <rota/euler.hpp>
 #include <rota/interop/eigen.hpp>
 #include <rota/interop/glm.hpp>
+#include <rota/rotation/euler.hpp>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -50,7 +50,7 @@ constexpr long double pi_ld = 3.141592653589793238462643383279502884L;
 
 template <class T>
 mat3<T> elementary(int axis, T angle) {
-    return axis == 0 ? rotation_x(angle) : (axis == 1 ? rotation_y(angle) : rotation_z(angle));
+    return axis == 0 ? rota_test::rx(angle) : (axis == 1 ? rota_test::ry(angle) : rota_test::rz(angle));
 }
 template <class T>
 quat<T> elementary_quat(int axis, T angle) {
@@ -240,12 +240,12 @@ TEST_CASE_TEMPLATE("the DESIGN.md statements, spelled out: extrinsic about fixed
     const T tol = T(4 * closed_form_bound<T>());  // two closed forms, each within closed_form_bound
     for (int k = 0; k < 1000; ++k) {
         const vec3<T> a = g.vec3_in(-pi<T>, pi<T>);
-        CHECK(approx_equal(to_mat3(a, euler_order::extrinsic_xyz), rotation_z(a.z) * rotation_y(a.y) * rotation_x(a.x),
-                           tol));
-        CHECK(approx_equal(to_mat3(a, euler_order::intrinsic_xyz), rotation_x(a.x) * rotation_y(a.y) * rotation_z(a.z),
-                           tol));
+        CHECK(approx_equal(to_mat3(a, euler_order::extrinsic_xyz),
+                           rota_test::rz(a.z) * rota_test::ry(a.y) * rota_test::rx(a.x), tol));
+        CHECK(approx_equal(to_mat3(a, euler_order::intrinsic_xyz),
+                           rota_test::rx(a.x) * rota_test::ry(a.y) * rota_test::rz(a.z), tol));
         // Intrinsic: about x, then about the moved y axis, then about the twice-moved z axis.
-        const mat3<T> r0 = rotation_x(a.x);
+        const mat3<T> r0 = rota_test::rx(a.x);
         const vec3<T> y1 = r0 * vec3<T>{0, 1, 0};
         const mat3<T> r1 = to_mat3(from_axis_angle(y1, a.y)) * r0;
         const vec3<T> z2 = r1 * vec3<T>{0, 0, 1};
@@ -343,7 +343,7 @@ TEST_CASE("the lecture's gimbal-lock slide: Rx(a) Ry(pi/2) Rz(c) depends on a + 
     rng g(0xe007);
     for (int k = 0; k < 1000; ++k) {
         const double a = g.uniform(-pi<double>, pi<double>), c = g.uniform(-pi<double>, pi<double>);
-        const mat3d r = rotation_x(a) * rotation_y(half_pi<double>) * rotation_z(c);
+        const mat3d r = rota_test::rx(a) * rota_test::ry(half_pi<double>) * rota_test::rz(c);
         const euler_result<double> e = to_euler(r, euler_order::intrinsic_xyz);
         CHECK(e.gimbal_lock);
         CHECK(e.angles.z == 0.0);
@@ -533,15 +533,15 @@ TEST_CASE_TEMPLATE("glm::eulerAngleXYZ ... eulerAngleZYZ(t1, t2, t3) = to_mat3({
         for (int k = 0; k < 1000; ++k) {
             const vec3<T> a = g.vec3_in(-pi<T>, pi<T>);
             INFO("glm::eulerAngle", row.name, " at ", a);
-            CHECK(approx_equal(to_mat3(from_glm(row.build(a.x, a.y, a.z))), to_mat3(a, o), tol));
+            CHECK(approx_equal(linear_part(from_glm(row.build(a.x, a.y, a.z))), to_mat3(a, o), tol));
         }
     }
     for (int k = 0; k < 1000; ++k) {
         const vec3<T> a = g.vec3_in(-pi<T>, pi<T>);
         // yawPitchRoll(yaw, pitch, roll) = Ry(yaw) Rx(pitch) Rz(roll); orientate4(v) = yawPitchRoll(v.z, v.x, v.y).
-        CHECK(approx_equal(to_mat3(from_glm(glm::yawPitchRoll(a.x, a.y, a.z))), to_mat3(a, euler_order::intrinsic_yxz),
-                           tol));
-        CHECK(approx_equal(to_mat3(from_glm(glm::orientate4(to_glm(a)))),
+        CHECK(approx_equal(linear_part(from_glm(glm::yawPitchRoll(a.x, a.y, a.z))),
+                           to_mat3(a, euler_order::intrinsic_yxz), tol));
+        CHECK(approx_equal(linear_part(from_glm(glm::orientate4(to_glm(a)))),
                            to_mat3(vec3<T>{a.z, a.x, a.y}, euler_order::intrinsic_yxz), tol));
     }
 }
@@ -875,8 +875,9 @@ TEST_CASE_TEMPLATE("per-axis angles (three.js, Blender, Unity): regroup by axis,
     const euler_order zyx = *parse_euler_order("ZYX", euler_order_style::threejs);
     const T tol = T(4 * closed_form_bound<T>());
     CHECK(approx_equal(to_mat3(from_per_axis_angles(xyz, zyx), zyx),
-                       rotation_z(xyz.z) * rotation_y(xyz.y) * rotation_x(xyz.x), tol));
-    CHECK_FALSE(approx_equal(to_mat3(xyz, zyx), rotation_z(xyz.z) * rotation_y(xyz.y) * rotation_x(xyz.x), T(0.01)));
+                       rota_test::rz(xyz.z) * rota_test::ry(xyz.y) * rota_test::rx(xyz.x), tol));
+    CHECK_FALSE(
+        approx_equal(to_mat3(xyz, zyx), rota_test::rz(xyz.z) * rota_test::ry(xyz.y) * rota_test::rx(xyz.x), T(0.01)));
     // Unity's Quaternion.Euler(x, y, z): z about z, then x about x, then y about y, about fixed axes:
     // extrinsic_zxy of the per-axis angles, i.e. intrinsic_yxz of (y, x, z) (numerically: Unity is
     // left-handed, see docs/euler.md).
@@ -893,23 +894,23 @@ TEST_CASE_TEMPLATE("per-axis angles (three.js, Blender, Unity): regroup by axis,
 // ---- the naive interpolation --------------------------------------------------------------------------------------
 
 TEST_CASE("lerp_euler_angles_naive interpolates angles, not rotations: not the geodesic, the long way across +-pi") {
-    static_assert(lerp_euler_angles_naive(vec3<double>{1, 2, 3}, vec3<double>{3, 2, 1}, 0.5) == vec3<double>{2, 2, 2});
-    static_assert(lerp_euler_angles_naive(vec3<double>{1, 2, 3}, vec3<double>{5, 6, 7}, 1.0) == vec3<double>{5, 6, 7});
+    static_assert(lerp(vec3<double>{1, 2, 3}, vec3<double>{3, 2, 1}, 0.5) == vec3<double>{2, 2, 2});
+    static_assert(lerp(vec3<double>{1, 2, 3}, vec3<double>{5, 6, 7}, 1.0) == vec3<double>{5, 6, 7});
     const euler_order o = euler_order::intrinsic_xyz;
     // slerp(q1, q2, 1/2) = normalize(q1 + q2) when dot(q1, q2) >= 0: the geodesic midpoint.
     const auto geodesic_mid = [](quatd q1, quatd q2) { return normalize(dot(q1, q2) >= 0 ? q1 + q2 : q1 - q2); };
     {
         // A quarter turn about x to a quarter turn about z: the angle-wise midpoint is off the geodesic.
         const vec3d a{half_pi<double>, 0, 0}, b{0, 0, half_pi<double>};
-        const quatd mid = to_quat(lerp_euler_angles_naive(a, b, 0.5), o);
-        CHECK(angular_distance(mid, geodesic_mid(to_quat(a, o), to_quat(b, o))) > 0.1);
+        const quatd mid = to_quat(lerp(a, b, 0.5), o);
+        CHECK(angle_between(mid, geodesic_mid(to_quat(a, o), to_quat(b, o))) > 0.1);
     }
     {
         // 170 deg to -170 deg about x: 20 deg apart, but the angles sweep 340 deg through 0.
         const vec3d a{radians(170.0), 0, 0}, b{radians(-170.0), 0, 0};
-        const quatd mid = to_quat(lerp_euler_angles_naive(a, b, 0.5), o);
-        CHECK(std::fabs(angular_distance(mid, to_quat(a, o)) - radians(170.0)) < 1e-12);
-        CHECK(std::fabs(angular_distance(geodesic_mid(to_quat(a, o), to_quat(b, o)), to_quat(a, o)) - radians(10.0)) <
+        const quatd mid = to_quat(lerp(a, b, 0.5), o);
+        CHECK(std::fabs(angle_between(mid, to_quat(a, o)) - radians(170.0)) < 1e-12);
+        CHECK(std::fabs(angle_between(geodesic_mid(to_quat(a, o), to_quat(b, o)), to_quat(a, o)) - radians(10.0)) <
               1e-12);
     }
 }
@@ -925,7 +926,7 @@ TEST_CASE("every function is noexcept; the order helpers, names, per-axis and na
     static_assert(noexcept(to_euler(m, o))&& noexcept(to_euler(q, o)));
     static_assert(noexcept(to_euler(m, o, 1e-9))&& noexcept(to_euler(q, o, 1e-9)));
     static_assert(noexcept(parse_euler_order("xyz"))&& noexcept(to_string(o)));
-    static_assert(noexcept(lerp_euler_angles_naive(a, a, 0.5))&& noexcept(to_per_axis_angles(a, o)));
+    static_assert(noexcept(lerp(a, a, 0.5))&& noexcept(to_per_axis_angles(a, o)));
     static_assert(std::is_same_v<decltype(to_euler(mat3f{}, o)), euler_result<float>>);
     static_assert(std::is_trivially_copyable_v<euler_result<double>>);
     constexpr euler_result<double> defaulted{};

@@ -15,10 +15,10 @@
 #include <glm/gtx/matrix_interpolation.hpp>
 #include <glm/gtx/quaternion.hpp>
 #include <limits>
-#include <rota/affine.hpp>
 #include <rota/interop/eigen.hpp>
 #include <rota/interop/glm.hpp>
-#include <rota/interpolate.hpp>
+#include <rota/rota.hpp>
+#include <rota/transform/affine.hpp>
 #include <vector>
 
 #include "support/test.hpp"
@@ -57,7 +57,7 @@ slerp_reference reference_slerp(const quat<T>& a_in, const quat<T>& b_in, ldoubl
     r.a = cast<ldouble>(a_in);
     r.b = cast<ldouble>(b_in);
     if (shortest && dot(r.a, r.b) < 0) r.b = -r.b;
-    const ldouble w = 2 * std::atan2(norm(r.a - r.b), norm(r.a + r.b));
+    const ldouble w = 2 * std::atan2(length(r.a - r.b), length(r.a + r.b));
     r.w = w;
     if (w == 0) {
         r.f1 = 1 - t;
@@ -87,7 +87,7 @@ ldouble slerp_tolerance(const slerp_reference& r, ldouble component_a, ldouble c
 }
 template <class T>
 ldouble input_drift(const quat<T>& a, const quat<T>& b) {
-    return std::fmax(std::fabs(norm(cast<ldouble>(a)) - 1), std::fabs(norm(cast<ldouble>(b)) - 1));
+    return std::fmax(std::fabs(length(cast<ldouble>(a)) - 1), std::fabs(length(cast<ldouble>(b)) - 1));
 }
 
 // Largest componentwise |q - r.q| / tolerance: <= 1 passes.
@@ -156,7 +156,7 @@ TEST_CASE_TEMPLATE("lerp of rotation matrices is exact at the ends but is not a 
         CHECK(rota_test::abs_diff(determinant(mid), expected) <= 256 * u<T>);
     }
     // The lecture's extreme case: half-way to a half-turn is singular.
-    const mat3<T> half_turn = rotation_z(pi<T>);
+    const mat3<T> half_turn = rota_test::rz(pi<T>);
     CHECK(std::abs(determinant(lerp(mat3<T>::identity(), half_turn, T(0.5)))) <= 4 * epsilon<T>);
     // mat4 too, component-wise.
     const mat4<T> m1 = to_mat4(mat3<T>::identity(), vec3<T>{1, 2, 3}), m2 = to_mat4(half_turn, vec3<T>{3, 2, 1});
@@ -172,8 +172,8 @@ TEST_CASE_TEMPLATE("lerp of quaternions: matches glm::lerp, leaves the unit sphe
         // glm::lerp is x (1 - a) + y a: the same products and sum, so identical.
         CHECK(lerp(a, b, t) == from_glm(glm::lerp(glm_q(a), glm_q(b), t)));
         // |lerp(a, b, 1/2)| = cos(W / 2) < 1 for a != b: not a unit quaternion.
-        const ldouble w = 2 * std::atan2(norm(cast<ldouble>(a - b)), norm(cast<ldouble>(a + b)));
-        CHECK(rota_test::abs_diff(norm(lerp(a, b, T(0.5))), std::cos(w / 2)) <= 4 * u<T>);
+        const ldouble w = 2 * std::atan2(length(cast<ldouble>(a - b)), length(cast<ldouble>(a + b)));
+        CHECK(rota_test::abs_diff(length(lerp(a, b, T(0.5))), std::cos(w / 2)) <= 4 * u<T>);
     }
     // No shortest-path flip: between q and -q (the same rotation) lerp passes through zero.
     const quat<T> q = normalize(quat<T>{1, 2, 3, 4});
@@ -189,7 +189,7 @@ TEST_CASE_TEMPLATE("nlerp: unit, shortest arc, the ends are the normalised keys"
         const T t = g.uniform(T(0), T(1));
         const quat<T> q = nlerp(a, b, t);
         // normalize() is within gamma_8 of unit (test_quat.cpp).
-        CHECK(rota_test::abs_diff(norm(q), 1) <= gamma<T>(8));
+        CHECK(rota_test::abs_diff(length(q), 1) <= gamma<T>(8));
         CHECK(nlerp(a, b, T(0)) == normalize(a));
         CHECK(nlerp(a, b, T(1)) == normalize(dot(a, b) < 0 ? -b : b));
         // On the short arc: the same great circle as slerp, and within the angle of the keys.
@@ -198,7 +198,7 @@ TEST_CASE_TEMPLATE("nlerp: unit, shortest arc, the ends are the normalised keys"
         // Invariant to the sign of either key (as a rotation).
         CHECK(rotation_angle_between(nlerp(a, -b, t), q) <= 16 * u<T>);
     }
-    CHECK(nlerp(quat<T>{0, 0, 0, 0}, quat<T>{0, 0, 0, 0}, T(0.5)) == quat<T>::identity());
+    CHECK(nlerp(quat<T>{0, 0, 0, 0}, quat<T>{0, 0, 0, 0}, T(0.5)) == quat<T>{0, 0, 0, 0});  // normalize(0)
 }
 
 TEST_CASE_TEMPLATE("nlerp against glm::fastMix (which does not flip) and the constant-speed defect", T, float, double) {
@@ -276,7 +276,7 @@ TEST_CASE_TEMPLATE("slerp: exact endpoints, unit norm, constant angular speed", 
             const quat<T> q = slerp(a, b, t);
             const slerp_reference r = reference_slerp(a, b, ld(t));
             const ldouble e = 2 * slerp_tolerance<T>(r, 1, 1, input_drift(a, b));
-            CHECK(rota_test::abs_diff(norm(q), 1) <= e);
+            CHECK(rota_test::abs_diff(length(q), 1) <= e);
             CHECK(std::fabs(rotation_angle_between(previous, q) - total / 8) <= 8 * e);
             previous = q;
         }
@@ -352,7 +352,7 @@ TEST_CASE_TEMPLATE("slerp extrapolates outside [0, 1] on the same great circle, 
         const ldouble tolerance = 18 * u<T> * (std::fabs(r.f1) + std::fabs(r.f2)) + 4 * sensitivity +
                                   input_drift(a, b) * (1 + std::fabs(ld(t)));
         CHECK(max_abs(cast<ldouble>(q) - r.q) <= tolerance);
-        CHECK(rota_test::abs_diff(norm(q), 1) <= 2 * tolerance);
+        CHECK(rota_test::abs_diff(length(q), 1) <= 2 * tolerance);
         if constexpr (!std::is_same_v<T, long double>) {
             // GLM uses the same weights with acos(dot): its W is within u / sin W, the same bound.
             const quat<T> glm_result = from_glm(glm::slerp(glm_q(a), glm_q(b), t));
@@ -375,23 +375,35 @@ TEST_CASE_TEMPLATE("slerp: NaN propagates, infinities give non-finite results, n
     CHECK(all_nan(slerp(quat<T>{nan, 0, 0, 1}, b, T(3))));
     CHECK_FALSE(is_finite(slerp(quat<T>{inf, 0, 0, 1}, b, T(0.5))));
     CHECK_FALSE(is_finite(slerp(a, b, inf)));
-    // Drifted keys (|q| = 1 +- 1e-3): finite, exact ends, and within ~2 drift of the normalised slerp.
+    // Drifted keys (|q| = 1 +- 1e-3) break the unit precondition (asserted); with assertions off
+    // the result is finite, has exact ends, and is within ~2 drift of the normalised slerp.
     rng g(0x3e6);
     for (int n = 0; n < 10000; ++n) {
         const quat<T> p = g.unit_quat<T>() * g.uniform(T(0.999), T(1.001)),
                       q = g.unit_quat<T>() * g.uniform(T(0.999), T(1.001));
         const T t = g.uniform(T(0), T(1));
-        const quat<T> s = slerp(p, q, t);
-        CHECK(is_finite(s));
-        CHECK(slerp(p, q, T(0)) == p);
-        CHECK(rotation_angle_between(s, slerp(normalize(p), normalize(q), t)) <= T(8e-3));
-        CHECK(std::abs(norm(s) - 1) <= T(3e-3));
+        quat<T> s, s0;
+        rota_test::asserts_during([&] {
+            s = slerp(p, q, t);
+            s0 = slerp(p, q, T(0));
+        });
+        REQUIRE(is_finite(s));
+        REQUIRE(s0 == p);
+        REQUIRE(rotation_angle_between(s, slerp(normalize(p), normalize(q), t)) <= T(8e-3));
+        REQUIRE(std::abs(length(s) - 1) <= T(3e-3));
     }
-    // Far from unit length and the zero quaternion: finite (not meaningful).
-    CHECK(is_finite(slerp(quat<T>{0, 0, 0, 0}, b, T(0.5))));
-    CHECK(is_finite(slerp(a * T(100), b, T(0.5))));
-    CHECK(is_finite(slerp(a * T(1e6), b * T(1e-6), T(0.5))));
-    CHECK(is_finite(slerp_fast(a * T(100), b, T(0.5))));
+    // Far from unit length and the zero quaternion: asserted, and finite with assertions off.
+    quat<T> zero, hundred, mixed, fast;
+    CHECK(rota_test::asserts_during([&] {
+              zero = slerp(quat<T>{0, 0, 0, 0}, b, T(0.5));
+              hundred = slerp(a * T(100), b, T(0.5));
+              mixed = slerp(a * T(1e6), b * T(1e-6), T(0.5));
+              fast = slerp_fast(a * T(100), b, T(0.5));
+          }) == 4);
+    CHECK(is_finite(zero));
+    CHECK(is_finite(hundred));
+    CHECK(is_finite(mixed));
+    CHECK(is_finite(fast));
 }
 
 // ---- slerp_fast -------------------------------------------------------------------------------------------
@@ -470,10 +482,10 @@ TEST_CASE_TEMPLATE("slerp_no_flip takes the long way like glm::mix, and is robus
     // q2 = -q1: glm::mix divides by sin(pi) ~ 1e-16 (GLM issue #901); rota turns about q1's z axis.
     const quat<T> key = normalize(quat<T>{1, 2, 3, 4});
     const quat<T> bad = from_glm(glm::mix(glm_q(key), glm_q(-key), T(0.5)));
-    CHECK((!is_finite(bad) || std::abs(norm(bad) - 1) > T(0.5)));
+    CHECK((!is_finite(bad) || std::abs(length(bad) - 1) > T(0.5)));
     for (T t : {T(0.25), T(0.5), T(0.75)}) {
         const quat<T> s = slerp_no_flip(key, -key, t);
-        CHECK(std::abs(norm(s) - 1) <= 8 * epsilon<T>);
+        CHECK(std::abs(length(s) - 1) <= 8 * epsilon<T>);
         const quat<T> expected = std::cos(pi<T> * t) * key + std::sin(pi<T> * t) * (key * quat<T>{0, 0, 1, 0});
         CHECK(approx_equal(s, expected, 8 * epsilon<T>));
     }
@@ -538,7 +550,7 @@ TEST_CASE_TEMPLATE("mean is invariant to each input's sign, bit for bit; canonic
         CHECK(mean(q.data(), w.data(), count) == mean(flipped.data(), w.data(), count));
         const quat<T> m = mean(q.data(), count);
         CHECK(m.w >= 0);
-        CHECK(rota_test::abs_diff(norm(m), 1) <= gamma<T>(8));
+        CHECK(rota_test::abs_diff(length(m), 1) <= gamma<T>(8));
     }
 }
 
@@ -588,7 +600,7 @@ TEST_CASE_TEMPLATE("mean of two rotations has the closed form of the 2x2 problem
         // maximiser is at angle x from a along the arc, tan(2x) = w2 sin(2W) / (w1 + w2 cos(2W)),
         // and its two eigenvalues are (w1 + w2 +- sqrt((w1 - w2)^2 + 4 w1 w2 cos^2 W)) / 2.
         const T weights[2] = {g.uniform(T(0.1), T(1)), g.uniform(T(0.1), T(1))};
-        const ldouble w = 2 * std::atan2(norm(cast<ldouble>(a - b)), norm(cast<ldouble>(a + b)));
+        const ldouble w = 2 * std::atan2(length(cast<ldouble>(a - b)), length(cast<ldouble>(a + b)));
         const ldouble w1 = ld(weights[0]), w2 = ld(weights[1]);
         const ldouble x = std::atan2(w2 * std::sin(2 * w), w1 + w2 * std::cos(2 * w)) / 2;
         const slerp_reference r = reference_slerp(a, b, w > 0 ? x / w : 0.5L);
@@ -623,7 +635,7 @@ TEST_CASE_TEMPLATE("squad: exact ends, unit, and the control point of a key betw
         const T t = g.uniform(T(0), T(1));
         // Three slerps, each within slerp's estimate (about 12 eps of its inputs, which are unit
         // to the same order): 3 * 16u per component and the log/exp of the control points.
-        CHECK(rota_test::abs_diff(norm(squad(q1, q2, s1, s2, t)), 1) <= 96 * u<T>);
+        CHECK(rota_test::abs_diff(length(squad(q1, q2, s1, s2, t)), 1) <= 96 * u<T>);
         // The control point is on its key's side and does not depend on the neighbours' signs.
         CHECK(dot(s1, q1) > 0);
         CHECK(rotation_angle_between(squad_control(-q0, q1, -q2), s1) <= 64 * u<T>);
@@ -933,7 +945,7 @@ TEST_CASE_TEMPLATE("without GLM_FORCE_CTOR_INIT glm::intermediate and glm::squad
     CHECK(from_glm(glm::intermediate(gq, gq, gq)) == quat<T>{0, 0, 0, 0});
     const quat<T> glm_squad =
         from_glm(glm::squad(gq, gq, glm::intermediate(gq, gq, gq), glm::intermediate(gq, gq, gq), T(0.5)));
-    CHECK(std::abs(norm(glm_squad) - 1) > T(0.1));
+    CHECK(std::abs(length(glm_squad) - 1) > T(0.1));
     // rota: the key is its own control point and squad stays on it.
     CHECK(approx_equal(squad_control(q, q, q), q, 8 * epsilon<T>));
     CHECK(approx_equal(squad(q, q, squad_control(q, q, q), squad_control(q, q, q), T(0.5)), q, 8 * epsilon<T>));
@@ -1003,10 +1015,10 @@ TEST_CASE_TEMPLATE("interpolate_affine: rigid inputs give interpolate_rigid; rot
         const mat4<T> m = interpolate_affine(to_mat4(a), to_mat4(b), t);
         // Polar of a rotation is (R, I) to ~16u; the rest as above.
         CHECK(max_error(m, to_mat4(interpolate_rigid(a, b, t))) <= 512 * u<T> * 4);
-        CHECK(std::abs(determinant(to_mat3(m)) - 1) <= T(256 * u<T>));
+        CHECK(std::abs(determinant(linear_part(m)) - 1) <= T(256 * u<T>));
         // The lecture's point: the component-wise lerp of the same matrices is not a rotation.
         if (rotation_angle_between(a.orientation, b.orientation) > 1)
-            CHECK(determinant(to_mat3(lerp(to_mat4(a), to_mat4(b), T(0.5)))) < T(0.8));
+            CHECK(determinant(linear_part(lerp(to_mat4(a), to_mat4(b), T(0.5)))) < T(0.8));
     }
 }
 
@@ -1017,7 +1029,7 @@ TEST_CASE_TEMPLATE("interpolate_affine: the factors at t are slerp and lerp of t
         const mat4<T> m1 = random_affine<T>(g, false), m2 = random_affine<T>(g, false);
         const T t = g.uniform(T(0), T(1));
         const mat4<T> m = interpolate_affine(m1, m2, t);
-        const polar_result<T> p1 = polar(to_mat3(m1)), p2 = polar(to_mat3(m2)), p = polar(to_mat3(m));
+        const polar_result<T> p1 = polar(linear_part(m1)), p2 = polar(linear_part(m2)), p = polar(linear_part(m));
         // Both inputs proper: D(t) = lerp of two positive definite stretches is positive definite,
         // so polar(M(t)) gives back R(t) = slerp of the rotations and D(t) = lerp of the stretches,
         // each within polar's forward bound (16u kappa_R, kappa_R <= 8 for s in [0.5, 2]).
@@ -1036,7 +1048,7 @@ TEST_CASE_TEMPLATE("interpolate_affine: reflections, singular and NaN input, t o
         // Two mirrored inputs stay mirrored: D(t) = -lerp(S1, S2), negative definite.
         const mat4<T> a = random_affine<T>(g, true), b = random_affine<T>(g, true);
         const T t = g.uniform(T(0), T(1));
-        CHECK(determinant(to_mat3(interpolate_affine(a, b, t))) < 0);
+        CHECK(determinant(linear_part(interpolate_affine(a, b, t))) < 0);
         // A mirrored and a proper input: continuous in t (the determinant crosses zero on the way).
         const mat4<T> c = random_affine<T>(g, false);
         const T h = T(1) / T(1024);
@@ -1049,7 +1061,7 @@ TEST_CASE_TEMPLATE("interpolate_affine: reflections, singular and NaN input, t o
     const mat4<T> flat = to_mat4(mat3<T>::diagonal({1, 2, 0}), vec3<T>{});
     const mat4<T> m = interpolate_affine(zero, flat, T(0.5));
     CHECK(is_finite(m));
-    CHECK(approx_equal(to_mat3(m), mat3<T>::diagonal({T(0.5), 1, 0}), T(64 * u<T>)));
+    CHECK(approx_equal(linear_part(m), mat3<T>::diagonal({T(0.5), 1, 0}), T(64 * u<T>)));
     // NaN propagates; t outside [0, 1] extrapolates the translation linearly.
     CHECK_FALSE(is_finite(interpolate_affine(zero, flat, std::numeric_limits<T>::quiet_NaN())));
     mat4<T> bad = flat;
@@ -1062,20 +1074,20 @@ TEST_CASE_TEMPLATE("interpolate_affine: reflections, singular and NaN input, t o
 TEST_CASE_TEMPLATE("glm::interpolate treats the linear parts as rotations and loses the scale", T, float, double) {
     // Both keys scale by 2 (one also turns by 90 degrees about z): every in-between scales by 2.
     const mat4<T> m1 = scaling(vec3<T>{2, 2, 2});
-    const mat4<T> m2 = rotation(from_axis_angle(vec3<T>{0, 0, 1}, half_pi<T>)) * scaling(vec3<T>{2, 2, 2});
+    const mat4<T> m2 = to_mat4(from_axis_angle(vec3<T>{0, 0, 1}, half_pi<T>)) * scaling(vec3<T>{2, 2, 2});
     const mat4<T> mine = interpolate_affine(m1, m2, T(0.5));
-    const mat4<T> expected = rotation(from_axis_angle(vec3<T>{0, 0, 1}, half_pi<T> / 2)) * scaling(vec3<T>{2, 2, 2});
+    const mat4<T> expected = to_mat4(from_axis_angle(vec3<T>{0, 0, 1}, half_pi<T> / 2)) * scaling(vec3<T>{2, 2, 2});
     CHECK(max_error(mine, expected) <= 64 * u<T>);
     // GLM factors m2 m1^T as if it were a rotation (axisAngle of a scaled matrix): its angle comes
     // out NaN here, and for the milder 1.1x scales below too.
     const mat4<T> theirs = from_glm(glm::interpolate(to_glm(m1), to_glm(m2), T(0.5)));
     CHECK_FALSE(approx_equal(theirs, expected, T(0.01)));
     const mat4<T> mild1 = scaling(vec3<T>{T(1.1), T(1.1), T(1.1)}),
-                  mild2 = rotation(from_axis_angle(vec3<T>{0, 0, 1}, T(0.5))) * mild1;
+                  mild2 = to_mat4(from_axis_angle(vec3<T>{0, 0, 1}, T(0.5))) * mild1;
     const mat4<T> mild = from_glm(glm::interpolate(to_glm(mild1), to_glm(mild2), T(0.5)));
     MESSAGE("glm::interpolate of two 1.1x scales: det of the in-between ",
-            static_cast<double>(determinant(to_mat3(mild))),
-            " (rota: ", static_cast<double>(determinant(to_mat3(interpolate_affine(mild1, mild2, T(0.5))))), ")");
-    CHECK(std::abs(determinant(to_mat3(interpolate_affine(mild1, mild2, T(0.5)))) - T(1.331)) <= T(64 * u<T>));
-    CHECK_FALSE(std::abs(determinant(to_mat3(mild)) - T(1.331)) <= T(0.01));
+            static_cast<double>(determinant(linear_part(mild))),
+            " (rota: ", static_cast<double>(determinant(linear_part(interpolate_affine(mild1, mild2, T(0.5))))), ")");
+    CHECK(std::abs(determinant(linear_part(interpolate_affine(mild1, mild2, T(0.5)))) - T(1.331)) <= T(64 * u<T>));
+    CHECK_FALSE(std::abs(determinant(linear_part(mild)) - T(1.331)) <= T(0.01));
 }

@@ -7,7 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
 #include <rota/interop/glm.hpp>
-#include <rota/interpolate.hpp>
+#include <rota/rota.hpp>
 
 #include "support/test.hpp"
 

@@ -35,8 +35,8 @@ static_assert(inverse(mat3d::diagonal({2, 4, 8})) == mat3d::diagonal({0.5, 0.25,
 static_assert(inverse(mat4d::diagonal({2, 4, 8, 1})) == mat4d::diagonal({0.5, 0.25, 0.125, 1}));
 static_assert(mat3d::diagonal({1, 2, 3}) * vec3d{1, 1, 1} == vec3d{1, 2, 3});
 static_assert(mat3d::zero() + mat3d::identity() == mat3d::identity());
-static_assert(cross_matrix(vec3d{1, 2, 3}) * vec3d{4, 5, 6} == cross(vec3d{1, 2, 3}, vec3d{4, 5, 6}));
-static_assert(to_mat3(to_mat4(mat3d::diagonal({1, 2, 3}), {4, 5, 6})) == mat3d::diagonal({1, 2, 3}));
+static_assert(hat(vec3d{1, 2, 3}) * vec3d{4, 5, 6} == cross(vec3d{1, 2, 3}, vec3d{4, 5, 6}));
+static_assert(linear_part(to_mat4(mat3d::diagonal({1, 2, 3}), {4, 5, 6})) == mat3d::diagonal({1, 2, 3}));
 static_assert(transform_point(to_mat4(mat3d::identity(), {1, 2, 3}), vec3d{1, 1, 1}) == vec3d{2, 3, 4});
 static_assert(transform_vector(to_mat4(mat3d::identity(), {1, 2, 3}), vec3d{1, 1, 1}) == vec3d{1, 1, 1});
 static_assert(std::is_same_v<decltype(cast<double>(mat4f{})), mat4d>);
@@ -218,7 +218,7 @@ TEST_CASE_TEMPLATE("affine_inverse matches glm::affineInverse; rigid_inverse is 
     // A rotation about z by 90 degrees and a translation: the inverse undoes both, exactly.
     const mat4<T> rigid = to_mat4(mat3<T>::from_rows({0, -1, 0}, {1, 0, 0}, {0, 0, 1}), {1, 2, 3});
     const mat4<T> inv = rigid_inverse(rigid);
-    CHECK(to_mat3(inv) == transpose(to_mat3(rigid)));
+    CHECK(linear_part(inv) == transpose(linear_part(rigid)));
     CHECK(transform_point(inv, transform_point(rigid, vec3<T>{4, 5, 6})) == vec3<T>{4, 5, 6});
     CHECK(inv * rigid == mat4<T>::identity());
 }
@@ -231,7 +231,7 @@ TEST_CASE_TEMPLATE("singular or non-finite matrices invert to all-NaN, never a m
     CHECK(all_nan(inverse(mat4<T>::zero())));
     // affine_inverse: NaN in the linear part and the translation; the last row stays (0, 0, 0, 1).
     const mat4<T> singular_affine = affine_inverse(to_mat4(mat3<T>::diagonal({1, 0, 1}), {1, 2, 3}));
-    CHECK(all_nan(to_mat3(singular_affine)));
+    CHECK(all_nan(linear_part(singular_affine)));
     CHECK(std::isnan(singular_affine(0, 3)));
     CHECK(row(singular_affine, 3) == vec4<T>{0, 0, 0, 1});
     mat3<T> bad;
@@ -265,7 +265,7 @@ TEST_CASE_TEMPLATE("outer, cross_matrix, transform_point and transform_vector", 
     rng g(0x0e7);
     for (int i = 0; i < 1000; ++i) {
         const vec3<T> a = g.vec3_in(T(-1), T(1)), b = g.vec3_in(T(-1), T(1)), c = g.vec3_in(T(-1), T(1));
-        CHECK(cross_matrix(a) * b == cross(a, b));
+        CHECK(hat(a) * b == cross(a, b));
         // (a b^T) c = a (b . c): three products per element on one side, the dot on the other.
         CHECK(approx_equal(outer(a, b) * c, a * dot(b, c), T(4 * gamma<T>(4))));
         const mat4<T> m = to_mat4(g.mat3_in(T(-1), T(1)), c);

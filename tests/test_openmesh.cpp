@@ -327,7 +327,7 @@ TEST_CASE_TEMPLATE("transform: points by M, normals by cof(M); a mirror agrees w
         const vec3<double> p = detail::openmesh_to<double>(rest.point(v));
         CHECK(m.point(v)[0] == static_cast<S>(transform_point(mirror, p).x));
         CHECK(m.point(v)[1] == static_cast<S>(transform_point(mirror, p).y));
-        const vec3<double> n = deform_normal(to_mat3(mirror), detail::openmesh_to<double>(rest.normal(v)));
+        const vec3<double> n = deform_normal(linear_part(mirror), detail::openmesh_to<double>(rest.normal(v)));
         CHECK(detail::openmesh_to<double>(m.normal(v)) == cast<double>(cast<S>(n)));
         // Flat sides stay flat: the recomputed normals agree up to rounding, with the cofactor's sign.
         CHECK(angle_ld(vec_ld(recomputed.normal(v)), vec_ld(m.normal(v))) <= gamma<S>(64) * 16);

@@ -14,7 +14,7 @@
 #include <limits>
 #include <rota/interop/eigen.hpp>
 #include <rota/interop/glm.hpp>
-#include <rota/polar.hpp>
+#include <rota/transform/polar.hpp>
 #include <string>
 #include <vector>
 
@@ -233,7 +233,7 @@ TEST_CASE_TEMPLATE("polar_svd meets the same contract with the SVD bound", T, RO
         worst w;
         for (int i = 0; i < cases_per_family<T> / 4; ++i) {
             const mat3<T> m = generate(g) * (i % 2 ? T(-1) : T(1));
-            measure(m, polar_svd(m), 64, w);
+            measure(m, polar(m, polar_method::svd), 64, w);
         }
         require(w, name);
     }
@@ -269,7 +269,7 @@ TEST_CASE_TEMPLATE("polar agrees with Eigen's JacobiSVD polar, and polar_svd<lon
             // rota within b u kappa_R of the exact factor, Eigen's long double SVD within 64 u_L kappa_R
             worst_rota = std::max(worst_rota, frobenius_ld(cast<L>(p.rotation) - from_eigen_L(e.rotation)) /
                                                   ((bound_factor(m) * u + 64 * u_ref) * kappa_r));
-            const polar_result<L> ref = polar_svd(M);
+            const polar_result<L> ref = polar(M, polar_method::svd);
             const eigen_polar e_ref = eigen_polar_of(to_eigen_L(M * ref.sign));
             worst_oracle = std::max(worst_oracle,
                                     distance(ref.rotation, from_eigen_L(e_ref.rotation)) / (2 * 64 * u_ref * kappa_r));
@@ -318,7 +318,7 @@ TEST_CASE_TEMPLATE("exact cases: diagonal, reflections, rank 2, rank 1, zero", T
         CHECK(approx_equal(p.stretch, M3::identity(), tol));
     }
     {  // rank 2: the rotation is unique (det +1)
-        const M3 r = rotation_z(T(0.3));
+        const M3 r = rota_test::rz(T(0.3));
         const polar_result<T> p = polar(r * M3::diagonal({2, 1, 0}));
         CHECK(p.sign == T(1));
         CHECK(approx_equal(p.rotation, r, tol));
@@ -370,7 +370,8 @@ TEST_CASE_TEMPLATE("NaN and infinite elements give all-NaN results, and every me
                         -std::numeric_limits<T>::infinity()}) {
         mat3<T> m = mat3<T>::identity();
         m(1, 2) = bad;
-        for (const polar_result<T>& p : {polar(m), polar_svd(m), polar_newton_plain(m)}) {
+        for (const polar_result<T>& p :
+             {polar(m), polar(m, polar_method::svd), polar(m, polar_method::unscaled_newton)}) {
             CHECK(all_nan(p.rotation));
             CHECK(all_nan(p.stretch));
             CHECK(std::isnan(p.sign));
@@ -464,7 +465,8 @@ TEST_CASE_TEMPLATE("orthonormalize re-orthonormalises drifted rotations without 
         // Nearest: never farther from the input than glm's Gram-Schmidt result, or rota's own
         // orthonormalize_gram_schmidt (rotation.hpp), up to rounding
         CHECK(distance(drifted, r) <= distance(drifted, r_glm) + 32 * u);
-        CHECK(distance(drifted, r) <= distance(drifted, orthonormalize_gram_schmidt(drifted)) + 32 * u);
+        CHECK(distance(drifted, r) <=
+              distance(drifted, orthonormalize(drifted, orthonormalize_method::gram_schmidt)) + 32 * u);
         glm_farther += distance(drifted, r) + 32 * u < distance(drifted, r_glm);
         // Axis-neutral: relabelling the axes commutes with it (P M P^T -> P R P^T), to rounding
         const mat3<T> relabelled = orthonormalize(cycle * drifted * transpose(cycle));
@@ -484,7 +486,7 @@ TEST_CASE_TEMPLATE("polar_newton_plain: the lecture's iteration, bound (b + kapp
             const mat3<T> m = generate(g) * (i % 2 ? T(-1) : T(1));
             const svd_result<L> d = svd(cast<L>(m));
             const L kappa = d.singular_values.z == 0 ? L(0) : d.singular_values.x / std::fabs(d.singular_values.z);
-            const polar_result<T> p = polar_newton_plain(m);
+            const polar_result<T> p = polar(m, polar_method::unscaled_newton);
             const L b = bound_factor(m);
             worst one;
             measure(m, p, b, one, b == 16 ? kappa : L(0));
@@ -502,7 +504,8 @@ TEST_CASE_TEMPLATE("polar_newton_plain: the lecture's iteration, bound (b + kapp
     rng g(0x9021);
     for (int i = 0; i < 1000; ++i) {
         const mat3<T> m = rotation_times_stretch<T>(g, {1, 0.7L, 0.5L});
-        CHECK(distance(polar_newton_plain(m).rotation, polar(m).rotation) <= 2 * 16 * u * 4);  // kappa_R <= 4
+        CHECK(distance(polar(m, polar_method::unscaled_newton).rotation, polar(m).rotation) <=
+              2 * 16 * u * 4);  // kappa_R <= 4
     }
 }
 
@@ -520,7 +523,7 @@ TEST_CASE("Eigen's computeDirect polar fails for kappa ~1e3 in float; rota's doe
         const Eigen::Matrix3f s =
             es.eigenvectors() * es.eigenvalues().cwiseSqrt().asDiagonal() * es.eigenvectors().transpose();
         const mat3f r_eigen = from_eigen(Eigen::Matrix3f(a * s.inverse()));
-        const mat3<L> exact = polar_svd(cast<L>(m)).rotation;
+        const mat3<L> exact = polar(cast<L>(m), polar_method::svd).rotation;
         eigen_bad += !(frobenius_ld(cast<L>(r_eigen) - exact) <= 1e-2L);  // NaN counts as bad
         worst_rota = std::max(worst_rota, frobenius_ld(cast<L>(polar(m).rotation) - exact));
     }

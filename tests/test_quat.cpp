@@ -29,7 +29,7 @@ static_assert(quatd{0, 1, 0, 0} * quatd{0, 0, 1, 0} == quatd{1, 0, 0, 0});
 static_assert(quatd{0, 0, 1, 0} * quatd{1, 0, 0, 0} == quatd{0, 1, 0, 0});
 static_assert(quatd{1, 0, 0, 0} * quatd{1, 0, 0, 0} == quatd{0, 0, 0, -1});
 static_assert(conjugate(quatd{1, 2, 3, 4}) == quatd{-1, -2, -3, 4});
-static_assert(norm_squared(quatd{1, 2, 3, 4}) == 30);
+static_assert(length_squared(quatd{1, 2, 3, 4}) == 30);
 static_assert(canonical(quatd{1, 2, 3, -4}) == quatd{-1, -2, -3, 4});
 static_assert(dot(quatd{1, 2, 3, 4}, quatd{1, 1, 1, 1}) == 10);
 static_assert(quatd{1, 2, 3, 4} * 2.0 == quatd{2, 4, 6, 8});
@@ -74,15 +74,15 @@ TEST_CASE_TEMPLATE("the product matches glm::quat on 10^4 random inputs", T, flo
         const quat<T> gp = from_glm(to_glm(a) * to_glm(b));
         // Each component is a sum of four products: within gamma_4 sum|terms| <= gamma_4 |a||b|
         // (Cauchy-Schwarz), so the libraries agree within 2 gamma_4 |a||b|.
-        const long double bound = 2 * gamma<T>(4) * rota_test::ld(norm(a) * norm(b));
+        const long double bound = 2 * gamma<T>(4) * rota_test::ld(length(a) * length(b));
         worst = std::fmax(worst, max_error(p, gp) / bound);
         CHECK(from_glm(glm::conjugate(to_glm(a))) == conjugate(a));
         // inverse = conj / |q|^2 in both; the dot products are summed in different orders.
-        CHECK(max_error(inverse(a), from_glm(glm::inverse(to_glm(a)))) <= 2 * gamma<T>(5) / rota_test::ld(norm(a)));
+        CHECK(max_error(inverse(a), from_glm(glm::inverse(to_glm(a)))) <= 2 * gamma<T>(5) / rota_test::ld(length(a)));
         CHECK(max_error(normalize(a), from_glm(glm::normalize(to_glm(a)))) <= 2 * gamma<T>(7));
-        CHECK(rota_test::abs_diff(norm(a), glm::length(to_glm(a))) <= 2 * gamma<T>(4) * rota_test::ld(norm(a)));
+        CHECK(rota_test::abs_diff(length(a), glm::length(to_glm(a))) <= 2 * gamma<T>(4) * rota_test::ld(length(a)));
         CHECK(rota_test::abs_diff(dot(a, b), glm::dot(to_glm(a), to_glm(b))) <=
-              2 * gamma<T>(4) * rota_test::ld(norm(a) * norm(b)));
+              2 * gamma<T>(4) * rota_test::ld(length(a) * length(b)));
     }
     CHECK(worst <= 1);
 }
@@ -97,7 +97,7 @@ TEST_CASE_TEMPLATE("product identities: conjugate of a product, associativity, n
         // quaternions, so the sides are within 4 gamma_4.
         CHECK(max_error((a * b) * c, a * (b * c)) <= 4 * gamma<T>(4));
         // |a b| = |a| |b|.
-        CHECK(std::abs(norm(a * b) - 1) <= 4 * gamma<T>(4));
+        CHECK(std::abs(length(a * b) - 1) <= 4 * gamma<T>(4));
     }
     // Non-commutative in general: a fixed pair whose products differ.
     const quat<T> a = normalize(quat<T>{1, 0, 0, 1}), b = normalize(quat<T>{0, 1, 0, 1});
@@ -121,7 +121,7 @@ TEST_CASE_TEMPLATE("inverse: q q^-1 = 1 for any non-zero q; zero gives zero; NaN
     rng g(0x1ff);
     for (int n = 0; n < 10000; ++n) {
         const quat<T> q = g.quat_in(T(-3), T(3));
-        if (norm(q) < T(0.1)) continue;
+        if (length(q) < T(0.1)) continue;
         CHECK(approx_equal(q * inverse(q), quat<T>::identity(), T(2 * gamma<T>(8))));
     }
     CHECK(inverse(quat<T>{0, 0, 0, 0}) == quat<T>{0, 0, 0, 0});
@@ -141,9 +141,9 @@ TEST_CASE_TEMPLATE("normalize: unit within gamma_8; zero gives the identity; tin
     rng g(0x404);
     for (int n = 0; n < 10000; ++n) {
         const quat<T> q = g.quat_in(T(-100), T(100));
-        CHECK(std::abs(static_cast<long double>(norm(normalize(q))) - 1) <= gamma<T>(8));
+        CHECK(std::abs(static_cast<long double>(length(normalize(q))) - 1) <= gamma<T>(8));
     }
-    CHECK(normalize(quat<T>{0, 0, 0, 0}) == quat<T>::identity());
+    CHECK(normalize(quat<T>{0, 0, 0, 0}) == quat<T>{0, 0, 0, 0});  // no direction: zero, as for vectors
     const T d = std::numeric_limits<T>::denorm_min();
     CHECK(normalize(quat<T>{0, 0, d, 0}) == quat<T>{0, 0, 1, 0});
     const T huge = std::numeric_limits<T>::max();
@@ -176,7 +176,7 @@ TEST_CASE_TEMPLATE("lerp of quaternions is component-wise and leaves the unit sp
     const quat<T> a = quat<T>::identity(), b{1, 0, 0, 0};
     const quat<T> mid = lerp(a, b, T(0.5));
     CHECK(mid == quat<T>{T(0.5), 0, 0, T(0.5)});
-    CHECK(norm(mid) < T(0.75));  // not a unit quaternion: normalise it (nlerp) to get a rotation
+    CHECK(length(mid) < T(0.75));  // not a unit quaternion: normalise it (nlerp) to get a rotation
 }
 
 // ---- exp, log, pow ---------------------------------------------------------------------------------
@@ -268,8 +268,8 @@ TEST_CASE("glm::exp fails at a zero vector part and drops e^w; rota's exp does n
     CHECK(std::abs(exp(quatd{0, 0, 0, 1}).w - 2.718281828459045) <= 4e-16);
     const glm::dquat g_general = glm::exp(glm::dquat(0.5, 0.3, 0.2, 0.1));
     const quatd general = exp(quatd{0.3, 0.2, 0.1, 0.5});
-    CHECK(std::abs(norm(general) - std::exp(0.5)) <= 8 * epsilon<double>);  // |exp(q)| = e^w
-    CHECK(std::abs(glm::length(g_general) - 1) <= 8 * epsilon<double>);     // GLM: |exp(q)| = 1
+    CHECK(std::abs(length(general) - std::exp(0.5)) <= 8 * epsilon<double>);  // |exp(q)| = e^w
+    CHECK(std::abs(glm::length(g_general) - 1) <= 8 * epsilon<double>);       // GLM: |exp(q)| = 1
 }
 
 TEST_CASE_TEMPLATE("log's vector part is within 16 u phi and its real part within (3 + 2|ln|q||) u, 10^4 cases", T,
@@ -325,7 +325,7 @@ TEST_CASE_TEMPLATE("exp(log(q)) = q and log(exp(q)) = q for |v| < pi", T, ROTA_T
         // log's error (16 u phi on v, (3 + 2|ln|q||) u on w) moved through exp (Lipschitz e^w on
         // the real part, e^w on the vector part), plus exp's own (6 + 3 phi) u e^w.
         const qld ref = log_ref(cast<long double>(q));
-        const long double phi = vector_length(ref), scale = rota_test::ld(norm(q));
+        const long double phi = vector_length(ref), scale = rota_test::ld(length(q));
         const long double bound = scale * u * (6 + 3 * phi + 28 * phi + 3 + 2 * std::abs(ref.w));
         CHECK(max_error_ld(exp(log(q)), cast<long double>(q)) <= bound);
         // Back: |v| < pi, so log(exp(q)) is q again, within exp's error divided by |exp(q)| = e^w
@@ -348,7 +348,7 @@ TEST_CASE_TEMPLATE("pow(q, t) = exp(t log q) within its error bound; agrees with
         const T t = g.uniform(T(-3), T(3));
         const qld ref = pow_ref(cast<long double>(q), rota_test::ld(t));
         const qld lq = log_ref(cast<long double>(q));
-        const long double phi = vector_length(lq), mag = std::pow(rota_test::ld(norm(q)), rota_test::ld(t));
+        const long double phi = vector_length(lq), mag = std::pow(rota_test::ld(length(q)), rota_test::ld(t));
         // log's error (16 u phi, (3 + 2|ln|q||) u) times |t|, plus the rounding of t * log, moved through
         // exp (|d exp| <= e^w' |d|, components counted once each: sqrt(3) on the vector part), plus exp's
         // (6 + 3 |t| phi) u e^w'.
@@ -361,8 +361,9 @@ TEST_CASE_TEMPLATE("pow(q, t) = exp(t log q) within its error bound; agrees with
         // GLM's pow is right where its angle is not small (its branch drops |v|^2 < epsilon, an
         // absolute threshold, so small |q| lose larger angles), t is not within epsilon of 0, and not
         // w < -cos(1/2) |q| (its asin branch loses the sign of w).
-        const long double w_rel = rota_test::ld(q.w) / rota_test::ld(norm(q)), s = vector_length(cast<long double>(q));
-        if (s > 1e-2L * rota_test::ld(norm(q)) && s * s > 4 * rota_test::eps<T> && at > 1e-3L && w_rel > -0.87L) {
+        const long double w_rel = rota_test::ld(q.w) / rota_test::ld(length(q)),
+                          s = vector_length(cast<long double>(q));
+        if (s > 1e-2L * rota_test::ld(length(q)) && s * s > 4 * rota_test::eps<T> && at > 1e-3L && w_rel > -0.87L) {
             CHECK(max_error(pow(q, t), from_glm(glm::pow(to_glm(q), t))) <= 4 * bound + 64 * u * mag);
         }
     }
@@ -392,7 +393,7 @@ TEST_CASE_TEMPLATE("glm::pow loses the sign of w when w < -cos(1/2) |q|: glm::po
     const T w = T(-0.95), x = T(0.1), y = T(0.2);
     const quat<T> q{x, y, std::sqrt(1 - w * w - x * x - y * y), w};
     const quat<T> theirs = from_glm(glm::pow(to_glm(q), T(2)));
-    CHECK(norm(theirs - q * q) > T(0.5));
+    CHECK(length(theirs - q * q) > T(0.5));
     CHECK(approx_equal(pow(q, T(2)), q * q, T(128) * epsilon<T>));  // the identities test's bound
     const quat<T> mirrored{x, y, q.z, -w};
     CHECK(approx_equal(theirs, mirrored * mirrored, T(1e-4)));  // what GLM computed
@@ -469,6 +470,6 @@ TEST_CASE_TEMPLATE("pow(canonical(q), t) is the fraction t of q's rotation; pow(
         const quat<T> q = -from_axis_angle(axis_, theta);  // w < 0: the same rotation, the long way in 4D
         const quat<T> part = pow(canonical(q), t);
         // pow's bound for |t| <= 1, phi <= 1.5: ~60 u per component; angular_distance ~ 2 |q1 - q2|.
-        CHECK(angular_distance(part, from_axis_angle(axis_, t * theta)) <= T(128) * epsilon<T>);
+        CHECK(angle_between(part, from_axis_angle(axis_, t * theta)) <= T(128) * epsilon<T>);
     }
 }

@@ -30,13 +30,23 @@ TEST_CASE_TEMPLATE("elementary rotations are active: x goes to y about z, y to z
                    ROTA_TEST_SCALARS) {
     const T quarter = half_pi<T>;
     const T tol = 4 * epsilon<T>;
-    CHECK(approx_equal(rotation_z(quarter) * vec3<T>{1, 0, 0}, vec3<T>{0, 1, 0}, tol));
-    CHECK(approx_equal(rotation_x(quarter) * vec3<T>{0, 1, 0}, vec3<T>{0, 0, 1}, tol));
-    CHECK(approx_equal(rotation_y(quarter) * vec3<T>{0, 0, 1}, vec3<T>{1, 0, 0}, tol));
+    CHECK(approx_equal(rotate(rotation_z(quarter), vec3<T>{1, 0, 0}), vec3<T>{0, 1, 0}, tol));
+    CHECK(approx_equal(rotate(rotation_x(quarter), vec3<T>{0, 1, 0}), vec3<T>{0, 0, 1}, tol));
+    CHECK(approx_equal(rotate(rotation_y(quarter), vec3<T>{0, 0, 1}), vec3<T>{1, 0, 0}, tol));
+    // The quaternions are the half-angle forms, exactly.
+    const T a = T(0.7);
+    CHECK(rotation_x(a) == quat<T>{std::sin(a / 2), 0, 0, std::cos(a / 2)});
+    CHECK(rotation_y(a) == quat<T>{0, std::sin(a / 2), 0, std::cos(a / 2)});
+    CHECK(rotation_z(a) == quat<T>{0, 0, std::sin(a / 2), std::cos(a / 2)});
+    CHECK(rotation_x(a) == from_axis_angle(vec3<T>{1, 0, 0}, a));
 }
 
 TEST_CASE_TEMPLATE("the lecture's first R_x slide is the passive form, transpose(rotation_x)", T, ROTA_TEST_SCALARS) {
     rng g(0x5a5);
+    // to_mat3 of the half-angle quaternion: cos a = 1 - 2 sin^2(a/2) and sin a = 2 sin(a/2) cos(a/2)
+    // with sin, cos of a/2 rounded (u each), their products (u) and the factor 2 / |q|^2 (2u): an
+    // absolute error below 6 u = 3 epsilon per element, against the slide's cos a and sin a (u).
+    const long double tol = 4 * rota_test::eps<T>;
     for (int i = 0; i < 100; ++i) {
         const T a = g.uniform(-pi<T>, pi<T>);
         const T c = std::cos(a), s = std::sin(a);
@@ -44,13 +54,13 @@ TEST_CASE_TEMPLATE("the lecture's first R_x slide is the passive form, transpose
         const mat3<T> slide_x = mat3<T>::from_rows({1, 0, 0}, {0, c, s}, {0, -s, c});
         const mat3<T> slide_y = mat3<T>::from_rows({c, 0, s}, {0, 1, 0}, {-s, 0, c});
         const mat3<T> slide_z = mat3<T>::from_rows({c, s, 0}, {-s, c, 0}, {0, 0, 1});
-        CHECK(slide_x == transpose(rotation_x(a)));
-        CHECK(slide_z == transpose(rotation_z(a)));
+        CHECK(max_error(slide_x, transpose(to_mat3(rotation_x(a)))) <= tol);
+        CHECK(max_error(slide_z, transpose(to_mat3(rotation_z(a)))) <= tol);
         // The slide's R_y happens to be written in the active form.
-        CHECK(slide_y == rotation_y(a));
+        CHECK(max_error(slide_y, to_mat3(rotation_y(a))) <= tol);
         // The gimbal-lock slide multiplies active matrices: R_x(a) R_y(pi/2) R_z(c) depends on a + c.
         const T b = g.uniform(-pi<T>, pi<T>);
-        const mat3<T> lock = rotation_x(a) * rotation_y(half_pi<T>) * rotation_z(b);
+        const mat3<T> lock = to_mat3(rotation_x(a) * rotation_y(half_pi<T>) * rotation_z(b));
         const mat3<T> expected = mat3<T>::from_rows({0, 0, 1}, {std::sin(a + b), std::cos(a + b), 0},
                                                     {-std::cos(a + b), std::sin(a + b), 0});
         CHECK(max_error(lock, expected) <= 16 * epsilon<T>);
@@ -59,19 +69,21 @@ TEST_CASE_TEMPLATE("the lecture's first R_x slide is the passive form, transpose
 
 TEST_CASE_TEMPLATE("rotation_x/y/z match glm::rotate and glm::eulerAngleX/Y/Z", T, float, double) {
     rng g(0x5a6);
+    // Both within ~3 epsilon of the exact matrix (above; glm: the same cos and sin plus products
+    // with the normalised axis).
+    const long double tol = 8 * rota_test::eps<T>;
     for (int i = 0; i < 10000; ++i) {
         const T a = g.uniform(-two_pi<T>, two_pi<T>);
         const glm::mat<4, 4, T> id(1);
-        // Same cos and sin; glm::rotate adds products with the (normalised) axis: a few ulps.
-        CHECK(max_error(rotation_x(a), to_mat3(from_glm(glm::rotate(id, a, glm::vec<3, T>(1, 0, 0))))) <=
-              4 * epsilon<T>);
-        CHECK(max_error(rotation_y(a), to_mat3(from_glm(glm::rotate(id, a, glm::vec<3, T>(0, 1, 0))))) <=
-              4 * epsilon<T>);
-        CHECK(max_error(rotation_z(a), to_mat3(from_glm(glm::rotate(id, a, glm::vec<3, T>(0, 0, 1))))) <=
-              4 * epsilon<T>);
-        CHECK(rotation_x(a) == to_mat3(from_glm(glm::eulerAngleX(a))));
-        CHECK(rotation_y(a) == to_mat3(from_glm(glm::eulerAngleY(a))));
-        CHECK(rotation_z(a) == to_mat3(from_glm(glm::eulerAngleZ(a))));
+        CHECK(max_error(to_mat3(rotation_x(a)), linear_part(from_glm(glm::rotate(id, a, glm::vec<3, T>(1, 0, 0))))) <=
+              tol);
+        CHECK(max_error(to_mat3(rotation_y(a)), linear_part(from_glm(glm::rotate(id, a, glm::vec<3, T>(0, 1, 0))))) <=
+              tol);
+        CHECK(max_error(to_mat3(rotation_z(a)), linear_part(from_glm(glm::rotate(id, a, glm::vec<3, T>(0, 0, 1))))) <=
+              tol);
+        CHECK(max_error(to_mat3(rotation_x(a)), linear_part(from_glm(glm::eulerAngleX(a)))) <= tol);
+        CHECK(max_error(to_mat3(rotation_y(a)), linear_part(from_glm(glm::eulerAngleY(a)))) <= tol);
+        CHECK(max_error(to_mat3(rotation_z(a)), linear_part(from_glm(glm::eulerAngleZ(a)))) <= tol);
     }
 }
 
@@ -109,7 +121,7 @@ TEST_CASE_TEMPLATE("to_mat3 of a non-unit quaternion is the rotation of q/|q|; z
     }
     CHECK(to_mat3(quat<T>{0, 0, 0, 0}) == mat3<T>::identity());
     const T tiny = std::numeric_limits<T>::denorm_min();
-    CHECK(max_error(to_mat3(quat<T>{0, 0, tiny, tiny}), rotation_z(half_pi<T>)) <= 4 * epsilon<T>);
+    CHECK(max_error(to_mat3(quat<T>{0, 0, tiny, tiny}), rota_test::rz(half_pi<T>)) <= 4 * epsilon<T>);
     CHECK(std::isnan(to_mat3(quat<T>{std::numeric_limits<T>::quiet_NaN(), 0, 0, 1})(0, 0)));
 }
 
@@ -125,7 +137,7 @@ TEST_CASE_TEMPLATE("to_quat inverts to_mat3 for every trace, including 64 half-t
         const vec3<T> n = g.unit_vec3<T>();
         const quat<T> half_turn = canonical(quat<T>{n.x, n.y, n.z, 0});
         const quat<T> back = to_quat(to_mat3(half_turn));
-        CHECK(angular_distance(back, half_turn) <= T(32 * gamma<T>(8)));
+        CHECK(angle_between(back, half_turn) <= T(32 * gamma<T>(8)));
         CHECK(back.w >= T(0));
     }
     // Exactly representable half-turns about the axes.
@@ -154,7 +166,7 @@ TEST_CASE_TEMPLATE("is_rotation accepts rotations and rejects scale, shear and m
         CHECK_FALSE(is_rotation(r * mat3<T>::from_rows({1, T(0.01), 0}, {0, 1, 0}, {0, 0, 1})));
     }
     CHECK(is_rotation(mat3<T>::identity(), T(0)));
-    CHECK(is_rotation(rotation_z(T(0.3)) * T(1.0001), T(1e-3)));  // a looser tolerance accepts drift
+    CHECK(is_rotation(rota_test::rz(T(0.3)) * T(1.0001), T(1e-3)));  // a looser tolerance accepts drift
 }
 
 TEST_CASE_TEMPLATE("angle_between is the geodesic distance, accurate at tiny angles and near pi", T,
@@ -191,7 +203,7 @@ TEST_CASE_TEMPLATE("angle_between is symmetric and equals angular_distance of th
         const mat3<T> ra = to_mat3(a), rb = to_mat3(b);
         // The same angle from two routes; each within a few gamma_6 (the matrices' rounding), absolute.
         CHECK(rota_test::abs_diff(angle_between(ra, rb), angle_between(rb, ra)) <= 16 * gamma<T>(6));
-        CHECK(rota_test::abs_diff(angle_between(ra, rb), angular_distance(a, b)) <= 64 * gamma<T>(6));
+        CHECK(rota_test::abs_diff(angle_between(ra, rb), angle_between(a, b)) <= 64 * gamma<T>(6));
     }
 }
 
@@ -212,7 +224,7 @@ TEST_CASE_TEMPLATE("orthonormalize_gram_schmidt: a rotation, column 0's directio
             const mat3<T> r = to_mat3(g.unit_quat<T>());
             const T d = static_cast<T>(drift);
             const mat3<T> m = r + g.mat3_in(-d, d);
-            const mat3<T> o = orthonormalize_gram_schmidt(m);
+            const mat3<T> o = orthonormalize(m, orthonormalize_method::gram_schmidt);
             // Unit columns within ~3u each, x . y within ~4u after the second projection, z = x cross y:
             // R^T R - I and det - 1 within ~16u.
             CHECK(is_rotation(o, T(16) * epsilon<T>));
@@ -236,11 +248,11 @@ TEST_CASE_TEMPLATE("orthonormalize_gram_schmidt matches glm::orthonormalize on d
         // GLM's third column is col 2 projected and normalised, which is x cross y in exact arithmetic:
         // the results agree to the rounding of two Gram-Schmidt steps (a few u per element, amplified by
         // 1 / |projection| <= ~1.2).
-        CHECK(max_error(orthonormalize_gram_schmidt(m), from_glm(glm::orthonormalize(to_glm(m)))) <=
-              16 * rota_test::eps<T>);
+        CHECK(max_error(orthonormalize(m, orthonormalize_method::gram_schmidt),
+                        from_glm(glm::orthonormalize(to_glm(m)))) <= 16 * rota_test::eps<T>);
         // A mirrored input: GLM keeps det = -1; rota flips the third column and returns a rotation.
         const mat3<T> mirrored = m * mat3<T>::diagonal({1, 1, -1});
-        const mat3<T> ours = orthonormalize_gram_schmidt(mirrored);
+        const mat3<T> ours = orthonormalize(mirrored, orthonormalize_method::gram_schmidt);
         const mat3<T> theirs = from_glm(glm::orthonormalize(to_glm(mirrored)));
         CHECK(is_rotation(ours, T(16) * epsilon<T>));
         CHECK(rota_test::abs_diff(determinant(theirs), -1) <= 16 * rota_test::eps<T>);
@@ -255,7 +267,7 @@ TEST_CASE("orthonormalize_gram_schmidt projects twice: glm::orthonormalize's sin
     const mat3d theirs = from_glm(glm::orthonormalize(to_glm(m)));
     CHECK(std::abs(dot(theirs.col[0], theirs.col[1])) > 1e-8);
     CHECK_FALSE(is_rotation(theirs));
-    const mat3d ours = orthonormalize_gram_schmidt(m);
+    const mat3d ours = orthonormalize(m, orthonormalize_method::gram_schmidt);
     CHECK(std::abs(dot(ours.col[0], ours.col[1])) <= 4 * epsilon<double>);
     CHECK(is_rotation(ours, 16 * epsilon<double>));
     // The direction of y is as good as the data allow: col 1 carries ~epsilon absolute rounding, so
@@ -267,30 +279,36 @@ TEST_CASE_TEMPLATE("orthonormalize_gram_schmidt degenerate inputs: zero, paralle
                    ROTA_TEST_SCALARS) {
     const vec3<T> x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1}, o{};
     const T tol = 4 * epsilon<T>;
-    CHECK(orthonormalize_gram_schmidt(mat3<T>::zero()) == mat3<T>::identity());
+    CHECK(orthonormalize(mat3<T>::zero(), orthonormalize_method::gram_schmidt) == mat3<T>::identity());
     // Column 0 zero: it is taken as x.
-    CHECK(approx_equal(orthonormalize_gram_schmidt(mat3<T>::from_cols(o, y * T(2), z)), mat3<T>::identity(), tol));
-    // Column 1 parallel to column 0 (exactly, or within rounding), or zero: column 2 gives the frame.
-    CHECK(
-        approx_equal(orthonormalize_gram_schmidt(mat3<T>::from_cols(x, x * T(2), z * T(3))), mat3<T>::identity(), tol));
-    CHECK(approx_equal(orthonormalize_gram_schmidt(mat3<T>::from_cols(x, x + y * (epsilon<T> / 2), z)),
+    CHECK(approx_equal(orthonormalize(mat3<T>::from_cols(o, y * T(2), z), orthonormalize_method::gram_schmidt),
                        mat3<T>::identity(), tol));
-    CHECK(approx_equal(orthonormalize_gram_schmidt(mat3<T>::from_cols(x, o, z)), mat3<T>::identity(), tol));
+    // Column 1 parallel to column 0 (exactly, or within rounding), or zero: column 2 gives the frame.
+    CHECK(approx_equal(orthonormalize(mat3<T>::from_cols(x, x * T(2), z * T(3)), orthonormalize_method::gram_schmidt),
+                       mat3<T>::identity(), tol));
+    CHECK(approx_equal(
+        orthonormalize(mat3<T>::from_cols(x, x + y * (epsilon<T> / 2), z), orthonormalize_method::gram_schmidt),
+        mat3<T>::identity(), tol));
+    CHECK(approx_equal(orthonormalize(mat3<T>::from_cols(x, o, z), orthonormalize_method::gram_schmidt),
+                       mat3<T>::identity(), tol));
     // Columns 1 and 2 both in span(x): the identity's columns continue the frame.
-    CHECK(approx_equal(orthonormalize_gram_schmidt(mat3<T>::from_cols(x, o, x * T(5))), mat3<T>::identity(), tol));
-    CHECK(approx_equal(orthonormalize_gram_schmidt(mat3<T>::diagonal({1, 0, 0})), mat3<T>::identity(), tol));
+    CHECK(approx_equal(orthonormalize(mat3<T>::from_cols(x, o, x * T(5)), orthonormalize_method::gram_schmidt),
+                       mat3<T>::identity(), tol));
+    CHECK(approx_equal(orthonormalize(mat3<T>::diagonal({1, 0, 0}), orthonormalize_method::gram_schmidt),
+                       mat3<T>::identity(), tol));
     // ... and when column 0 is along y, (0, 1, 0) is used up: (0, 0, 1) gives z, then y = z cross x.
-    const mat3<T> along_y = orthonormalize_gram_schmidt(mat3<T>::from_cols(y, o, o));
+    const mat3<T> along_y = orthonormalize(mat3<T>::from_cols(y, o, o), orthonormalize_method::gram_schmidt);
     CHECK(approx_equal(along_y, mat3<T>::from_cols(y, -x, z), tol));
     CHECK(is_rotation(along_y));
     // Scale does not matter, however large or small.
     const T big = std::numeric_limits<T>::max() / 8, small = std::numeric_limits<T>::min();
-    CHECK(approx_equal(orthonormalize_gram_schmidt(mat3<T>::from_cols(x * big, y * big, z * big)), mat3<T>::identity(),
-                       tol));
-    CHECK(approx_equal(orthonormalize_gram_schmidt(mat3<T>::from_cols(x * small, y * small, z)), mat3<T>::identity(),
-                       tol));
+    CHECK(
+        approx_equal(orthonormalize(mat3<T>::from_cols(x * big, y * big, z * big), orthonormalize_method::gram_schmidt),
+                     mat3<T>::identity(), tol));
+    CHECK(approx_equal(orthonormalize(mat3<T>::from_cols(x * small, y * small, z), orthonormalize_method::gram_schmidt),
+                       mat3<T>::identity(), tol));
     // NaN or Inf anywhere in the used columns gives NaN.
     const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
-    CHECK(std::isnan(orthonormalize_gram_schmidt(mat3<T>::from_cols({nan, 0, 0}, y, z))(0, 0)));
-    CHECK(std::isnan(orthonormalize_gram_schmidt(mat3<T>::from_cols(x, {0, inf, 0}, z))(1, 1)));
+    CHECK(std::isnan(orthonormalize(mat3<T>::from_cols({nan, 0, 0}, y, z), orthonormalize_method::gram_schmidt)(0, 0)));
+    CHECK(std::isnan(orthonormalize(mat3<T>::from_cols(x, {0, inf, 0}, z), orthonormalize_method::gram_schmidt)(1, 1)));
 }

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include <rota/deform.hpp>
-#include <rota/vec.hpp>
+#include <rota/core/vec.hpp>
+#include <rota/rota.hpp>
 
 namespace rota_examples {
 

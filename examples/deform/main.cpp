@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
-#include <rota/deform.hpp>
 #include <rota/interop/openmesh.hpp>
+#include <rota/rota.hpp>
 
 #include "../common/cli.hpp"
 #include "../common/meshes.hpp"

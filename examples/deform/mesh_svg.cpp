@@ -18,8 +18,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <rota/camera.hpp>
 #include <rota/interop/openmesh.hpp>
+#include <rota/rota.hpp>
 #include <string>
 #include <vector>
 
@@ -62,7 +62,7 @@ struct face_picture {
 std::vector<face_picture> draw(const mesh_t& m, const camera& cam) {
     // A light from the upper left, slightly in front of the camera (view space).
     const vec3d light = rota::normalize(vec3d{-0.5, 0.7, 0.6});
-    const rota::mat3d view_rotation = rota::to_mat3(cam.view);
+    const rota::mat3d view_rotation = rota::linear_part(cam.view);
     std::vector<face_picture> faces;
     for (auto f : m.faces()) {
         face_picture pic{0, {}, 0};

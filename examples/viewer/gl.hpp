@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include <rota/mat.hpp>
-#include <rota/vec.hpp>
+#include <rota/core/mat.hpp>
+#include <rota/core/vec.hpp>
 
 namespace rota_viewer {
 

@@ -268,7 +268,7 @@ struct viewer {
 
     [[nodiscard]] double aspect() const { return static_cast<double>(width) / static_cast<double>(height); }
     [[nodiscard]] vec4d viewport() const { return {0, 0, static_cast<double>(width), static_cast<double>(height)}; }
-    [[nodiscard]] mat4d model() const { return rota::rotate_about(tilt, rest_box.center()); }
+    [[nodiscard]] mat4d model() const { return rota::rotation_about(tilt, rest_box.center()); }
     [[nodiscard]] mat4d view() const { return cam.view(); }
     [[nodiscard]] mat4d projection() const { return cam.projection(aspect()); }
 
@@ -491,7 +491,7 @@ struct viewer {
         glUniformMatrix4fv(glGetUniformLocation(mesh_program, "model_view"), 1, GL_FALSE, to_gl(mv).data());
         glUniformMatrix4fv(glGetUniformLocation(mesh_program, "projection"), 1, GL_FALSE, to_gl(projection()).data());
         glUniformMatrix3fv(glGetUniformLocation(mesh_program, "normal_matrix"), 1, GL_FALSE,
-                           to_gl(rota::cofactor(rota::to_mat3(mv))).data());
+                           to_gl(rota::cofactor(rota::linear_part(mv))).data());
         glUniform3f(glGetUniformLocation(mesh_program, "color"), static_cast<float>(color.x),
                     static_cast<float>(color.y), static_cast<float>(color.z));
         mesh_vao.draw(GL_TRIANGLES);

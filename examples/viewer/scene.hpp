@@ -15,13 +15,10 @@
 #include <utility>
 #include <vector>
 
-#include <rota/affine.hpp>
-#include <rota/arcball.hpp>
-#include <rota/camera.hpp>
-#include <rota/deform.hpp>
-#include <rota/euler.hpp>
 #include <rota/interop/openmesh.hpp>
-#include <rota/interpolate.hpp>
+#include <rota/rota.hpp>
+#include <rota/rotation/euler.hpp>
+#include <rota/transform/affine.hpp>
 
 namespace rota_viewer {
 
@@ -85,7 +82,7 @@ struct camera {
         orbit.phi = phi;
         orbit.distance = distance;
         ball = rota::arcball<double>{ball.style, ball.radius, ball.incremental, ball.constraint};
-        ball.orientation = rota::to_quat(rota::to_mat3(orbit.view()));
+        ball.orientation = rota::to_quat(rota::linear_part(orbit.view()));
     }
     void set_orbit_mode(bool on) {
         if (on == orbit_mode) return;
@@ -93,7 +90,7 @@ struct camera {
         if (on)
             orbit.look_from(rota::camera_position(view()));
         else
-            ball.orientation = rota::to_quat(rota::to_mat3(orbit.view()));
+            ball.orientation = rota::to_quat(rota::linear_part(orbit.view()));
         orbit_mode = on;
     }
     // Pan: the target follows the mouse exactly (drag_to_world at the target's depth).
@@ -223,8 +220,8 @@ inline key_poses compare_keys(std::size_t column) {
 inline std::pair<mat4d, mat4d> compare_affine_keys(std::size_t column) {
     const key_poses k = compare_keys(column);
     const mat4d shear = mat4d::from_rows({1.5, 0.6, 0, 0}, {0, 0.65, 0, 0}, {0, 0.3, 1.2, 0}, {0, 0, 0, 1});
-    return {rota::translation(k.p1) * rota::rotation(k.q1) * rota::scaling(vec3d{0.8, 1.25, 1.0}),
-            rota::translation(k.p2) * rota::rotation(k.q2) * shear};
+    return {rota::translation(k.p1) * rota::to_mat4(k.q1) * rota::scaling(vec3d{0.8, 1.25, 1.0}),
+            rota::translation(k.p2) * rota::to_mat4(k.q2) * shear};
 }
 
 // The in-between transform of `m` at t (world from the normalised shape).

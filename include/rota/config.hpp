@@ -7,8 +7,15 @@
 //                 rota/detail that batch.hpp runs per SIMD lane: a call left in a loop (GCC's -O2
 //                 size limits keep large functions out of line) stops the loop from vectorising.
 //   ROTA_SIMD_AVX2  1 when batch.hpp compiles its explicit AVX2 path (g++ or clang++ targeting
-//                 AVX2 and FMA, e.g. -march=x86-64-v3), else 0. Define ROTA_NO_SIMD to keep the
-//                 portable loops only (the results stay within the same bounds).
+//                 AVX2 and FMA, e.g. -march=x86-64-v3), else 0.
+//   ROTA_SIMD_PACKED4_FLOAT, ROTA_SIMD_PACKED4_DOUBLE
+//                 1 when single calls may pack one quaternion into a 4-lane vector of the compilers'
+//                 vector extensions (g++ or clang++; float where 16-byte vectors are native, SSE2 or
+//                 NEON; double only with AVX's 32-byte vectors), else 0.
+//   ROTA_DEVICE_PASS  1 while nvcc or hipcc compiles device code, else 0: no SIMD path exists there.
+//                 Define ROTA_NO_SIMD to turn every SIMD path off (portable loops and plain scalar
+//                 code everywhere; the results stay within the same bounds). Only rota/detail/simd.hpp
+//                 reads these: it is the one door to ISA-specific code.
 //   ROTA_UNROLL   before a loop in rota/detail: unroll it fully (fixed trip counts over register
 //                 arrays, which GCC's -O2 would otherwise keep in memory).
 //   ROTA_ASSERT   precondition checks, on by default unless NDEBUG is defined. Force them with
@@ -35,10 +42,27 @@
 #endif
 #endif
 
-#if !defined(ROTA_NO_SIMD) && defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
+#define ROTA_DEVICE_PASS 1
+#else
+#define ROTA_DEVICE_PASS 0
+#endif
+
+#if !defined(ROTA_NO_SIMD) && !ROTA_DEVICE_PASS && defined(__GNUC__) && defined(__AVX2__) && defined(__FMA__)
 #define ROTA_SIMD_AVX2 1
 #else
 #define ROTA_SIMD_AVX2 0
+#endif
+
+#if !defined(ROTA_NO_SIMD) && !ROTA_DEVICE_PASS && defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
+#define ROTA_SIMD_PACKED4_FLOAT 1
+#else
+#define ROTA_SIMD_PACKED4_FLOAT 0
+#endif
+#if ROTA_SIMD_PACKED4_FLOAT && defined(__AVX__)
+#define ROTA_SIMD_PACKED4_DOUBLE 1
+#else
+#define ROTA_SIMD_PACKED4_DOUBLE 0
 #endif
 
 #if defined(__GNUC__)

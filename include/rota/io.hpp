@@ -9,9 +9,9 @@
 #include <cstddef>
 #include <ostream>
 
-#include "mat.hpp"
-#include "quat.hpp"
-#include "vec.hpp"
+#include "core/mat.hpp"
+#include "core/quat.hpp"
+#include "core/vec.hpp"
 
 namespace rota {
 

@@ -6,7 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <rota/mat.hpp>
+#include <rota/core/mat.hpp>
 
 namespace rota_test {
 

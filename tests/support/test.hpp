@@ -67,6 +67,31 @@ constexpr long double gamma(int n) {
     return n * unit_roundoff<T> / (1 - n * unit_roundoff<T>);
 }
 
+// The active elementary rotation matrices from cos and sin, as the lecture writes them (the
+// reference for rota's rotation_x/y/z, which are quaternions).
+template <class T>
+rota::mat3<T> rx(T a) {
+    const T c = std::cos(a), s = std::sin(a);
+    return rota::mat3<T>::from_rows({1, 0, 0}, {0, c, -s}, {0, s, c});
+}
+template <class T>
+rota::mat3<T> ry(T a) {
+    const T c = std::cos(a), s = std::sin(a);
+    return rota::mat3<T>::from_rows({c, 0, s}, {0, 1, 0}, {-s, 0, c});
+}
+template <class T>
+rota::mat3<T> rz(T a) {
+    const T c = std::cos(a), s = std::sin(a);
+    return rota::mat3<T>::from_rows({c, -s, 0}, {s, c, 0}, {0, 0, 1});
+}
+
+// The value of a `_checked` result, with its flag copied to `degenerate`.
+template <class V>
+V take(const rota::checked<V>& c, bool& degenerate) {
+    degenerate = c.degenerate;
+    return c.value;
+}
+
 // splitmix64 (Steele, Lea, Flood 2014): deterministic on every platform, unlike the standard
 // distributions, so the same seed gives the same cases everywhere.
 class rng {

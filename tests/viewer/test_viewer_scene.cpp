@@ -146,20 +146,20 @@ TEST_CASE("comparison: the keys are shared, matrix lerp shrinks, Euler and slerp
     }
     // Half-way, the lerp of two rotations 150 degrees apart has det = cos^2(75 deg) (interpolate.hpp;
     // a 3x3 determinant of entries <= 1: gamma_3-sized rounding, well below 1e-14).
-    const double det = rota::determinant(rota::to_mat3(interpolated(method::matrix_lerp, 0.5)));
+    const double det = rota::determinant(rota::linear_part(interpolated(method::matrix_lerp, 0.5)));
     CHECK(std::abs(det - std::pow(std::cos(rota::radians(75.0)), 2)) < 1e-14);
     for (const double t : {0.25, 0.5, 0.75}) {
-        CHECK(rota::is_rotation(rota::to_mat3(interpolated(method::euler_lerp, t)), 1e-12));  // products of
+        CHECK(rota::is_rotation(rota::linear_part(interpolated(method::euler_lerp, t)), 1e-12));  // products of
         // three rotation matrices: ~10 ulps
-        CHECK(rota::is_rotation(rota::to_mat3(interpolated(method::slerp, t)), 1e-12));
+        CHECK(rota::is_rotation(rota::linear_part(interpolated(method::slerp, t)), 1e-12));
     }
     // The Euler path leaves the slerp's: tens of degrees half-way (the picture's point).
-    const double off = rota::angle_between(rota::to_mat3(interpolated(method::euler_lerp, 0.5)),
-                                           rota::to_mat3(interpolated(method::slerp, 0.5)));
+    const double off = rota::angle_between(rota::linear_part(interpolated(method::euler_lerp, 0.5)),
+                                           rota::linear_part(interpolated(method::slerp, 0.5)));
     CHECK(off > rota::radians(20.0));
     // The slerp turns at constant speed: 75 degrees from each key half-way.
     const key_poses keys = compare_keys(2);
-    CHECK(std::abs(rota::angle_between(rota::to_mat3(interpolated(method::slerp, 0.5)), rota::to_mat3(keys.q1)) -
+    CHECK(std::abs(rota::angle_between(rota::linear_part(interpolated(method::slerp, 0.5)), rota::to_mat3(keys.q1)) -
                    rota::radians(75.0)) < 1e-12);
     // interpolate_affine: the keys (two polar decompositions, converged to ~1e-15 relative, of entries
     // up to 2.7), and it never collapses: det D(t) of a convex combination of positive definite D1, D2
@@ -167,9 +167,9 @@ TEST_CASE("comparison: the keys are shared, matrix lerp shrinks, Euler and slerp
     const auto [a1, a2] = compare_affine_keys(3);
     CHECK(rota::approx_equal(interpolated(method::affine, 0.0), a1, 1e-12));
     CHECK(rota::approx_equal(interpolated(method::affine, 1.0), a2, 1e-12));
-    const double d1 = rota::determinant(rota::to_mat3(a1)), d2 = rota::determinant(rota::to_mat3(a2));
+    const double d1 = rota::determinant(rota::linear_part(a1)), d2 = rota::determinant(rota::linear_part(a2));
     for (int i = 0; i <= 10; ++i) {
-        const double d = rota::determinant(rota::to_mat3(interpolated(method::affine, i / 10.0)));
+        const double d = rota::determinant(rota::linear_part(interpolated(method::affine, i / 10.0)));
         CHECK(d >= std::min(d1, d2) * (1 - 1e-12));
     }
 }

@@ -13,9 +13,9 @@
 #include <cmath>
 
 #include "../config.hpp"
-#include "../mat.hpp"
-#include "../scalar.hpp"
-#include "../vec.hpp"
+#include "../core/mat.hpp"
+#include "../core/scalar.hpp"
+#include "../core/vec.hpp"
 
 namespace rota::detail {
 

@@ -58,9 +58,9 @@
 #include <utility>
 
 #include "../config.hpp"
-#include "../mat.hpp"
-#include "../scalar.hpp"
-#include "../vec.hpp"
+#include "../core/mat.hpp"
+#include "../core/scalar.hpp"
+#include "../core/vec.hpp"
 
 namespace rota::detail {
 

@@ -19,17 +19,18 @@
 // 10-25% slower.)
 // V and S are minimax polynomials fitted for rota with a Remez exchange in 60-digit arithmetic,
 // for relative error (scripts/fit_slerp_polynomials.py; the tables below; docs/interpolation.md).
-// The kernels are written once over a lane type (lanes.hpp): scalars here, SIMD registers in
-// batch.hpp's explicit path (simd.hpp).
+// The kernels are written once over a lane type (lanes.hpp): scalars, the single call's packed
+// quaternion and the SIMD registers of batch.hpp's explicit paths, all behind simd.hpp.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
 
-#include "../quat.hpp"
-#include "../scalar.hpp"
+#include "../core/quat.hpp"
+#include "../core/scalar.hpp"
 #include "lanes.hpp"
+#include "simd.hpp"
 
 namespace rota::detail {
 
@@ -137,12 +138,6 @@ struct halved_argument {
 template <class S>
 inline constexpr halved_argument angle_of_chord{slerp_coefficients<S>::angle};
 
-// Pairwise a . b: a shorter dependency chain than the left-to-right sum.
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr T dot_pairwise(const quat<T>& a, const quat<T>& b) noexcept {
-    return (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w);
-}
-
 // t clamped to [0, 1] without a branch the compiler could specialise (see opaque_constant);
 // NaN and infinite t give NaN.
 template <class T>
@@ -204,108 +199,41 @@ ROTA_KERNEL void slerp_exact_ends(T t, T& wa, T& wb) noexcept {
     wb = snap_where(t == T(S(1)), T(S(1)), wb);
 }
 
-// The inputs of slerp_weights from the components of a and b: d = a . b and chord2 =
-// min(|a - b|^2, |a + b|^2), the chord on the short side (|a - b| when a . b >= 0, |a + b|
-// otherwise). Pairwise sums (short dependency chains). On scalars two chords cost less than
-// flipping b first (four multiplies); the SIMD path flips b with one xor per component instead.
-template <class T>
-ROTA_KERNEL void slerp_dot_chord(T ax, T ay, T az, T aw, T bx, T by, T bz, T bw, T& d, T& chord2) noexcept {
-    d = (ax * bx + ay * by) + (az * bz + aw * bw);
-    const T mx = ax - bx, my = ay - by, mz = az - bz, mw = aw - bw;
-    const T px = ax + bx, py = ay + by, pz = az + bz, pw = aw + bw;
-    chord2 = min_of((mx * mx + my * my) + (mz * mz + mw * mw), (px * px + py * py) + (pz * pz + pw * pw));
-}
-
-// The exact kernel's weights of q = wa a + wb b for t in [0, 1] (b as given: wb carries the sign
-// of a . b), with the ends set exactly when ExactEnds.
-template <bool ExactEnds, class T>
-ROTA_KERNEL void slerp_weights_signed(T ax, T ay, T az, T aw, T bx, T by, T bz, T bw, T t, T& wa, T& wb) noexcept {
-    T d, chord2;
-    slerp_dot_chord(ax, ay, az, aw, bx, by, bz, bw, d, chord2);
-    slerp_weights(slerp_angle_squared(chord2, d), t, wa, wb);
+// The exact kernel for quaternions of lanes Q (quat<T>, lanes4<L>, packed4<T>) with lane type L,
+// t in [0, 1] and d = dot4(a, b): b turned onto a's side (the shortest path), the angle from the
+// chord |a - b'|^2, the weights, and wa a + wb b'. With ExactEnds the ends are set without a
+// branch (for loops over lanes; the scalar slerp branches instead). Every path that gives slerp's
+// results, scalar or SIMD, runs these same steps: slerp(), batch::slerp's portable blocks and its
+// SIMD passes (which call the steps one by one, to overlap many registers).
+template <bool ExactEnds, class Q, class L>
+[[nodiscard]] ROTA_KERNEL Q slerp_lanes(const Q& a, const Q& b, L d, L t) noexcept {
+    const Q near = flip4(b, d);
+    L wa, wb;
+    slerp_weights(slerp_angle_squared(chord4(a, near), d), t, wa, wb);
     if constexpr (ExactEnds) slerp_exact_ends(t, wa, wb);
-    wb = std::copysign(wb, d);  // the sign of the dot product flips b: the short way
+    return combine4(wa, a, wb, near);
 }
 
-#if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
-// One call's work packed four-wide with the compilers' vector extensions (g++ and clang++; no
-// intrinsics header): the quaternions' components for the dot product, the chords and the
-// combination, and the three sinc values S(s^2 W^2), S(t^2 W^2), S(W^2) as one polynomial
-// evaluation. About half the instructions of the scalar form: 12-15% faster per call. For float
-// wherever 16-byte vectors are native (SSE2, NEON); for double only with AVX (32-byte vectors
-// passed without it make g++ print ABI notes, and split in two they gain nothing).
-#if defined(__AVX__)
-inline constexpr bool packed_slerp_double = true;
-#else
-inline constexpr bool packed_slerp_double = false;
-#endif
+// One call's exact kernel: on one quaternion packed into one vector register where the target has
+// native 4-lane vectors (packed4, simd.hpp: about half the instructions of the scalar form), else
+// on quat<T> itself; the same steps either way.
 template <class T>
-struct four_lanes;
-template <>
-struct four_lanes<float> {
-    typedef float type __attribute__((vector_size(16)));
-};
-template <>
-struct four_lanes<double> {
-    typedef double type __attribute__((vector_size(32)));
-};
-// The lane type of slerp_kernel's packed sinc evaluation (lanes.hpp).
-template <class T>
-struct quad {
-    typename four_lanes<T>::type v;
-    quad() = default;
-    ROTA_KERNEL quad(T s) noexcept : v{s, s, s, s} {}  // NOLINT: scalars broadcast, as in the kernels
-    ROTA_KERNEL explicit quad(typename four_lanes<T>::type x) noexcept : v(x) {}
-};
-template <class T>
-ROTA_KERNEL quad<T> operator+(quad<T> a, quad<T> b) noexcept {
-    return quad<T>(a.v + b.v);
+[[nodiscard]] ROTA_KERNEL quat<T> slerp_single(const quat<T>& a, const quat<T>& b, T d, T t) noexcept {
+    if constexpr (has_packed4<T>::value) {
+        return slerp_lanes<false>(packed4<T>(a), packed4<T>(b), d, t).to_quat();
+    } else {
+        return slerp_lanes<false>(a, b, d, t);
+    }
 }
-template <class T>
-ROTA_KERNEL quad<T> operator*(quad<T> a, quad<T> b) noexcept {
-    return quad<T>(a.v * b.v);
-}
-template <class T>
-struct lane_scalar<quad<T>> {
-    using type = T;
-};
-#endif
 
-#if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
-// slerp_kernel's work for t in (0, 1), four-wide: the same formulas as slerp_dot_chord,
-// slerp_angle_squared and slerp_weights.
+// slerp(a, b, t) for t in [0, 1] with the exact kernel, given d = dot4(a, b): exactly a at t = 0
+// and exactly b' (+-b, on a's side) at t = 1 (two branches that a loop over a curve predicts; as
+// arithmetic they cost 15% of the call). Callers route t outside [0, 1] to slerp_arc.
 template <class T>
-[[nodiscard]] ROTA_KERNEL quat<T> slerp_kernel_packed(const quat<T>& a, const quat<T>& b, T t) noexcept {
-    using V = typename four_lanes<T>::type;
-    const V va = {a.x, a.y, a.z, a.w}, vb = {b.x, b.y, b.z, b.w};
-    const V minus = va - vb, plus = va + vb, ab = va * vb, mm = minus * minus, pp = plus * plus;
-    const T d = (ab[0] + ab[1]) + (ab[2] + ab[3]);
-    const T chord2 = min_of((mm[0] + mm[1]) + (mm[2] + mm[3]), (pp[0] + pp[1]) + (pp[2] + pp[3]));
-    const T w2 = slerp_angle_squared(chord2, d);
-    const T s = T(1) - t;
-    const quad<T> factors(V{s, t, T(1), T(0)});
-    const quad<T> sinc = sinc_of_sqrt(factors * factors * quad<T>(w2), slerp_coefficients<T>::sinc);
-    const T inv = T(1) / sinc.v[2];  // S(W^2) >= 2/pi: never zero
-    const T wa = s * sinc.v[0] * inv, wb = std::copysign(t * sinc.v[1] * inv, d);
-    const V q = wa * va + wb * vb;
-    return {q[0], q[1], q[2], q[3]};
-}
-#endif
-
-// slerp(a, b, t) for t in [0, 1] with the exact kernel: exactly a at t = 0 and exactly +-b at
-// t = 1 (two branches that a loop over a curve predicts; as arithmetic they cost 15% of the call).
-// Callers route t outside [0, 1] to slerp_arc.
-template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> slerp_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
+[[nodiscard]] ROTA_FUNC quat<T> slerp_kernel(const quat<T>& a, const quat<T>& b, T d, T t) noexcept {
     if (t == T(0)) return a;
-    if (t == T(1)) return std::signbit(dot_pairwise(a, b)) ? -b : b;
-#if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
-    if constexpr (std::is_same_v<T, float> || (std::is_same_v<T, double> && packed_slerp_double))
-        return slerp_kernel_packed(a, b, t);
-#endif
-    T wa, wb;
-    slerp_weights_signed<false>(a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, t, wa, wb);
-    return {wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
+    if (t == T(1)) return flip4(b, d);
+    return slerp_single(a, b, d, t);
 }
 
 // ---- slerp_fast ---------------------------------------------------------------------------------
@@ -336,8 +264,8 @@ ROTA_KERNEL void slerp_fast_weights(T d, T t, T& wa, T& wb) noexcept {
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_fast_kernel(const quat<T>& a, const quat<T>& b, T t) noexcept {
     T wa, wb;
-    slerp_fast_weights((a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w), t, wa, wb);
-    return {wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
+    slerp_fast_weights(dot4(a, b), t, wa, wb);
+    return combine4(wa, a, wb, b);
 }
 
 // The great-circle arc from a to b exactly as given (no shortest-path flip), for every t
@@ -350,7 +278,7 @@ template <class T>
 // a turn about a's own z axis: q(t) = cos(pi t) a + sin(pi t) a k.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_arc(const quat<T>& a, const quat<T>& b, T t) noexcept {
-    const T minus = norm(a - b), plus = norm(a + b);
+    const T minus = length(a - b), plus = length(a + b);
     const T s = T(1) - t;
     if (plus <= epsilon<T> * minus) {
         if (t == T(1)) return b;

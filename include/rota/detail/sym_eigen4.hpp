@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <limits>
 
-#include "../scalar.hpp"
+#include "../core/scalar.hpp"
 
 namespace rota::detail {
 

@@ -13,9 +13,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "../mat.hpp"
-#include "../quat.hpp"
-#include "../vec.hpp"
+#include "../core/mat.hpp"
+#include "../core/quat.hpp"
+#include "../core/vec.hpp"
 
 namespace rota {
 

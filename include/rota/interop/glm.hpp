@@ -16,9 +16,9 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "../mat.hpp"
-#include "../quat.hpp"
-#include "../vec.hpp"
+#include "../core/mat.hpp"
+#include "../core/quat.hpp"
+#include "../core/vec.hpp"
 
 namespace rota {
 

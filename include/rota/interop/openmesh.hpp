@@ -27,11 +27,11 @@
 #include <type_traits>
 #include <vector>
 
-#include "../deform.hpp"
-#include "../mat.hpp"
-#include "../quat.hpp"
-#include "../rotation.hpp"
-#include "../vec.hpp"
+#include "../core/mat.hpp"
+#include "../core/quat.hpp"
+#include "../core/vec.hpp"
+#include "../deform/deformer.hpp"
+#include "../rotation/matrix.hpp"
 
 namespace rota {
 

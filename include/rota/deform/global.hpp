@@ -1,20 +1,9 @@
 // SPDX-License-Identifier: MIT
-// rota/deform.hpp: space deformations with exact Jacobians: Barr's taper, twist and bend (global),
-// Gaussian-weighted translation, rotation and scale (local), their chains, and the lecture's
-// interactive drag deformer (a mouse drag turned into the local translation through camera.hpp).
-//
-// The lecture's "Shape Deformation" slides: parametric deformation q = f(p) after A. H. Barr,
-// "Global and Local Deformations of Solid Primitives", SIGGRAPH 1984, and the local deformer
-// q = p + w(p) t, w(p) = exp(-|p - c|^2 / sigma^2). docs/deformers.md has every formula, the
-// parameters of Blender's Simple Deform and Maya's nonlinear deformers side by side, and the CLI.
-//
-// Every deformer is a small aggregate with three members:
-//   apply(p)      the deformed point q = f(p);
-//   jacobian(p)   J = df/dp (a mat3, column-major like everything in rota);
-//   value_type    its scalar type.
-// Tangent vectors follow J; normals follow Barr's rule n' = cof(J) n = det(J) J^-T n
-// (deform_normal), which needs no inverse and stays defined where det J = 0. `then(a, b)` and
-// `chain(a, b, ...)` compose deformers (a first): points go through each, Jacobians multiply.
+// rota/deform/global.hpp: Barr's global deformers, twist, taper and bend (and the bend's inverse),
+// with exact Jacobians (lecture, "Shape Deformation": parametric deformation q = f(p) after A. H.
+// Barr, "Global and Local Deformations of Solid Primitives", SIGGRAPH 1984). docs/deformers.md has
+// every formula and the parameters of Blender's Simple Deform and Maya's nonlinear deformers side
+// by side. What deformers share (normals, composition) is in deformer.hpp.
 //
 // Global deformers (twist, taper, bend) act along `axis` (x, y or z) through `origin`. Their
 // parameters are Barr's: rates per unit length along the axis, the angle/scale profile evaluated
@@ -41,8 +30,6 @@
 //   - bend: material with 1 - rate * z_b <= 0 (at or beyond the centre of curvature, z_b the
 //     coordinate toward the bend) folds through it; det J <= 0 there and deform_normal flips, as
 //     the cofactor rule does wherever det J < 0. bend_radius(b) = 1 / rate tells where.
-//   - local deformers: sigma <= 0 gives weight 0 (the identity); sigma = +inf gives weight 1
-//     (a rigid translation / rotation / scale); a zero rotation axis gives the identity.
 //   - NaN in any parameter or coordinate gives NaN points and Jacobians (never a silent partial
 //     result); infinite coordinates give non-finite results.
 //   - an axis value outside x, y, z is treated as z.
@@ -51,38 +38,15 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <type_traits>
 
-#include "camera.hpp"
-#include "mat.hpp"
-#include "scalar.hpp"
-#include "vec.hpp"
+#include "../core/mat.hpp"
+#include "../core/scalar.hpp"
+#include "../core/vec.hpp"
+#include "deformer.hpp"
 
 namespace rota {
 
-// The axis a global deformer acts along.
 enum class deform_axis : unsigned char { x = 0, y = 1, z = 2 };
-
-// A point and the Jacobian of the deformation there (apply_with_jacobian).
-template <class T>
-struct deformed_point {
-    vec3<T> point{};
-    mat3<T> jacobian{};
-};
-
-// Barr's normal rule: n' = cof(J) n, normalised (cof(J) = det(J) J^-T; Barr 1984, section 2).
-// Defined through det J = 0 while J has rank 2; where det J < 0 the normal flips with the
-// orientation. Rank < 2 (a collapsed surface) gives the zero vector; NaN gives NaN.
-template <class T>
-[[nodiscard]] ROTA_FUNC vec3<T> deform_normal(const mat3<T>& jacobian, const vec3<T>& normal) noexcept {
-    return normalize(cofactor(jacobian) * normal);
-}
-
-// The same for a deformer d at the undeformed point p with normal n.
-template <class D, class T>
-[[nodiscard]] ROTA_FUNC vec3<T> deform_normal(const D& d, const vec3<T>& p, const vec3<T>& n) noexcept {
-    return deform_normal(d.jacobian(p), n);
-}
 
 // ---- profiles ---------------------------------------------------------------------------------------
 
@@ -146,9 +110,6 @@ template <class T>
 
 namespace detail {
 
-template <class T>
-inline constexpr T deform_nan = std::numeric_limits<T>::quiet_NaN();
-
 [[nodiscard]] ROTA_FUNC constexpr std::size_t deform_axis_index(deform_axis a) noexcept {
     return a == deform_axis::x ? 0 : (a == deform_axis::y ? 1 : 2);
 }
@@ -206,7 +167,7 @@ struct deform_span {
 };
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr deform_span<T> make_deform_span(T lo, T hi) noexcept {
-    if (lo != lo || hi != hi) return {deform_nan<T>, deform_nan<T>};
+    if (lo != lo || hi != hi) return {nan<T>, nan<T>};
     return lo > hi ? deform_span<T>{hi, lo} : deform_span<T>{lo, hi};
 }
 
@@ -384,7 +345,7 @@ private:
         const T theta = std::atan2(a, b);
         const T t_lo = k * range.lo, t_hi = k * range.hi;
         const T t_min = t_lo < t_hi ? t_lo : t_hi, t_max = t_lo < t_hi ? t_hi : t_lo;
-        if (range.lo != range.lo) return {detail::deform_nan<T>, detail::deform_nan<T>, detail::deform_nan<T>};
+        if (range.lo != range.lo) return {detail::nan<T>, detail::nan<T>, detail::nan<T>};
         if (t_min <= theta && theta <= t_max) {
             const T y = b > T(0) ? (l.y / b) * detail::deform_atanc(a / b) : theta / k;
             const T z = (2 * l.z - k * (l.y * l.y + l.z * l.z)) / (T(1) + std::hypot(a, b));
@@ -407,303 +368,6 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bend<T> inverse(const bend_inverse<T>& b) noexcept {
     return b.forward;
-}
-
-// An affine map M (last row ignored, as transform_point does) as a deformer: J = the 3x3 block.
-template <class T>
-struct affine_deformer {
-    using value_type = T;
-    mat4<T> matrix{};
-
-    [[nodiscard]] ROTA_FUNC constexpr vec3<T> apply(const vec3<T>& p) const noexcept {
-        return transform_point(matrix, p);
-    }
-    [[nodiscard]] ROTA_FUNC constexpr mat3<T> jacobian(const vec3<T>&) const noexcept { return to_mat3(matrix); }
-};
-
-// ---- local deformers ------------------------------------------------------------------------------------
-
-// The weight w(p) of a local deformer as a function of d = |p - c| and its size sigma:
-//   gaussian  exp(-d^2 / sigma^2)                      the lecture's formula; never exactly 0
-//   smooth    (1 - d^2/sigma^2)^3 for d < sigma, else 0   C^2, exactly 0 outside the radius sigma
-//   linear    1 - d/sigma for d < sigma, else 0          a cone; its gradient at d = 0 is taken as 0
-//   constant  1 for d < sigma, else 0                    moves a ball rigidly: the surface tears at d = sigma
-// (Blender's proportional-editing falloffs Smooth, Linear and Constant are the same shapes.)
-enum class falloff : unsigned char { gaussian, smooth, linear, constant };
-
-namespace detail {
-
-template <class T>
-struct weight_gradient {
-    T w;
-    vec3<T> grad;
-};
-
-// w(p) and its gradient for the offset v = p - c (sigma <= 0: 0; NaN sigma or offset: NaN).
-template <class T>
-[[nodiscard]] ROTA_FUNC weight_gradient<T> falloff_weight(falloff shape, T sigma, const vec3<T>& v) noexcept {
-    const T d2 = dot(v, v);
-    if (sigma != sigma || d2 != d2) return {deform_nan<T>, {deform_nan<T>, deform_nan<T>, deform_nan<T>}};
-    if (sigma <= T(0)) return {T(0), {}};
-    const T x2 = d2 / (sigma * sigma);
-    switch (shape) {
-        case falloff::smooth: {
-            if (!(x2 < T(1))) return {T(0), {}};
-            const T a = T(1) - x2;
-            return {a * a * a, v * (T(-6) * a * a / (sigma * sigma))};
-        }
-        case falloff::linear: {
-            const T d = std::sqrt(d2);
-            if (!(d < sigma)) return {T(0), {}};
-            return {T(1) - d / sigma, d > T(0) ? v * (T(-1) / (d * sigma)) : vec3<T>{}};
-        }
-        case falloff::constant:
-            return {d2 < sigma * sigma ? T(1) : T(0), {}};
-        case falloff::gaussian:
-        default: {
-            const T w = std::exp(-x2);
-            return {w, v * (T(-2) * w / (sigma * sigma))};
-        }
-    }
-}
-
-}  // namespace detail
-
-// The lecture's local translation q = p + w(p) t around `center` (w from `shape` and `sigma`).
-// J = I + t grad(w)^T, det J = 1 + grad(w) . t; normals by cof(J) n = (1 + grad w . t) n - grad w (t . n).
-// It folds over (det J <= 0 somewhere) unless |t| < fold_free_limit(*this).
-template <class T>
-struct local_translate {
-    using value_type = T;
-    vec3<T> center{};
-    vec3<T> translation{};
-    T sigma{1};
-    falloff shape = falloff::gaussian;
-
-    [[nodiscard]] ROTA_FUNC T weight(const vec3<T>& p) const noexcept {
-        return detail::falloff_weight(shape, sigma, p - center).w;
-    }
-    [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept { return p + translation * weight(p); }
-    [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
-        return mat3<T>::identity() + outer(translation, detail::falloff_weight(shape, sigma, p - center).grad);
-    }
-};
-
-// The lecture's formula: q = p + exp(-|p - c|^2 / sigma^2) t.
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr local_translate<T> gaussian_translate(const vec3<T>& center, const vec3<T>& t,
-                                                                        T sigma) noexcept {
-    return {center, t, sigma, falloff::gaussian};
-}
-
-// The supremum of |t| for which a local translation does not fold over: det J > 0 everywhere iff
-// |t| max|grad w| < 1 (geometry-formulas.md 2.1). The map is then also one-to-one, because every
-// point moves along the same direction t.
-//   gaussian  sigma sqrt(e/2) ~ 1.1658 sigma   (max |grad w| = sqrt(2/e) / sigma at d = sigma/sqrt2)
-//   smooth    sigma 25 sqrt5 / 96 ~ 0.5823 sigma (max |grad w| = 96 / (25 sqrt5 sigma) at d = sigma/sqrt5)
-//   linear    sigma                          (|grad w| = 1/sigma inside the radius)
-//   constant  +infinity: det J = 1 wherever J exists, but the map is discontinuous at d = sigma.
-// sigma <= 0 (the identity) gives +infinity; NaN gives NaN.
-template <class T>
-[[nodiscard]] ROTA_FUNC T fold_free_limit(falloff shape, T sigma) noexcept {
-    if (sigma != sigma) return sigma;
-    if (sigma <= T(0) || shape == falloff::constant) return std::numeric_limits<T>::infinity();
-    switch (shape) {
-        case falloff::smooth:
-            return sigma * (T(25) * std::sqrt(T(5)) / T(96));
-        case falloff::linear:
-            return sigma;
-        case falloff::gaussian:
-        default:
-            return sigma * std::sqrt(T(0.5) * std::exp(T(1)));
-    }
-}
-template <class T>
-[[nodiscard]] ROTA_FUNC T fold_free_limit(const local_translate<T>& d) noexcept {
-    return fold_free_limit(d.shape, d.sigma);
-}
-// |t| < fold_free_limit: det J > 0 everywhere (false for NaN).
-template <class T>
-[[nodiscard]] ROTA_FUNC bool is_fold_free(const local_translate<T>& d) noexcept {
-    return length(d.translation) < fold_free_limit(d);
-}
-
-// The same deformer with |t| limited to `fraction` of the fold-free limit (0.99 by default): a drag
-// never folds the surface over. Directions are kept; a NaN t or sigma is returned unchanged.
-template <class T>
-[[nodiscard]] ROTA_FUNC local_translate<T> clamp_fold_free(const local_translate<T>& d, T fraction = T(0.99)) noexcept {
-    const T limit = fold_free_limit(d) * fraction;
-    const T n = length(d.translation);
-    local_translate<T> r = d;
-    if (n > limit) r.translation = d.translation * (limit / n);
-    return r;
-}
-
-// Local rotation: q = c + R(w(p) angle) (p - c), R about the unit direction of `axis` through
-// `center` (right-handed; a zero axis gives the identity). With v = p - c, phi = w angle:
-// J = R(phi) + angle (a x R(phi) v) grad(w)^T.
-template <class T>
-struct local_rotate {
-    using value_type = T;
-    vec3<T> center{};
-    vec3<T> axis{T(0), T(0), T(1)};
-    T angle{0};
-    T sigma{1};
-    falloff shape = falloff::gaussian;
-
-    [[nodiscard]] ROTA_FUNC T weight(const vec3<T>& p) const noexcept {
-        return detail::falloff_weight(shape, sigma, p - center).w;
-    }
-    [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
-        const vec3<T> v = p - center;
-        const vec3<T> a = normalize(axis);
-        const T phi = angle * weight(p);
-        const T sh = std::sin(phi / 2);
-        const vec3<T> av = cross(a, v);
-        // (R - I) v = sin(phi) a x v + (1 - cos phi) a x (a x v)   (Rodrigues)
-        return p + (av * std::sin(phi) + cross(a, av) * (2 * sh * sh));
-    }
-    [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
-        const vec3<T> v = p - center;
-        const vec3<T> a = normalize(axis);
-        const auto wg = detail::falloff_weight(shape, sigma, v);
-        const T phi = angle * wg.w;
-        const mat3<T> k = cross_matrix(a);
-        const T sh = std::sin(phi / 2);
-        const mat3<T> r = mat3<T>::identity() + k * std::sin(phi) + (k * k) * (2 * sh * sh);
-        return r + outer(cross(a, r * v) * angle, wg.grad);
-    }
-};
-
-// Local scale: q = c + (1 + w(p) (s - 1)) * (p - c), per axis. With v = p - c:
-// J = diag(1 + w (s - 1)) + ((s - 1) * v) grad(w)^T.
-template <class T>
-struct local_scale {
-    using value_type = T;
-    vec3<T> center{};
-    vec3<T> scale{T(1), T(1), T(1)};
-    T sigma{1};
-    falloff shape = falloff::gaussian;
-
-    [[nodiscard]] ROTA_FUNC T weight(const vec3<T>& p) const noexcept {
-        return detail::falloff_weight(shape, sigma, p - center).w;
-    }
-    [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
-        return p + (scale - vec3<T>{T(1), T(1), T(1)}) * (p - center) * weight(p);
-    }
-    [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
-        const vec3<T> v = p - center;
-        const vec3<T> s1 = scale - vec3<T>{T(1), T(1), T(1)};
-        const auto wg = detail::falloff_weight(shape, sigma, v);
-        return mat3<T>::diagonal(vec3<T>{T(1), T(1), T(1)} + s1 * wg.w) + outer(s1 * v, wg.grad);
-    }
-};
-
-// ---- the interactive drag deformer ---------------------------------------------------------------------
-
-// The lecture's interactive deformer ("Deformers example cases": c a selected surface position,
-// t_2D the mouse displacement while dragging, r the circle radius; for all positions p of the
-// surface, q = p + w(p) t). It holds the rest state of one drag: the picked point, the radius, the
-// camera and the pixel where the button went down. Every mouse move recomputes
-//   t = drag_to_world(view, projection, viewport, center, pressed, mouse)
-// (camera.hpp: the displacement in the plane through c parallel to the screen that keeps c under the
-// cursor) and the deformer to apply to the REST positions, so the shape depends only on the current
-// mouse position, never on the path the mouse took (applying increments would drift):
-//   const auto drag = begin_drag(c, r, view, proj, viewport, mouse_down);
-//   on every move:  deform_from(rest_mesh, mesh, drag.at(mouse));   // interop/openmesh.hpp
-// radius is sigma of the falloff, in world units (drag_radius_from_pixels converts a circle drawn on
-// the screen); fold_free limits |t| with clamp_fold_free. A degenerate camera (zero-size viewport,
-// singular projection, NaN) makes drag_to_world NaN: displacement() returns it, and at() returns the
-// identity (t = 0) instead, so one bad frame never destroys a mesh.
-template <class T>
-struct drag_deformer {
-    using value_type = T;
-    vec3<T> center{};
-    T radius{1};
-    falloff shape = falloff::gaussian;
-    mat4<T> view{};
-    mat4<T> projection{};
-    vec4<T> viewport{T(0), T(0), T(1), T(1)};  // (x, y, w, h), pixels, y down (camera.hpp)
-    vec2<T> pressed{};
-    bool fold_free = false;
-
-    // The world displacement for the mouse at `mouse` (y down).
-    [[nodiscard]] ROTA_FUNC vec3<T> displacement(const vec2<T>& mouse) const noexcept {
-        return drag_to_world(view, projection, viewport, center, pressed, mouse);
-    }
-    // The deformer for the mouse at `mouse`, to be applied to the rest positions.
-    [[nodiscard]] ROTA_FUNC local_translate<T> at(const vec2<T>& mouse) const noexcept {
-        const vec3<T> t = displacement(mouse);
-        const local_translate<T> d{center, is_finite(t) ? t : vec3<T>{}, radius, shape};
-        return fold_free ? clamp_fold_free(d) : d;
-    }
-};
-
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr drag_deformer<T> begin_drag(const vec3<T>& center, T radius, const mat4<T>& view,
-                                                              const mat4<T>& projection, const vec4<T>& viewport,
-                                                              const vec2<T>& pressed,
-                                                              falloff shape = falloff::gaussian) noexcept {
-    return {center, radius, shape, view, projection, viewport, pressed, false};
-}
-
-// The world length at `anchor`'s depth of `pixels` pixels on the screen (for a radius drawn as a
-// circle around the picked point): |drag_to_world| of a horizontal drag of that many pixels. For a
-// perspective it is 2 d tan(fovy/2) pixels / viewport height at view depth d. NaN for a degenerate
-// camera.
-template <class T>
-[[nodiscard]] ROTA_FUNC T drag_radius_from_pixels(const mat4<T>& view, const mat4<T>& projection,
-                                                  const vec4<T>& viewport, const vec3<T>& anchor, T pixels) noexcept {
-    return length(drag_to_world(view, projection, viewport, anchor, vec2<T>{}, vec2<T>{pixels, T(0)}));
-}
-
-// ---- composition ------------------------------------------------------------------------------------
-
-// `first`, then `second`: q = second(first(p)), J = J_second(first(p)) J_first(p) (the chain rule;
-// normals: cof(J2 J1) = cof(J2) cof(J1), Barr's "one more matrix multiply per level").
-template <class First, class Second>
-struct composed {
-    static_assert(std::is_same_v<typename First::value_type, typename Second::value_type>,
-                  "rota::then: both deformers need the same scalar type");
-    using value_type = typename First::value_type;
-    First first;
-    Second second;
-
-    [[nodiscard]] ROTA_FUNC constexpr vec3<value_type> apply(const vec3<value_type>& p) const noexcept {
-        return second.apply(first.apply(p));
-    }
-    [[nodiscard]] ROTA_FUNC constexpr mat3<value_type> jacobian(const vec3<value_type>& p) const noexcept {
-        return second.jacobian(first.apply(p)) * first.jacobian(p);
-    }
-};
-
-template <class First, class Second>
-[[nodiscard]] ROTA_FUNC constexpr composed<First, Second> then(const First& first, const Second& second) noexcept {
-    return {first, second};
-}
-
-// chain(a, b, c) = then(then(a, b), c): a first. chain(a) is a.
-template <class D>
-[[nodiscard]] ROTA_FUNC constexpr D chain(const D& d) noexcept {
-    return d;
-}
-template <class A, class B, class... Rest>
-[[nodiscard]] ROTA_FUNC constexpr auto chain(const A& a, const B& b, const Rest&... rest) noexcept {
-    return chain(then(a, b), rest...);
-}
-
-// The point and the Jacobian together (a chain evaluates each intermediate point once).
-template <class D>
-[[nodiscard]] ROTA_FUNC deformed_point<typename D::value_type> apply_with_jacobian(
-    const D& d, const vec3<typename D::value_type>& p) noexcept {
-    return {d.apply(p), d.jacobian(p)};
-}
-template <class First, class Second>
-[[nodiscard]] ROTA_FUNC deformed_point<typename First::value_type> apply_with_jacobian(
-    const composed<First, Second>& d, const vec3<typename First::value_type>& p) noexcept {
-    const auto a = apply_with_jacobian(d.first, p);
-    const auto b = apply_with_jacobian(d.second, a.point);
-    return {b.point, b.jacobian * a.jacobian};
 }
 
 }  // namespace rota

@@ -22,11 +22,11 @@
 #include <cstddef>
 #include <limits>
 
-#include "mat.hpp"
-#include "quat.hpp"
-#include "rotation.hpp"
-#include "scalar.hpp"
-#include "vec.hpp"
+#include "../core/mat.hpp"
+#include "../core/quat.hpp"
+#include "../core/scalar.hpp"
+#include "../core/vec.hpp"
+#include "../rotation/matrix.hpp"
 
 namespace rota {
 
@@ -44,19 +44,23 @@ using dual_quatd = dual_quat<double>;
 
 // ---- building and reading ------------------------------------------------------------------------
 
-// The motion T(translation) R(rotation): rotate first, then translate. `rotation` should be unit.
+// The motion T(translation) R(rotation): rotate first, then translate. Precondition: unit
+// `rotation` (ROTA_ASSERT); with assertions off the value is built as given (not a unit dual
+// quaternion).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr dual_quat<T> to_dual_quat(const quat<T>& rotation,
                                                             const vec3<T>& translation = {}) noexcept {
+    ROTA_ASSERT(detail::unit_or_not_finite(rotation), "rota::to_dual_quat(q, t): q is not unit");
     return {rotation, (pure_quat(translation) * rotation) * T(0.5)};
 }
 
-// The rigid part of an affine transform: to_quat of the upper-left 3x3 (rota's robust
-// conversion: a non-orthonormal block gives the rotation of its normalised quaternion) and the
-// last column. The last row is not read.
+// The dual quaternion of a rigid transform [R t; 0 1]: to_quat(R) and t. Precondition: R is a
+// rotation (ROTA_ASSERT); with assertions off another R gives to_quat's quaternion of it (the
+// rotation of its normalised Shepperd quaternion). The last row is not read.
 template <class T>
 [[nodiscard]] ROTA_FUNC dual_quat<T> to_dual_quat(const mat4<T>& m) noexcept {
-    return to_dual_quat(to_quat(to_mat3(m)), xyz(m.col[3]));
+    ROTA_ASSERT(detail::rotation_or_not_finite(linear_part(m)), "rota::to_dual_quat(M): M is not rigid");
+    return to_dual_quat(to_quat(linear_part(m)), translation_part(m));
 }
 
 // The rotation r (unit for a unit dual quaternion).
@@ -159,11 +163,8 @@ template <class T>
     const T n2 = dot(q.real, q.real);
     if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) {
         // Zero, tiny, huge or non-finite: rescale by the largest component first (or give up).
-        const quat<T> r = normalize(q.real);  // zero -> identity, NaN/Inf -> NaN
-        if (!is_finite(r) || !is_finite(q.dual)) {
-            const T nan = std::numeric_limits<T>::quiet_NaN();
-            return {{nan, nan, nan, nan}, {nan, nan, nan, nan}};
-        }
+        const quat<T> r = normalize(q.real);  // zero -> zero, NaN/Inf -> NaN
+        if (!is_finite(r) || !is_finite(q.dual)) return {detail::all_nan<quat<T>>(), detail::all_nan<quat<T>>()};
         if (q.real == quat<T>{0, 0, 0, 0}) return {};
         const T scale = dot(r, q.real);  // |r| computed without squaring it
         const quat<T> d = q.dual / scale;

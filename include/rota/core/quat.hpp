@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// rota/quat.hpp: quaternions q = x i + y j + z k + w (w real), the lecture's q = (x, y, z, w).
+// rota/core/quat.hpp: quaternions q = x i + y j + z k + w (w real), the lecture's q = (x, y, z, w).
 //
 // "Quaternion order" is three separate choices, and libraries disagree on each:
 //   storage      x, y, z, w (w last), like GLM's and Eigen's storage;
@@ -77,22 +77,8 @@ template <class T>
     return {-q.x, -q.y, -q.z, q.w};
 }
 
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr T norm_squared(const quat<T>& q) noexcept {
-    return dot(q, q);
-}
-// |q| = sqrt(q q*).
-template <class T>
-[[nodiscard]] ROTA_FUNC T norm(const quat<T>& q) noexcept {
-    return std::sqrt(dot(q, q));
-}
-
-// q / |q|. The zero quaternion gives the identity (no NaN); tiny and huge quaternions are rescaled
-// before squaring; a NaN or infinite component gives all-NaN components.
-template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> normalize(const quat<T>& q) noexcept {
-    return detail::normalized(q, quat<T>{});
-}
+// |q| = sqrt(q q*) is length(q), |q|^2 is length_squared(q), and q / |q| is normalize(q) (vec.hpp:
+// the zero quaternion gives the zero quaternion, tiny and huge ones are rescaled, NaN gives NaN).
 
 // q^-1 = q* / |q|^2, so q q^-1 = 1 for any non-zero q (unit or not). The zero quaternion has no
 // inverse and gives the zero quaternion (its pseudo-inverse), never NaN; NaN or infinite input
@@ -102,9 +88,8 @@ template <class T>
     const T n2 = dot(q, q);
     if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) return conjugate(q) / n2;
     // Zero, |q|^2 out of range, or non-finite: q^-1 = conj(u) / |q| with u = q / |q| found robustly.
-    const quat<T> zero{0, 0, 0, 0};
-    const quat<T> unit = detail::normalized(q, zero);
-    if (unit == zero) return zero;
+    const quat<T> unit = normalize(q);
+    if (unit == detail::zero<quat<T>>()) return unit;
     return conjugate(unit) / dot(unit, q);
 }
 
@@ -120,22 +105,12 @@ template <class T>
     return flip ? quat<T>{-q.x, -q.y, -q.z, T(0)} : quat<T>{q.x, q.y, q.z, T(0)};
 }
 
-namespace detail {
-// How far |q|^2 may be from 1 for a quaternion a function requires to be unit (checked by
-// ROTA_ASSERT): 2 sqrt(epsilon), about 7e-4 for float and 3e-8 for double, well above the drift
-// of a normalised quaternion carried through a few hundred products.
-template <class T>
-[[nodiscard]] ROTA_FUNC bool is_unit(const quat<T>& q) noexcept {
-    return detail::abs(dot(q, q) - T(1)) <= T(2) * std::sqrt(epsilon<T>);
-}
-}  // namespace detail
-
 // v rotated by the unit quaternion q: q (v, 0) q* in the fast form v + 2w (s x v) + 2 s x (s x v)
 // (lecture, "Relation between quaternion and rotation": ((w^2 - s^2) v + 2 (s . v) s + 2w (s x v))).
 // Precondition: |q| = 1 (checked by ROTA_ASSERT); for any other q use rotate(normalize(q), v).
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
-    ROTA_ASSERT(detail::is_unit(q), "rota::rotate(q, v): q is not a unit quaternion");
+    ROTA_ASSERT(detail::unit_or_not_finite(q), "rota::rotate(q, v): q is not a unit quaternion");
     const vec3<T> s{q.x, q.y, q.z};
     const vec3<T> t = T(2) * cross(s, v);
     return v + q.w * t + cross(s, t);
@@ -163,8 +138,8 @@ template <class T>
 // and |q1 + q2| = 2 cos(phi/2), and the rotation angle is 2 min(phi, pi - phi):
 // 4 atan2(min(|q1 - q2|, |q1 + q2|), max(...)), accurate at every distance (2 acos|q1 . q2| is not).
 template <class T>
-[[nodiscard]] ROTA_FUNC T angular_distance(const quat<T>& q1, const quat<T>& q2) noexcept {
-    const T minus = norm(q1 - q2), plus = norm(q1 + q2);
+[[nodiscard]] ROTA_FUNC T angle_between(const quat<T>& q1, const quat<T>& q2) noexcept {
+    const T minus = length(q1 - q2), plus = length(q1 + q2);
     return T(4) * std::atan2(minus < plus ? minus : plus, minus < plus ? plus : minus);
 }
 
@@ -186,21 +161,6 @@ template <class T>
 // small or too large to square are rescaled, never flushed to zero or overflowed.
 
 namespace detail {
-
-// |a| for vectors and quaternions without overflow or underflow of the squares: sqrt(dot(a, a))
-// when that is a normal number, otherwise the rescaled form. Zero gives 0, an infinite component
-// +inf, NaN gives NaN.
-template <class V>
-[[nodiscard]] ROTA_FUNC typename V::value_type length_robust(const V& a) noexcept {
-    using T = typename V::value_type;
-    const T n2 = dot(a, a);
-    if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) return std::sqrt(n2);
-    if (n2 != n2) return n2;
-    const T largest = max_abs_component(a, indices<V>{});
-    if (largest == T(0) || largest > std::numeric_limits<T>::max()) return largest;
-    const V scaled = a / largest;
-    return largest * std::sqrt(dot(scaled, scaled));
-}
 
 // ln |q| for finite q, rescaled when |q|^2 is not a normal number; ln 0 = -inf. For |q| near 1 the
 // error is absolute: <= 2.5 u (the rounding of |q|^2) plus the rounding of the logarithm.
@@ -235,12 +195,6 @@ template <class T>
     return x == T(0) ? x : x * s;
 }
 
-template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> nan_quat() noexcept {
-    const T nan = std::numeric_limits<T>::quiet_NaN();
-    return {nan, nan, nan, nan};
-}
-
 }  // namespace detail
 
 // The quaternion exponential e^w (v sin|v| / |v|, cos|v|) of q = (v, w), for any q.
@@ -254,7 +208,7 @@ template <class T>
 //     gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> exp(const quat<T>& q) noexcept {
-    if (q.w != q.w) return detail::nan_quat<T>();
+    if (q.w != q.w) return detail::all_nan<quat<T>>();
     const vec3<T> v = vector_part(q);
     const T theta = detail::length_robust(v);
     const vec3<T> s = v * sinc(theta);
@@ -276,7 +230,7 @@ template <class T>
 //     length: a relative bound, so tiny angles stay exact), the real part within (3 + 2 |ln|q||) u.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> log(const quat<T>& q) noexcept {
-    if (!is_finite(q)) return detail::nan_quat<T>();
+    if (!is_finite(q)) return detail::all_nan<quat<T>>();
     if (q == quat<T>{0, 0, 0, 0}) return {T(0), T(0), T(0), -std::numeric_limits<T>::infinity()};
     return quat<T>::from_parts(detail::log_unit_vector(normalize(q)), detail::log_norm(q));
 }
@@ -293,7 +247,7 @@ template <class T>
 //     component (phi = atan2(|v|, w)): log's error scaled by t, the product's rounding, then exp's.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> pow(const quat<T>& q, T t) noexcept {
-    if (!is_finite(q) || !std::isfinite(t)) return detail::nan_quat<T>();
+    if (!is_finite(q) || !detail::is_finite(t)) return detail::all_nan<quat<T>>();
     if (t == T(0)) return {};
     return exp(log(q) * t);
 }

@@ -1,40 +1,42 @@
 // SPDX-License-Identifier: MIT
-// rota/rotation.hpp: rotation matrices and the quaternion <-> matrix correspondence.
+// rota/rotation/matrix.hpp: rotation matrices and the quaternion <-> matrix correspondence, the
+// rotations about the coordinate axes, and the angle between two rotation matrices.
 //
 // Rotations are active: rotation_x(a) turns vectors counter-clockwise about +x by a (looking down
-// the axis toward the origin), the form of the lecture's gimbal-lock slide. The lecture's first
-// R_x slide, ((1, 0, 0), (0, cos a, sin a), (0, -sin a, cos a)), is the passive form: it changes
-// the coordinates of a fixed vector into a frame turned by a, and equals transpose(rotation_x(a)).
-// Column vectors, column-major storage (see mat.hpp); quaternions as in quat.hpp.
+// the axis toward the origin), the form of the lecture's gimbal-lock slide; to_mat3(rotation_x(a))
+// is ((1, 0, 0), (0, cos a, -sin a), (0, sin a, cos a)). The lecture's first R_x and R_z slides,
+// ((1, 0, 0), (0, cos a, sin a), (0, -sin a, cos a)) and its R_z twin, are the passive forms: they
+// change the coordinates of a fixed vector into a frame turned by a, and equal the transposes;
+// its R_y slide is active (docs/lecture.md). Like every rotation builder of rota these return a
+// quaternion; to_mat3 gives the matrix. Column vectors, column-major storage (core/mat.hpp);
+// quaternions as in core/quat.hpp.
 #pragma once
 
 #include <cmath>
 #include <limits>
 
-#include "mat.hpp"
-#include "quat.hpp"
-#include "scalar.hpp"
-#include "vec.hpp"
+#include "../core/mat.hpp"
+#include "../core/quat.hpp"
+#include "../core/scalar.hpp"
+#include "../core/vec.hpp"
 
 namespace rota {
 
-// The active rotation by `angle` about +x: y goes toward z.
+// The active rotation by `angle` about +x (y goes toward z): (sin(angle/2), 0, 0, cos(angle/2)).
+// NaN or infinite angles give NaN.
 template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> rotation_x(T angle) noexcept {
-    const T c = std::cos(angle), s = std::sin(angle);
-    return mat3<T>::from_rows({1, 0, 0}, {0, c, -s}, {0, s, c});
+[[nodiscard]] ROTA_FUNC quat<T> rotation_x(T angle) noexcept {
+    return {std::sin(angle / T(2)), T(0), T(0), std::cos(angle / T(2))};
 }
-// The active rotation by `angle` about +y: z goes toward x.
+// The active rotation by `angle` about +y (z goes toward x).
 template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> rotation_y(T angle) noexcept {
-    const T c = std::cos(angle), s = std::sin(angle);
-    return mat3<T>::from_rows({c, 0, s}, {0, 1, 0}, {-s, 0, c});
+[[nodiscard]] ROTA_FUNC quat<T> rotation_y(T angle) noexcept {
+    return {T(0), std::sin(angle / T(2)), T(0), std::cos(angle / T(2))};
 }
-// The active rotation by `angle` about +z: x goes toward y.
+// The active rotation by `angle` about +z (x goes toward y).
 template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> rotation_z(T angle) noexcept {
-    const T c = std::cos(angle), s = std::sin(angle);
-    return mat3<T>::from_rows({c, -s, 0}, {s, c, 0}, {0, 0, 1});
+[[nodiscard]] ROTA_FUNC quat<T> rotation_z(T angle) noexcept {
+    return {T(0), T(0), std::sin(angle / T(2)), std::cos(angle / T(2))};
 }
 
 // The rotation matrix of q (lecture, "Correspondance quaternion to rotation matrix"), with the
@@ -59,6 +61,22 @@ template <class T>
                               {xz - wy, yz + wx, T(1) - (xx + yy)});
 }
 
+// to_mat3 for a quaternion that is already unit: the lecture's matrix with the factor 2 as it
+// stands, without to_mat3's division by |q|^2. Precondition: |q| = 1 (ROTA_ASSERT, within
+// 2 sqrt(epsilon)); with assertions off, another q gives the lecture's formula evaluated on it,
+// which is not orthonormal (its error grows like | |q|^2 - 1 |). NaN gives NaN.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr mat3<T> to_mat3_unit(const quat<T>& q) noexcept {
+    ROTA_ASSERT(detail::unit_or_not_finite(q), "rota::to_mat3_unit: q is not unit");
+    const T xs = q.x * T(2), ys = q.y * T(2), zs = q.z * T(2);
+    const T wx = q.w * xs, wy = q.w * ys, wz = q.w * zs;
+    const T xx = q.x * xs, xy = q.x * ys, xz = q.x * zs;
+    const T yy = q.y * ys, yz = q.y * zs, zz = q.z * zs;
+    return mat3<T>::from_rows({T(1) - (yy + zz), xy - wz, xz + wy},  //
+                              {xy + wz, T(1) - (xx + zz), yz - wx},  //
+                              {xz - wy, yz + wx, T(1) - (xx + yy)});
+}
+
 // The rigid transform that rotates by q, then translates by t: [R(q) t; 0 1].
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
@@ -74,6 +92,7 @@ template <class T>
 // a matrix with scale or shear, take to_quat of its polar rotation (polar.hpp).
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> to_quat(const mat3<T>& m) noexcept {
+    ROTA_ASSERT(detail::scaled_rotation_or_not_finite(m), "rota::to_quat(R): R is not a rotation");
     const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
     const T trace = m00 + m11 + m22;
     quat<T> q;
@@ -97,15 +116,6 @@ template <class T>
     return canonical(normalize(q));
 }
 
-// True when R^T R = I and det R = 1 within `tolerance` (each element of R^T R - I and det - 1).
-// The default, 128 epsilon, accepts the rounding of any rota-built rotation and rejects anything
-// visibly scaled, sheared or mirrored. A NaN or infinite element gives false.
-template <class T>
-[[nodiscard]] ROTA_FUNC bool is_rotation(const mat3<T>& r, T tolerance = T(128) * epsilon<T>) noexcept {
-    return approx_equal(transpose(r) * r, mat3<T>::identity(), tolerance) &&
-           detail::abs(determinant(r) - T(1)) <= tolerance;
-}
-
 // The angle in [0, pi] of the rotation taking R1 to R2 (geodesic distance on SO(3)):
 // for M = R1^T R2, atan2(|v|, trace M - 1) with v = (M21 - M12, M02 - M20, M10 - M01), since
 // |v| = 2 sin(theta) and trace - 1 = 2 cos(theta): accurate at every angle, unlike acos (the error
@@ -114,45 +124,11 @@ template <class T>
 // and trace parts describe. NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC T angle_between(const mat3<T>& r1, const mat3<T>& r2) noexcept {
+    ROTA_ASSERT(detail::rotation_or_not_finite(r1) && detail::rotation_or_not_finite(r2),
+                "rota::angle_between(R1, R2): R1 or R2 is not a rotation");
     const mat3<T> m = transpose(r1) * r2;
     const vec3<T> v{m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1)};
     return std::atan2(length(v), trace(m) - T(1));
-}
-
-// The rotation obtained from R by Gram-Schmidt, in column order (the "re-orthonormalise a drifted
-// rotation" step; the nearest rotation, the polar factor, is orthonormalize(R) in polar.hpp):
-//   x = normalize(col 0);  y = normalize(col 1 - (x . col 1) x);  z = x cross y.
-// The projection is applied twice ("twice is enough", Parlett; Giraud et al., Numer. Math. 101,
-// 2005), so x and y are orthogonal to rounding even when col 1 is nearly parallel to col 0. The
-// result is always a rotation (det +1): z comes from the cross product, so a mirrored input gets
-// its third column flipped where glm::orthonormalize keeps det = -1. Column 0 keeps its direction
-// (to rounding); the result is O(drift) away from R for a drifted rotation, but it is not the nearest
-// rotation (it favours column 0).
-// Degenerate input: a zero column 0 is taken as (1, 0, 0). When column 1 has no part
-// perpendicular to x (zero, or parallel within 16 epsilon of its length), column 2 gives the
-// frame instead: z = normalize(col 2 - (x . col 2) x), y = z cross x; when that is degenerate
-// too, the identity's columns (0, 1, 0), then (0, 0, 1), take their place. So the zero matrix
-// gives the identity, and so does diag(1, 0, 0). NaN or Inf gives NaN.
-template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> orthonormalize_gram_schmidt(const mat3<T>& m) noexcept {
-    vec3<T> x = normalize(m.col[0]);
-    if (x == vec3<T>{}) x = {T(1), T(0), T(0)};
-    // The part of c perpendicular to x, projected twice; zero when c is in span(x) within rounding.
-    const auto perpendicular = [&x](const vec3<T>& c) {
-        vec3<T> r = c - dot(x, c) * x;
-        r = r - dot(x, r) * x;
-        return detail::length_robust(r) <= T(16) * epsilon<T> * detail::length_robust(c) ? vec3<T>{} : normalize(r);
-    };
-    vec3<T> y = perpendicular(m.col[1]);
-    if (y == vec3<T>{}) {
-        vec3<T> z = perpendicular(m.col[2]);
-        if (z == vec3<T>{}) {  // no usable column left: continue with the identity's
-            y = perpendicular(vec3<T>{0, 1, 0});
-            if (y == vec3<T>{}) z = perpendicular(vec3<T>{0, 0, 1});  // x = +-(0, 1, 0)
-        }
-        if (y == vec3<T>{}) y = cross(z, x);
-    }
-    return mat3<T>::from_cols(x, y, cross(x, y));
 }
 
 }  // namespace rota

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// rota/mat.hpp: mat3 and mat4, column-major, for column vectors (v' = M * v).
+// rota/core/mat.hpp: mat3 and mat4, column-major, for column vectors (v' = M * v).
 //
 // Storage is the same as glm::mat3 / glm::mat4 and OpenGL uniforms: `m.col[c]` is column c and
 // `m(r, c)` is the element in row r, column c. Matrices start as the identity:
@@ -112,11 +112,6 @@ template <class M, std::size_t... C>
                                                                 std::index_sequence<C...>) noexcept {
     return (... + (m.col[C] * get<C>(v)));
 }
-// x is neither NaN nor infinite (constexpr, unlike std::isfinite in C++17).
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr bool finite(T x) noexcept {
-    return x - x == T(0);
-}
 
 template <class U, class M, std::size_t... C>
 [[nodiscard]] ROTA_FUNC constexpr typename rebind<M, U>::type cast_columns(const M& a,
@@ -124,10 +119,10 @@ template <class U, class M, std::size_t... C>
     return {{rota::cast<U>(a.col[C])...}};
 }
 
-template <class M>
-[[nodiscard]] ROTA_FUNC constexpr M nan_matrix() noexcept {
-    constexpr auto nan = std::numeric_limits<typename M::value_type>::quiet_NaN();
-    return map_columns(M{}, [nan](const auto& c) { return map(c, [nan](auto) { return nan; }); });
+// The all-NaN matrix (vec.hpp's all_nan for vectors and quaternions).
+template <class M, enable_if_matrix<M> = 0>
+[[nodiscard]] ROTA_FUNC constexpr M all_nan() noexcept {
+    return map_columns(M{}, [](const auto&) { return all_nan<typename M::column_type>(); });
 }
 
 }  // namespace detail
@@ -207,7 +202,7 @@ template <class M, detail::enable_if_matrix<M> = 0>
     return true;
 }
 template <class M, detail::enable_if_matrix<M> = 0>
-[[nodiscard]] ROTA_FUNC bool is_finite(const M& a) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr bool is_finite(const M& a) noexcept {
     for (std::size_t c = 0; c < M::dimension; ++c)
         if (!is_finite(a.col[c])) return false;
     return true;
@@ -249,6 +244,17 @@ template <class M, detail::enable_if_matrix<M> = 0>
     return std::sqrt(sum);
 }
 
+// (1 - t) M1 + t M2, component-wise. Exactly M1 at t = 0 and M2 at t = 1. Between two rotations
+// the result is NOT a rotation: it shrinks and shears (det = cos^2(a/2) half-way between two
+// rotations a apart, so half-way between R and R followed by any half-turn it is singular). Use
+// slerp on quaternions for rotations and interpolate_affine (interpolate/rigid.hpp) for general
+// transforms.
+template <class M, detail::enable_if_matrix<M> = 0>
+[[nodiscard]] ROTA_FUNC constexpr M lerp(const M& m1, const M& m2, typename M::value_type t) noexcept {
+    using T = typename M::value_type;
+    return (T(1) - t) * m1 + t * m2;
+}
+
 // ---- 3x3 specifics ------------------------------------------------------------------------------------
 
 // det = c0 . (c1 x c2), the scalar triple product of the columns.
@@ -276,7 +282,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
     const mat3<T> adj = adjugate(m);
     const T det = dot(m.col[0], row(adj, 0));
-    if (det == T(0) || !detail::finite(det)) return detail::nan_matrix<mat3<T>>();
+    if (det == T(0) || !detail::is_finite(det)) return detail::all_nan<mat3<T>>();
     return adj / det;
 }
 
@@ -284,12 +290,6 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> outer(const vec3<T>& a, const vec3<T>& b) noexcept {
     return mat3<T>::from_cols(a * b.x, a * b.y, a * b.z);
-}
-
-// The cross-product matrix K of v: K u = v x u (the lecture's K in Rodrigues' formula).
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat3<T> cross_matrix(const vec3<T>& v) noexcept {
-    return mat3<T>::from_rows({T(0), -v.z, v.y}, {v.z, T(0), -v.x}, {-v.y, v.x, T(0)});
 }
 
 // ---- 4x4 specifics ------------------------------------------------------------------------------------
@@ -327,7 +327,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> inverse(const mat4<T>& a) noexcept {
     const detail::laplace_minors<T> k = detail::minors(a);
     const T det = detail::determinant(k);
-    if (det == T(0) || !detail::finite(det)) return detail::nan_matrix<mat4<T>>();
+    if (det == T(0) || !detail::is_finite(det)) return detail::all_nan<mat4<T>>();
     const mat4<T> adj = mat4<T>::from_rows(
         {a(1, 1) * k.c5 - a(1, 2) * k.c4 + a(1, 3) * k.c3, -a(0, 1) * k.c5 + a(0, 2) * k.c4 - a(0, 3) * k.c3,
          a(3, 1) * k.s5 - a(3, 2) * k.s4 + a(3, 3) * k.s3, -a(2, 1) * k.s5 + a(2, 2) * k.s4 - a(2, 3) * k.s3},
@@ -340,10 +340,15 @@ template <class T>
     return adj / det;
 }
 
-// The upper-left 3x3 block (the linear part of an affine transform).
+// The upper-left 3x3 block: the linear part L of an affine transform [L t; 0 1].
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat3<T> to_mat3(const mat4<T>& m) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr mat3<T> linear_part(const mat4<T>& m) noexcept {
     return mat3<T>::from_cols(xyz(m.col[0]), xyz(m.col[1]), xyz(m.col[2]));
+}
+// The last column's x, y, z: the translation t of an affine transform [L t; 0 1].
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr vec3<T> translation_part(const mat4<T>& m) noexcept {
+    return xyz(m.col[3]);
 }
 
 // The affine transform with linear part `linear` and translation `translation`.
@@ -368,15 +373,47 @@ template <class T>
 // assumed to be (0, 0, 0, 1) and is not read. Singular L gives all-NaN elements.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> affine_inverse(const mat4<T>& m) noexcept {
-    const mat3<T> linear_inverse = inverse(to_mat3(m));
+    const mat3<T> linear_inverse = inverse(linear_part(m));
     return to_mat4(linear_inverse, -(linear_inverse * xyz(m.col[3])));
 }
 
+// True when R^T R = I and det R = 1 within `tolerance` (each element of R^T R - I and det - 1).
+// The default, 128 epsilon, accepts the rounding of any rota-built rotation and rejects anything
+// visibly scaled, sheared or mirrored. A NaN or infinite element gives false.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr bool is_rotation(const mat3<T>& r, T tolerance = T(128) * epsilon<T>) noexcept {
+    return approx_equal(transpose(r) * r, mat3<T>::identity(), tolerance) &&
+           detail::abs(determinant(r) - T(1)) <= tolerance;
+}
+
+namespace detail {
+// The "rotation matrix" precondition of rota's functions (docs/design.md, bad-input policy): a
+// rotation to 2 sqrt(epsilon), or not finite (which has its own documented result, NaN).
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr bool rotation_or_not_finite(const mat3<T>& r) noexcept {
+    return !is_finite(r) || is_rotation(r, T(2) * sqrt_epsilon<T>);
+}
+// The same for functions that accept any positive multiple c R of a rotation (every formula of
+// theirs is a ratio): R^T R = c^2 I to 2 sqrt(epsilon) relative, and det > 0.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr bool scaled_rotation_or_not_finite(const mat3<T>& r) noexcept {
+    if (!is_finite(r)) return true;
+    const mat3<T> g = transpose(r) * r;
+    const T c2 = trace(g) / T(3);
+    if (c2 == T(0)) return true;  // the zero matrix: no rotation, a documented input
+    return c2 > T(0) && determinant(r) > T(0) &&
+           approx_equal(g, mat3<T>::diagonal({c2, c2, c2}), T(2) * sqrt_epsilon<T> * c2);
+}
+}  // namespace detail
+
 // Inverse of a rigid transform [R t; 0 1] (R a rotation) as [R^T, -R^T t; 0 1]: no division.
-// The caller guarantees R is orthonormal; nothing checks it.
+// Precondition: R is a rotation (is_rotation with a tolerance of 2 sqrt(epsilon), checked by
+// ROTA_ASSERT); with assertions off any other R gives [R^T, -R^T t; 0 1] as computed.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> rigid_inverse(const mat4<T>& m) noexcept {
-    const mat3<T> rotation_inverse = transpose(to_mat3(m));
+    ROTA_ASSERT(detail::rotation_or_not_finite(linear_part(m)),
+                "rota::rigid_inverse: the linear part is not a rotation");
+    const mat3<T> rotation_inverse = transpose(linear_part(m));
     return to_mat4(rotation_inverse, -(rotation_inverse * xyz(m.col[3])));
 }
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-// rota/vec.hpp: vec2, vec3, vec4 and their algebra.
+// rota/core/vec.hpp: vec2, vec3, vec4 and their algebra.
 //
 // Vectors are column vectors (v' = M * v), plain aggregates that start at zero:
 //   vec3f v;               // (0, 0, 0)
 //   vec3f u{1, 2, 3};      // x, y, z
 // `a * b` and `a / b` between two vectors are component-wise (as in GLSL and GLM); the dot product
-// is dot(a, b). The same +, -, scalar *, /, dot, lerp and approx_equal also serve quaternions
-// (quat.hpp), which are vectors of R^4 for these purposes.
+// is dot(a, b). The same +, -, scalar *, /, dot, lerp, length, normalize and approx_equal also
+// serve quaternions (quat.hpp), which are vectors of R^4 for these purposes.
 #pragma once
 
 #include <cmath>
@@ -82,13 +82,6 @@ using vec4f = vec4<float>;
 using vec4d = vec4<double>;
 
 namespace detail {
-
-// The all-NaN vector: the documented result of functions whose input has no answer.
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr vec3<T> nan_vec3() noexcept {
-    constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-    return {nan, nan, nan};
-}
 
 // Vectors get the component-wise algebra; "linear" types (vectors and quaternions) share the
 // vector-space operations. quat.hpp adds quat<T> to is_linear.
@@ -169,6 +162,18 @@ template <class V, class F>
 template <class V, class F>
 [[nodiscard]] ROTA_FUNC constexpr V zip(const V& a, const V& b, F f) noexcept {
     return zip(a, b, f, indices<V>{});
+}
+
+// The all-NaN value: the documented result of every function whose input has no answer
+// (docs/design.md, bad-input policy). all_nan<vec3<T>>() is (NaN, NaN, NaN); mat.hpp adds matrices.
+template <class V, enable_if_linear<V> = 0>
+[[nodiscard]] ROTA_FUNC constexpr V all_nan() noexcept {
+    return map(V{}, [](auto) { return nan<typename V::value_type>; });
+}
+// The zero value (a quaternion's default is the identity, not zero).
+template <class V, enable_if_linear<V> = 0>
+[[nodiscard]] ROTA_FUNC constexpr V zero() noexcept {
+    return map(V{}, [](auto) { return typename V::value_type(0); });
 }
 
 template <class T>
@@ -252,9 +257,9 @@ template <class V, detail::enable_if_linear<V> = 0>
 
 // True when no component is NaN or infinite.
 template <class V, detail::enable_if_linear<V> = 0>
-[[nodiscard]] ROTA_FUNC bool is_finite(const V& a) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr bool is_finite(const V& a) noexcept {
     return detail::all_of(
-        a, [](auto p) { return std::isfinite(p); }, detail::indices<V>{});
+        a, [](auto p) { return detail::is_finite(p); }, detail::indices<V>{});
 }
 
 template <class V, detail::enable_if_linear<V> = 0>
@@ -309,12 +314,14 @@ template <class V, detail::enable_if_vector<V> = 0>
     return detail::zip(a, b, [](auto p, auto q) { return p > q ? p : q; });
 }
 
-template <class V, detail::enable_if_vector<V> = 0>
+// The squared Euclidean length dot(a, a) of a vector or quaternion (|q|^2 = q q*).
+template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr typename V::value_type length_squared(const V& a) noexcept {
     return dot(a, a);
 }
-// sqrt(dot(a, a)): fast; overflows for components beyond ~1e19 (float) / 1e154 (double).
-template <class V, detail::enable_if_vector<V> = 0>
+// sqrt(dot(a, a)), the Euclidean length of a vector or quaternion (|q| = sqrt(q q*)): fast;
+// overflows for components beyond ~1e19 (float) / 1e154 (double) (detail::length_robust does not).
+template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC typename V::value_type length(const V& a) noexcept {
     return std::sqrt(dot(a, a));
 }
@@ -324,32 +331,55 @@ template <class V, detail::enable_if_vector<V> = 0>
 }
 
 namespace detail {
-// a / |a| for vectors and quaternions, robust for every input: `zero_result` for a = 0; inputs too
-// small or too large to square are rescaled first; a NaN or infinite component gives all-NaN.
+// |a| without overflow or underflow of the squares: sqrt(dot(a, a)) when that is a normal number,
+// otherwise the rescaled form. Zero gives 0, an infinite component +inf, NaN gives NaN.
 template <class V>
-[[nodiscard]] ROTA_FUNC V normalized(const V& a, const V& zero_result) noexcept {
+[[nodiscard]] ROTA_FUNC typename V::value_type length_robust(const V& a) noexcept {
+    using T = typename V::value_type;
+    const T n2 = dot(a, a);
+    if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) return std::sqrt(n2);
+    if (is_nan(n2)) return n2;
+    const T largest = max_abs_component(a, indices<V>{});
+    if (largest == T(0) || largest > std::numeric_limits<T>::max()) return largest;
+    const V scaled = a / largest;
+    return largest * std::sqrt(dot(scaled, scaled));
+}
+}  // namespace detail
+
+namespace detail {
+// How far |v|^2 may be from 1 for a vector or quaternion a function requires to be unit (checked
+// by ROTA_ASSERT): 2 sqrt(epsilon), about 7e-4 for float and 3e-8 for double, well above the drift
+// of a normalised quaternion carried through a few hundred products. NaN and Inf are not unit.
+template <class V, enable_if_linear<V> = 0>
+[[nodiscard]] ROTA_FUNC constexpr bool is_unit(const V& v) noexcept {
+    using T = typename V::value_type;
+    return detail::abs(dot(v, v) - T(1)) <= T(2) * sqrt_epsilon<T>;
+}
+// The "unit input" precondition of rota's functions (docs/design.md, bad-input policy): unit to
+// 2 sqrt(epsilon), or not finite, which is not a misuse but has its own documented result (NaN).
+template <class V, enable_if_linear<V> = 0>
+[[nodiscard]] ROTA_FUNC constexpr bool unit_or_not_finite(const V& v) noexcept {
+    return is_unit(v) || !is_finite(v);
+}
+}  // namespace detail
+
+// a / length(a), for vectors and quaternions. Defined for every input:
+//   - zero gives zero (it has no direction; no NaN): the zero vector, the zero quaternion;
+//   - values too small or too large to square (1e-30f, 1e30f) are rescaled first, so they still
+//     give a unit result;
+//   - a NaN or infinite component gives all-NaN components.
+template <class V, detail::enable_if_linear<V> = 0>
+[[nodiscard]] ROTA_FUNC V normalize(const V& a) noexcept {
     using T = typename V::value_type;
     const T n2 = dot(a, a);
     if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) return a / std::sqrt(n2);
     // The rare cases: zero, squares that underflow or overflow, and non-finite input.
-    const auto all_nan = [](auto) { return std::numeric_limits<T>::quiet_NaN(); };
-    if (n2 != n2) return map(a, all_nan);
-    const T largest = max_abs_component(a, indices<V>{});
-    if (largest == T(0)) return zero_result;
-    if (largest > std::numeric_limits<T>::max()) return map(a, all_nan);
+    if (detail::is_nan(n2)) return detail::all_nan<V>();
+    const T largest = detail::max_abs_component(a, detail::indices<V>{});
+    if (largest == T(0)) return detail::zero<V>();
+    if (largest > std::numeric_limits<T>::max()) return detail::all_nan<V>();
     const V scaled = a / largest;  // the largest component is now +-1: its square neither under- nor overflows
     return scaled / std::sqrt(dot(scaled, scaled));
-}
-}  // namespace detail
-
-// a / length(a). Defined for every input:
-//   - the zero vector gives the zero vector (it has no direction; no NaN);
-//   - vectors too small or too large to square (1e-30f, 1e30f) are rescaled first, so they still
-//     give a unit vector;
-//   - a NaN or infinite component gives all-NaN components.
-template <class V, detail::enable_if_vector<V> = 0>
-[[nodiscard]] ROTA_FUNC V normalize(const V& a) noexcept {
-    return detail::normalized(a, V{});
 }
 
 template <class T>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// rota/euler.hpp: Euler angles in all 24 conventions (12 axis sequences x {extrinsic, intrinsic}),
+// rota/rotation/euler.hpp: Euler angles in all 24 conventions (12 axis sequences x {extrinsic, intrinsic}),
 // to and from matrices and quaternions, with robust extraction at and near gimbal lock.
 //
 // Conventions (the lecture's "Rotation: Focus Euler angles" slides; DESIGN.md "Euler angles").
@@ -45,8 +45,9 @@
 // quaternion gives NaN angles with gimbal_lock = false; the zero quaternion is the identity (as in
 // to_mat3(q)). The matrix must be a rotation (a uniform positive scale is harmless, every formula is
 // a ratio); for any other matrix take the rotation of polar() first. Order names parse and format
-// for import / export (parse_euler_order, to_string); lerp_euler_angles_naive is the lecture's
-// angle-wise interpolation, for comparison demos only.
+// for import / export (parse_euler_order, to_string). The lecture's angle-wise interpolation of
+// Euler angles is lerp(a, b, t) of the angle vectors (core/vec.hpp): a rotation, but not the
+// shortest path (slerp of to_quat(a, order), to_quat(b, order) is).
 #pragma once
 
 #include <cmath>
@@ -56,10 +57,10 @@
 #include <optional>
 #include <string_view>
 
-#include "mat.hpp"
-#include "quat.hpp"
-#include "scalar.hpp"
-#include "vec.hpp"
+#include "../core/mat.hpp"
+#include "../core/quat.hpp"
+#include "../core/scalar.hpp"
+#include "../core/vec.hpp"
 
 namespace rota {
 
@@ -254,8 +255,7 @@ ROTA_FUNC constexpr std::string_view euler_name_in(euler_order order, euler_orde
 // has two angles about one axis and none about another: the result is all NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> to_per_axis_angles(const vec3<T>& angles, euler_order order) noexcept {
-    const T nan = std::numeric_limits<T>::quiet_NaN();
-    if (is_proper_euler(order)) return {nan, nan, nan};
+    if (is_proper_euler(order)) return detail::all_nan<vec3<T>>();
     vec3<T> per_axis{};
     for (int n = 0; n < 3; ++n)
         per_axis[static_cast<std::size_t>(euler_axis(order, n))] = angles[static_cast<std::size_t>(n)];
@@ -267,8 +267,7 @@ template <class T>
 // intrinsic_zyx). A proper Euler order gives all NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> from_per_axis_angles(const vec3<T>& per_axis, euler_order order) noexcept {
-    const T nan = std::numeric_limits<T>::quiet_NaN();
-    if (is_proper_euler(order)) return {nan, nan, nan};
+    if (is_proper_euler(order)) return detail::all_nan<vec3<T>>();
     vec3<T> angles{};
     for (int n = 0; n < 3; ++n)
         angles[static_cast<std::size_t>(n)] = per_axis[static_cast<std::size_t>(euler_axis(order, n))];
@@ -319,8 +318,7 @@ ROTA_FUNC T wrap_pi(T a) noexcept {
 
 template <class T>
 ROTA_FUNC euler_result<T> euler_nan() noexcept {
-    const T nan = std::numeric_limits<T>::quiet_NaN();
-    return {{nan, nan, nan}, false};
+    return {all_nan<vec3<T>>(), false};
 }
 
 // (alpha, beta, gamma) of the product form -> (a0, a1, a2).
@@ -336,10 +334,7 @@ ROTA_FUNC euler_result<T> euler_from_product(const euler_frame& f, T alpha, T be
 // rotations (see the header comment), in closed form. Any non-finite angle gives an all-NaN matrix.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const vec3<T>& angles, euler_order order) noexcept {
-    if (!is_finite(angles)) {
-        const T nan = std::numeric_limits<T>::quiet_NaN();
-        return mat3<T>::from_rows({nan, nan, nan}, {nan, nan, nan}, {nan, nan, nan});
-    }
+    if (!is_finite(angles)) return detail::all_nan<mat3<T>>();
     const detail::euler_frame f = detail::euler_frame_of(order);
     const T alpha = f.intrinsic ? angles.x : angles.z, beta = angles.y;
     const T gamma = (f.intrinsic ? angles.z : angles.x) * (f.odd && !f.proper ? T(-1) : T(1));
@@ -372,10 +367,7 @@ template <class T>
 // of the three elementary rotations. Any non-finite angle gives an all-NaN quaternion.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> to_quat(const vec3<T>& angles, euler_order order) noexcept {
-    if (!is_finite(angles)) {
-        const T nan = std::numeric_limits<T>::quiet_NaN();
-        return {nan, nan, nan, nan};
-    }
+    if (!is_finite(angles)) return detail::all_nan<quat<T>>();
     const detail::euler_frame f = detail::euler_frame_of(order);
     const T alpha = f.intrinsic ? angles.x : angles.z, beta = angles.y;
     const T gamma = (f.intrinsic ? angles.z : angles.x) * (f.odd && !f.proper ? T(-1) : T(1));
@@ -412,6 +404,7 @@ template <class T>
 // matter). A non-finite entry gives NaN angles and gimbal_lock = false.
 template <class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler(const mat3<T>& r, euler_order order, T lock_tolerance) noexcept {
+    ROTA_ASSERT(detail::scaled_rotation_or_not_finite(r), "rota::to_euler(R): R is not a rotation");
     if (!is_finite(r)) return detail::euler_nan<T>();
     const detail::euler_frame f = detail::euler_frame_of(order);
     const auto n = [&](int row, int col) { return detail::canonical_entry(r, f, row, col); };
@@ -475,7 +468,8 @@ template <class T>
     // Rescale when |q|^2 is so small or large that the squares below could underflow or overflow.
     if (!(n2 >= std::numeric_limits<T>::min() / epsilon<T> && n2 <= std::numeric_limits<T>::max() / 16)) {
         if (!is_finite(q)) return detail::euler_nan<T>();
-        q = normalize(q);  // zero gives the identity; tiny or huge are rescaled
+        q = normalize(q);                                           // tiny or huge: rescaled
+        if (q == detail::zero<quat<T>>()) q = quat<T>::identity();  // zero: the identity, as in to_mat3(q)
     }
     const detail::euler_frame f = detail::euler_frame_of(order);
     const T component[3] = {q.x, q.y, q.z};
@@ -522,18 +516,6 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler(const quat<T>& q, euler_order order) noexcept {
     return to_euler(q, order, euler_lock_tolerance<T>);
-}
-
-// ---- interpolation (for comparison demos only) ------------------------------------------------------------
-
-// The lecture's angle-wise Euler interpolation, (1 - t) a + t b per angle: it yields a rotation,
-// but not the shortest path, its path depends on the order, it takes the long way across the +-pi
-// wrap, and near gimbal lock it swings wildly. It exists to show that, next to the right way:
-// slerp (interpolate.hpp) of the quaternions to_quat(a, order) and to_quat(b, order). t outside
-// [0, 1] extrapolates.
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr vec3<T> lerp_euler_angles_naive(const vec3<T>& a, const vec3<T>& b, T t) noexcept {
-    return lerp(a, b, t);
 }
 
 }  // namespace rota

@@ -1,17 +1,19 @@
 // SPDX-License-Identifier: MIT
-// rota/affine.hpp: 4x4 affine transforms. Builders (translation, scaling, rotation, trs), the
-// lecture's cautions on the order of transformations and its exercises (rotate_about, rotation
-// about a point set's barycenter, inverse_trs), and the decomposition of an affine matrix into
-// meaningful factors (decompose_affine / compose_affine, after Shoemake and Duff).
+// rota/transform/affine.hpp: 4x4 affine transforms. Builders (translation, scaling, trs,
+// rotation_about), the lecture's cautions on the order of transformations and its exercises
+// (rotation about a point, about a point set's barycenter, trs_inverse), and the decomposition of
+// an affine matrix into meaningful factors (decompose_affine / compose_affine, after Shoemake and
+// Duff). Interpolating two affine matrices is interpolate_affine (rota/interpolate/rigid.hpp).
 //
 // Conventions. Column vectors: M p transforms the point p, and in a product the matrix on the
 // right is applied first (lecture, "Cautions with transformations order": "transformation
 // matrices applied to coordinates from right to left"). So
-//   translation(t) * rotation(q) = [R t; 0 1]     rotates first, then translates (= to_mat4(q, t)),
-//   rotation(q) * translation(t) = [R R t; 0 1]   translates first, then rotates (about the origin),
-// and trs(t, q, s) = translation(t) * rotation(q) * scaling(s) scales first. The builders are
-// nouns that return a mat4 (translation, scaling, rotation); the verb rotate(q, v) (quat.hpp)
-// applies a rotation to a vector, transform_point / transform_vector (mat.hpp) apply a mat4.
+//   translation(t) * to_mat4(q) = [R t; 0 1]     rotates first, then translates (= to_mat4(q, t)),
+//   to_mat4(q) * translation(t) = [R R t; 0 1]   translates first, then rotates (about the origin),
+// and trs(t, q, s) = translation(t) * to_mat4(q) * scaling(s) scales first. The builders of this
+// layer are nouns that return a mat4 (docs/design.md, naming rule); the verb rotate(q, v)
+// (core/quat.hpp) applies a rotation to a vector, transform_point / transform_vector
+// (core/mat.hpp) apply a mat4.
 // Storage is column-major with the translation in col[3] (mat.hpp), as GLM and OpenGL.
 //
 // decompose_affine(M) factors an affine M = [L t; 0 1] as
@@ -40,15 +42,13 @@
 #include <cstddef>
 #include <limits>
 
-#include "axis_angle.hpp"
-#include "config.hpp"
-#include "interpolate.hpp"
-#include "mat.hpp"
+#include "../config.hpp"
+#include "../core/mat.hpp"
+#include "../core/quat.hpp"
+#include "../core/scalar.hpp"
+#include "../core/vec.hpp"
+#include "../rotation/matrix.hpp"
 #include "polar.hpp"
-#include "quat.hpp"
-#include "rotation.hpp"
-#include "scalar.hpp"
-#include "vec.hpp"
 
 namespace rota {
 
@@ -71,26 +71,7 @@ template <class T>
     return scaling(vec3<T>{s, s, s});
 }
 
-// [R 0; 0 1]: the rotation about the origin given by a quaternion (any non-zero length, see
-// to_mat3(q)), a rotation matrix (not checked), or an axis and angle (unit axis, radians).
-template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> rotation(const quat<T>& q) noexcept {
-    return to_mat4(to_mat3(q));
-}
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat4<T> rotation(const mat3<T>& r) noexcept {
-    return to_mat4(r);
-}
-template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> rotation(const axis_angle<T>& a) noexcept {
-    return rotation(from_axis_angle(a));
-}
-template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> rotation(const vec3<T>& unit_axis, T angle) noexcept {
-    return rotation(from_axis_angle(unit_axis, angle));
-}
-
-// T * R * S = translation(t) * rotation(r) * scaling(s): scale first, then rotate, then translate
+// T * R * S = translation(t) * to_mat4(r) * scaling(s): scale first, then rotate, then translate
 // (the usual "TRS" of scene graphs, glTF and Unity). Built directly: [R diag(s) t; 0 1].
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> trs(const vec3<T>& t, const mat3<T>& r, const vec3<T>& s) noexcept {
@@ -113,33 +94,32 @@ template <class T>
 // makes the transform not invertible: the linear part and the translation are then all NaN and
 // the last row stays (0, 0, 0, 1), as affine_inverse (mat.hpp) does for any singular affine map.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat4<T> inverse_trs(const vec3<T>& t, const mat3<T>& r, const vec3<T>& s) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr mat4<T> trs_inverse(const vec3<T>& t, const mat3<T>& r, const vec3<T>& s) noexcept {
+    ROTA_ASSERT(detail::rotation_or_not_finite(r), "rota::trs_inverse: r is not a rotation");
     const vec3<T> inv{T(1) / s.x, T(1) / s.y, T(1) / s.z};
-    const bool invertible = s.x != T(0) && s.y != T(0) && s.z != T(0) && detail::finite(s.x) && detail::finite(s.y) &&
-                            detail::finite(s.z) && detail::finite(inv.x) && detail::finite(inv.y) &&
-                            detail::finite(inv.z);
-    if (!invertible) {
-        constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-        return to_mat4(detail::nan_matrix<mat3<T>>(), vec3<T>{nan, nan, nan});
-    }
+    const bool invertible = s.x != T(0) && s.y != T(0) && s.z != T(0) && detail::is_finite(s.x) &&
+                            detail::is_finite(s.y) && detail::is_finite(s.z) && detail::is_finite(inv.x) &&
+                            detail::is_finite(inv.y) && detail::is_finite(inv.z);
+    if (!invertible) return to_mat4(detail::all_nan<mat3<T>>(), detail::all_nan<vec3<T>>());
     const mat3<T> linear = mat3<T>::from_rows(r.col[0] * inv.x, r.col[1] * inv.y, r.col[2] * inv.z);
     return to_mat4(linear, -(linear * t));
 }
 template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> inverse_trs(const vec3<T>& t, const quat<T>& r, const vec3<T>& s) noexcept {
-    return inverse_trs(t, to_mat3(r), s);
+[[nodiscard]] ROTA_FUNC mat4<T> trs_inverse(const vec3<T>& t, const quat<T>& r, const vec3<T>& s) noexcept {
+    return trs_inverse(t, to_mat3(r), s);
 }
 
 // T(p0) R T(-p0) = [R, p0 - R p0; 0 1]: the rotation R about the point p0 instead of the origin
 // (the lecture's exercise: "a rotation R applied around an arbitrary position p0"). p0 is fixed,
-// every other point turns around it.
+// every other point turns around it. About a point set's barycenter (the lecture's mesh exercise):
+// rotation_about(r, barycenter(points, n)).
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat4<T> rotate_about(const mat3<T>& r, const vec3<T>& p0) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr mat4<T> rotation_about(const mat3<T>& r, const vec3<T>& p0) noexcept {
     return to_mat4(r, p0 - r * p0);
 }
 template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> rotate_about(const quat<T>& q, const vec3<T>& p0) noexcept {
-    return rotate_about(to_mat3(q), p0);
+[[nodiscard]] ROTA_FUNC mat4<T> rotation_about(const quat<T>& q, const vec3<T>& p0) noexcept {
+    return rotation_about(to_mat3(q), p0);
 }
 
 // The barycenter (1/n) sum p_i of n points; n = 0 gives the zero vector. Summed relative to the
@@ -151,19 +131,6 @@ template <class T>
     vec3<T> sum{};
     for (std::size_t i = 1; i < n; ++i) sum += points[i] - origin;
     return origin + sum / static_cast<T>(n);
-}
-
-// rotate_about(R, barycenter(points, n)): the transform that turns a shape in place about its
-// barycenter (the lecture's exercise on a mesh with vertices p_1 .. p_N).
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat4<T> rotate_about_barycenter(const mat3<T>& r, const vec3<T>* points,
-                                                                  std::size_t n) noexcept {
-    return rotate_about(r, barycenter(points, n));
-}
-template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> rotate_about_barycenter(const quat<T>& q, const vec3<T>* points,
-                                                        std::size_t n) noexcept {
-    return rotate_about(to_mat3(q), barycenter(points, n));
 }
 
 // out[i] = transform_point(m, in[i]) for i < n; `out` may be `in` (in place), other overlaps are
@@ -192,8 +159,7 @@ namespace detail {
 
 template <class T>
 [[nodiscard]] ROTA_FUNC affine_parts<T> invalid_affine_parts() noexcept {
-    constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-    return {{nan, nan, nan}, {nan, nan, nan, nan}, {nan, nan, nan, nan}, {nan, nan, nan}, nan, false};
+    return {all_nan<vec3<T>>(), all_nan<quat<T>>(), all_nan<quat<T>>(), all_nan<vec3<T>>(), nan<T>, false};
 }
 
 // Shoemake's snuggle: among the signed permutations P (det +1) of the principal axes, the one that
@@ -262,11 +228,11 @@ template <class T>
         return detail::invalid_affine_parts<T>();
     const mat4<T> a = w == T(1) ? m : m * (T(1) / w);
     affine_parts<T> parts;
-    parts.translation = xyz(a.col[3]);
+    parts.translation = translation_part(a);
 
     // L = U diag(s) V^T with U, V rotations and s3 carrying the sign of det L (polar.hpp): then
     // L = sign R S with R = U diag(sign, sign, 1) V^T and S = V diag(s1, s2, |s3|) V^T.
-    const svd_result<T> d = svd(to_mat3(a));
+    const svd_result<T> d = svd(linear_part(a));
     parts.sign = d.singular_values.z < T(0) ? T(-1) : T(1);
     const mat3<T> r = mat3<T>::from_cols(d.u.col[0] * parts.sign, d.u.col[1] * parts.sign, d.u.col[2]) * transpose(d.v);
     parts.rotation = to_quat(r);
@@ -298,43 +264,9 @@ template <class T>
 // quaternion round trips and three products; measured 12.5 u). Invalid parts give all-NaN elements.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> compose_affine(const affine_parts<T>& parts) noexcept {
-    if (!parts.valid) return detail::nan_matrix<mat4<T>>();
+    if (!parts.valid) return detail::all_nan<mat4<T>>();
     const mat3<T> s = detail::symmetric_from_eigen(to_mat3(parts.stretch_rotation), parts.scale);
     return to_mat4(to_mat3(parts.rotation) * s * parts.sign, parts.translation);
-}
-
-// ---- interpolating affine transforms -------------------------------------------------------------
-
-// The in-between of two affine transforms by the lecture's algorithm ("Handling affine
-// transformation", after Shoemake and Duff, "Matrix Animation and Polar Decomposition", GI 92):
-//   1. the translations p1, p2 (last columns);
-//   2. the polar decompositions of the linear parts, L_i = R_i D_i (polar.hpp), D_i = sign_i S_i;
-//   3. p(t) = (1 - t) p1 + t p2 and D(t) = (1 - t) D1 + t D2 (component-wise);
-//   4.-6. q_i = to_quat(R_i), q(t) = slerp(q1, q2, t) (the short way), R(t) = to_mat3(q(t));
-//   7. M(t) = [R(t) D(t), p(t); 0 0 0 1].
-// So a rotation turns at constant speed instead of shrinking (lerp of the matrices), a scale or
-// shear changes linearly, and TRS inputs without shear give trs(lerp(t), slerp(q), lerp(s)).
-//   - Exact at the ends: t = 0 gives M1 and t = 1 gives M2 (their last row read as (0, 0, 0, 1)).
-//   - The last rows are not read: the inputs are taken as affine.
-//   - Reflections: the sign of a mirrored linear part (det < 0) is folded into its stretch,
-//     D = -S, so M = R D with R always a rotation. Two mirrored inputs stay mirrored at every t
-//     (D(t) = -S(t)); between a mirrored and a proper input the determinant has to cross zero on
-//     any continuous path, and this one does so where D(t) becomes singular.
-//   - Singular linear parts (rank 2, 1, 0) are decomposed as polar() defines (the stretch carries
-//     the zero directions) and interpolate continuously; NaN gives NaN.
-//   - t outside [0, 1] extrapolates all three parts (slerp at constant speed, the others
-//     linearly).
-// The lecture lerps the stretch; for large scale changes a geometric blend of the scale factors
-// (decompose_affine, then exp(lerp(log s))) keeps a constant rate of growth, at the cost of
-// handling shear and zero scales separately.
-template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> interpolate_affine(const mat4<T>& m1, const mat4<T>& m2, T t) noexcept {
-    if (t == T(0)) return to_mat4(to_mat3(m1), xyz(m1.col[3]));
-    if (t == T(1)) return to_mat4(to_mat3(m2), xyz(m2.col[3]));
-    const polar_result<T> a = polar(to_mat3(m1)), b = polar(to_mat3(m2));
-    const mat3<T> stretch = lerp(a.sign * a.stretch, b.sign * b.stretch, t);
-    const quat<T> q = slerp(to_quat(a.rotation), to_quat(b.rotation), t);
-    return to_mat4(to_mat3(q) * stretch, lerp(xyz(m1.col[3]), xyz(m2.col[3]), t));
 }
 
 }  // namespace rota

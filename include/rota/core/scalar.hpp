@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// rota/scalar.hpp: constants and scalar helpers shared by every other header.
+// rota/core/scalar.hpp: constants and scalar helpers shared by every other header.
 //
 // Angles are in radians everywhere in rota; radians() and degrees() convert. The safe inverse
 // trigonometric functions clamp their argument, because a dot product of unit vectors may come
@@ -10,14 +10,54 @@
 #include <limits>
 #include <type_traits>
 
-#include "config.hpp"
+#include "../config.hpp"
 
 namespace rota {
 
 namespace detail {
 template <class T>
 inline constexpr bool is_scalar_v = std::is_floating_point_v<T>;
+
+// x is NaN / x is neither NaN nor infinite: the only two tests rota makes on a scalar's class (one
+// place to keep them right under every compiler flag; constexpr, unlike std::isnan in C++17).
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] ROTA_FUNC constexpr bool is_nan(T x) noexcept {
+    return x != x;
+}
+template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
+[[nodiscard]] ROTA_FUNC constexpr bool is_finite(T x) noexcept {
+    return x - x == T(0);
+}
+
+// sqrt(epsilon<T>) as a constant: the scale of rota's precondition tolerances (2 sqrt(epsilon) on
+// |q|^2 - 1 for "unit" inputs, about 7e-4 in float and 3e-8 in double).
+template <class T>
+inline constexpr T sqrt_epsilon = std::numeric_limits<T>::digits <= 24   ? T(3.4526698300124390840e-4L)
+                                  : std::numeric_limits<T>::digits <= 53 ? T(1.4901161193847656250e-8L)
+                                  : std::numeric_limits<T>::digits <= 64 ? T(3.2927225399135962334e-10L)
+                                                                         : T(1.3877787807814456755e-17L);
+
+// The quiet NaN of T: every "no answer" result of rota is made of it (all_nan in vec.hpp, mat.hpp).
+template <class T>
+inline constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+
+// A parameter type that does not take part in template argument deduction, so that
+// f(vec2f{...}, 0.8) takes the 0.8 as a float.
+template <class T>
+struct non_deduced {
+    using type = T;
+};
+template <class T>
+using non_deduced_t = typename non_deduced<T>::type;
 }  // namespace detail
+
+// The result of a `_checked` function (docs/design.md, bad-input policy): the plain function's
+// value, and whether a documented fallback had to be used for degenerate input.
+template <class V>
+struct checked {
+    V value{};
+    bool degenerate{false};
+};
 
 template <class T>
 inline constexpr T pi = T(3.141592653589793238462643383279502884L);

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-// rota/axis_angle.hpp: axis-angle rotations, Rodrigues' formula, rotation vectors (the exp/log map
+// rota/rotation/axis_angle.hpp: axis-angle rotations, Rodrigues' formula, rotation vectors (the exp/log map
 // of SO(3)), the rotation between two directions (with or without a secondary direction),
 // look_rotation, and the swing-twist decomposition.
 //
 // A rotation by `angle` (radians, counter-clockwise looking down the axis toward the origin, i.e.
 // right-handed about the axis) about a unit axis n is the quaternion (n sin(angle/2), cos(angle/2))
 // (lecture, "Rotation to Quaternion") and the matrix R = I + sin(angle) K + (1 - cos(angle)) K^2
-// with K = cross_matrix(n) (lecture, "Rotation: Focus Axis Angle - Summary"). A rotation vector
+// with K = hat(n) (lecture, "Rotation: Focus Axis Angle - Summary"). A rotation vector
 // r = angle n packs both in three numbers; from_rotvec / to_rotvec convert it. Rotations are
 // active, vectors are columns, quaternions are {x, y, z, w} with the Hamilton product (quat.hpp).
 // Lecture sections: "Rotation: Focus Axis Angle" (Rodrigues), "Rotation between u1 and u2" (the
@@ -18,11 +18,11 @@
 #include <cmath>
 #include <limits>
 
-#include "mat.hpp"
-#include "quat.hpp"
-#include "rotation.hpp"
-#include "scalar.hpp"
-#include "vec.hpp"
+#include "../core/mat.hpp"
+#include "../core/quat.hpp"
+#include "../core/scalar.hpp"
+#include "../core/vec.hpp"
+#include "matrix.hpp"
 
 namespace rota {
 
@@ -33,13 +33,6 @@ struct axis_angle {
 };
 
 namespace detail {
-// |a|^2 = 1 within 2 sqrt(epsilon), the tolerance of rota's "unit axis" preconditions (the same as
-// is_unit(q) for quaternions). NaN and Inf are not unit.
-template <class T>
-[[nodiscard]] ROTA_FUNC bool is_unit(const vec3<T>& a) noexcept {
-    return detail::abs(length_squared(a) - T(1)) <= T(2) * std::sqrt(epsilon<T>);
-}
-
 // 1 - cos(angle) as 2 sin^2(angle/2): full relative precision at small angles, where 1 - cos loses
 // every digit (1 - cos(1e-4) keeps 8 of double's 16).
 template <class T>
@@ -58,19 +51,20 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> from_axis_angle(const vec3<T>& unit_axis, T angle) noexcept {
     if (unit_axis == vec3<T>{}) return {};
-    ROTA_ASSERT(detail::is_unit(unit_axis), "rota::from_axis_angle: the axis is not a unit vector");
-    if (!is_finite(unit_axis)) return detail::nan_quat<T>();
+    ROTA_ASSERT(detail::unit_or_not_finite(unit_axis), "rota::from_axis_angle: the axis is not a unit vector");
+    if (!is_finite(unit_axis)) return detail::all_nan<quat<T>>();
     const T half = angle / T(2);
     return quat<T>::from_parts(unit_axis * std::sin(half), std::cos(half));
 }
 
+// The quaternion of an axis_angle value (to_quat(to_axis_angle(q)) is q or -q).
 template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> from_axis_angle(const axis_angle<T>& a) noexcept {
+[[nodiscard]] ROTA_FUNC quat<T> to_quat(const axis_angle<T>& a) noexcept {
     return from_axis_angle(a.axis, a.angle);
 }
 
 // The rotation matrix by `angle` about `unit_axis`, by the lecture's closed form
-// R = I + sin(angle) K + (1 - cos(angle)) K^2, K = cross_matrix(n), K^2 = n n^T - I. Computed with
+// R = I + sin(angle) K + (1 - cos(angle)) K^2, K = hat(n), K^2 = n n^T - I. Computed with
 // 1 - cos = 2 sin^2(angle/2) and the diagonal of K^2 as -(n_j^2 + n_k^2): every element is within
 // 10 epsilon of the exact matrix at every angle (measured: 3.3), tiny ones included. The same
 // matrix as glm::axisAngleMatrix, Eigen's AngleAxis::toRotationMatrix and
@@ -80,8 +74,8 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const vec3<T>& unit_axis, T angle) noexcept {
     if (unit_axis == vec3<T>{}) return {};
-    ROTA_ASSERT(detail::is_unit(unit_axis), "rota::to_mat3(axis, angle): the axis is not a unit vector");
-    if (!is_finite(unit_axis)) return detail::nan_matrix<mat3<T>>();
+    ROTA_ASSERT(detail::unit_or_not_finite(unit_axis), "rota::to_mat3(axis, angle): the axis is not a unit vector");
+    if (!is_finite(unit_axis)) return detail::all_nan<mat3<T>>();
     const vec3<T> n = unit_axis;
     const T s = std::sin(angle), v = detail::versine(angle);
     const vec3<T> sn = n * s;
@@ -105,8 +99,8 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> rotate(const vec3<T>& unit_axis, T angle, const vec3<T>& v) noexcept {
     if (unit_axis == vec3<T>{}) return v;
-    ROTA_ASSERT(detail::is_unit(unit_axis), "rota::rotate(axis, angle, v): the axis is not a unit vector");
-    if (!is_finite(unit_axis)) return detail::nan_vec3<T>();
+    ROTA_ASSERT(detail::unit_or_not_finite(unit_axis), "rota::rotate(axis, angle, v): the axis is not a unit vector");
+    if (!is_finite(unit_axis)) return detail::all_nan<vec3<T>>();
     return std::cos(angle) * v + std::sin(angle) * cross(unit_axis, v) +
            (detail::versine(angle) * dot(unit_axis, v)) * unit_axis;
 }
@@ -132,41 +126,6 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC axis_angle<T> to_axis_angle(const mat3<T>& r) noexcept {
     return to_axis_angle(to_quat(r));
-}
-
-// ---- rotation vectors: the exponential and logarithm maps of SO(3) -------------------------------------
-
-// The unit quaternion of the rotation vector r (the rotation by |r| about r / |r|): the exponential
-// map, from_rotvec(r) = exp(pure_quat(r / 2)) = (r sin(|r|/2) / |r|, cos(|r|/2)). Small |r| uses the
-// series sin(t)/t = 1 - t^2/6 (sinc, scalar.hpp): no 0/0 and no precision loss, so from_rotvec of
-// 1e-30 * x is (5e-31, 0, 0, 1) to the last bit. Every component is within a few ulps. Any
-// length works: |r| > pi gives a quaternion with w < 0 (the same rotation as the short rotation
-// vector; to_rotvec returns that one). Zero gives the identity; NaN or Inf gives NaN.
-template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> from_rotvec(const vec3<T>& r) noexcept {
-    const T half = detail::length_robust(r) / T(2);
-    return quat<T>::from_parts(r * (sinc(half) / T(2)), std::cos(half));
-}
-
-// The rotation vector of q: the logarithm map, axis(q) * angle(q) with the angle in [0, pi], i.e.
-// the short representative (q and -q give the same vector; the double cover is resolved by
-// canonical(q)). Equals 2 vector_part(log(canonical(q))) for unit q. q need not be unit (it is
-// normalised; zero gives the zero vector). Small angles use atan(r)/r = 1 - r^2/3, so the vector
-// keeps full relative precision down to the smallest q; near pi the length is within a few
-// epsilon of the true angle. At exactly pi (w = 0) both r and -r are the rotation: the one whose
-// first non-zero component is positive is returned (canonical's tie-break). NaN or Inf gives NaN.
-template <class T>
-[[nodiscard]] ROTA_FUNC vec3<T> to_rotvec(const quat<T>& q) noexcept {
-    if (!is_finite(q)) return detail::nan_vec3<T>();
-    return detail::log_unit_vector(normalize(canonical(q))) * T(2);
-}
-
-// The rotation vector of a rotation matrix: to_rotvec(to_quat(R)), with the same precision as
-// to_axis_angle(R). R should be a rotation (see to_axis_angle(R)). The matrix exponential of a
-// rotation vector is to_mat3(from_rotvec(r)).
-template <class T>
-[[nodiscard]] ROTA_FUNC vec3<T> to_rotvec(const mat3<T>& r) noexcept {
-    return to_rotvec(to_quat(r));
 }
 
 // ---- the rotation between directions --------------------------------------------------------------------
@@ -207,7 +166,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> rotation_between(const vec3<T>& u1, const vec3<T>& v1, const vec3<T>& u2,
                                                  const vec3<T>& v2) noexcept {
-    if (!(is_finite(u1) && is_finite(v1) && is_finite(u2) && is_finite(v2))) return detail::nan_quat<T>();
+    if (!(is_finite(u1) && is_finite(v1) && is_finite(u2) && is_finite(v2))) return detail::all_nan<quat<T>>();
     const vec3<T> b = normalize(v1);
     if (normalize(u1) == vec3<T>{} || b == vec3<T>{}) return rotation_between(u2, v2);
     const quat<T> primary = rotation_between(u1, v1);
@@ -278,7 +237,7 @@ template <class T>
     if (a == vec3<T>{}) return {q, quat<T>{}};
     const quat<T> u = normalize(q);  // for the degeneracy test only, at unit scale
     const quat<T> projection = quat<T>::from_parts(a * dot(vector_part(u), a), u.w);
-    if (norm(projection) <= T(8) * epsilon<T>) return {q, quat<T>{}};
+    if (length(projection) <= T(8) * epsilon<T>) return {q, quat<T>{}};
     const quat<T> twist = normalize(projection);
     return {q * conjugate(twist), twist};
 }

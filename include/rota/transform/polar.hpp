@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// rota/polar.hpp: polar decomposition M = sign * R * S of a 3x3 matrix, the 3x3 SVD it rests on,
+// rota/transform/polar.hpp: polar decomposition M = sign * R * S of a 3x3 matrix, the 3x3 SVD it rests on,
 // and orthonormalize (the nearest rotation).
 //
 // The lecture, "Handling affine transformation: Polar Decomposition": M = R D with R a rotation
@@ -16,16 +16,16 @@
 // puts the reflection into S instead (then not positive semi-definite); GLM has no polar
 // decomposition (glm::decompose is a Gram-Schmidt / QR split, see affine.hpp).
 //
-// Methods:
-//   polar(M)               the default: Higham's scaled Newton iteration (3 steps, the first with
+// Methods (polar(M, method); polar(M) is polar(M, polar_method::newton)):
+//   newton                 the default: Higham's scaled Newton iteration (3 steps, the first with
 //                          exactly rounded 2x2 minors), then the lecture's unscaled step (2 / 3 / 4
 //                          for float / double / long double); branch-free with fixed trip counts
 //                          (rota/detail/polar_newton.hpp, shared with the batch kernels).
 //                          Numerically singular M goes to the SVD instead (below). ~130 ns for
 //                          double, 5.5-6.7x faster than a polar from Eigen's JacobiSVD
 //                          (docs/polar-affine.md).
-//   polar_svd(M)           from svd(M), rota's own one-sided Jacobi SVD: the reference, ~3x slower.
-//   polar_newton_plain(M)  the lecture's unscaled R_{i+1} = (R_i + R_i^-T) / 2, run to convergence:
+//   svd                    from svd(M), rota's own one-sided Jacobi SVD: the reference, ~3x slower.
+//   unscaled_newton        the lecture's unscaled R_{i+1} = (R_i + R_i^-T) / 2, run to convergence:
 //                          ~log2(kappa) + 5 steps, and less accurate for ill-conditioned M (below).
 //                          For teaching and comparison; use polar().
 //
@@ -40,7 +40,7 @@
 //   - forward errors |S - S_exact| <= b u |M| and |R - R_exact| <= b u kappa_R: R loses accuracy
 //     only when s2 and s3 are both small, where it is undetermined in their plane.
 // (Measured maxima over 2 10^4 cases per family, docs/polar-affine.md: 7.2 u, 6.0 u, 5.2 u, 3.0 u
-// and 4.9 u kappa_R on the Newton path; <= 29 u on the SVD path.) polar_newton_plain has the
+// and 4.9 u kappa_R on the Newton path; <= 29 u on the SVD path.) unscaled_newton has the
 // same orthogonality bound but a backward error up to ~(b + kappa) u |M|, kappa = s1 / |s3|.
 //
 // Degenerate input (every method):
@@ -53,19 +53,20 @@
 //   - NaN or infinite elements: every element of rotation and stretch, and sign, are NaN. Nothing
 //     loops: every iteration has a fixed or capped trip count.
 //   - Elements beyond ~max/3 (~6e307 for double) can overflow in stretch.
-// orthonormalize(M) lives here rather than in rotation.hpp because it needs this header.
+// orthonormalize(M) (the nearest rotation; or Gram-Schmidt, orthonormalize_method::gram_schmidt)
+// lives here rather than in rotation/matrix.hpp because it needs the polar decomposition.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
 
-#include "config.hpp"
-#include "detail/jacobi_svd.hpp"
-#include "detail/polar_newton.hpp"
-#include "mat.hpp"
-#include "scalar.hpp"
-#include "vec.hpp"
+#include "../config.hpp"
+#include "../core/mat.hpp"
+#include "../core/scalar.hpp"
+#include "../core/vec.hpp"
+#include "../detail/jacobi_svd.hpp"
+#include "../detail/polar_newton.hpp"
 
 namespace rota {
 
@@ -87,11 +88,18 @@ struct svd_result {
     mat3<T> v{};
 };
 
+// How polar(M, method) computes the factors (see the header comment).
+enum class polar_method {
+    newton,           // Higham's scaled Newton iteration, the SVD for numerically singular M (default)
+    svd,              // from svd(M): the reference
+    unscaled_newton,  // the lecture's R <- (R + R^-T) / 2 to convergence: for teaching and comparison
+};
+
 namespace detail {
 
 template <class T>
 [[nodiscard]] ROTA_FUNC polar_result<T> nan_polar() noexcept {
-    return {nan_matrix<mat3<T>>(), nan_matrix<mat3<T>>(), std::numeric_limits<T>::quiet_NaN()};
+    return {all_nan<mat3<T>>(), all_nan<mat3<T>>(), nan<T>};
 }
 
 // V diag(d) V^T, computed for the upper triangle and mirrored (exactly symmetric).
@@ -117,9 +125,7 @@ template <class T>
 // elements: all NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC svd_result<T> svd(const mat3<T>& m) noexcept {
-    if (!is_finite(m))
-        return {detail::nan_matrix<mat3<T>>(), vec3<T>{} * std::numeric_limits<T>::quiet_NaN(),
-                detail::nan_matrix<mat3<T>>()};
+    if (!is_finite(m)) return {detail::all_nan<mat3<T>>(), detail::all_nan<vec3<T>>(), detail::all_nan<mat3<T>>()};
     T scale = detail::max_abs_element(m);
     if (scale == T(0)) return {};
     mat3<T> w = m;
@@ -161,6 +167,7 @@ template <class T>
     return {mat3<T>::from_cols(u0, u1, u2), s * unscale, v};
 }
 
+namespace detail {
 // polar(M) from svd(M): for det M >= 0, R = U V^T and S = V diag(s) V^T (the lecture's formulas);
 // for det M < 0 (s3 < 0), R = U diag(-1, -1, 1) V^T and S = V diag(s1, s2, |s3|) V^T, so that
 // -M = R S. The reference implementation; same contract and bounds as polar().
@@ -173,6 +180,7 @@ template <class T>
     const vec3<T> k{d.singular_values.x, d.singular_values.y, detail::abs(d.singular_values.z)};
     return {us * transpose(d.v), detail::symmetric_from_eigen(d.v, k), sign};
 }
+}  // namespace detail
 
 // M = sign * rotation * stretch by the scaled Newton iteration (see the header comment for the
 // contract, the bounds and degenerate input).
@@ -180,7 +188,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC polar_result<T> polar(const mat3<T>& m) noexcept {
     mat3<T> x0, c0;
     T det;
-    if (!detail::polar_newton_prepare(m, x0, c0, det)) return polar_svd(m);
+    if (!detail::polar_newton_prepare(m, x0, c0, det)) return detail::polar_svd(m);
     polar_result<T> r;
     r.sign = detail::sign_of(det);
     detail::polar_newton_finish(m, detail::polar_newton_orthogonal(x0, c0, r.sign), r.sign, r.rotation, r.stretch);
@@ -195,8 +203,9 @@ template <class T>
 // iterate with singular values (s1 / (2 s3), ~1, ~1) stores its two small directions with an
 // absolute error ~u s1 / s3, so the error grows like u kappa (measured backward error up to
 // ~0.3 u kappa |M|, kappa = s1 / s3). For teaching and comparison; use polar().
+namespace detail {
 template <class T>
-[[nodiscard]] ROTA_FUNC polar_result<T> polar_newton_plain(const mat3<T>& m) noexcept {
+[[nodiscard]] ROTA_FUNC polar_result<T> polar_unscaled_newton(const mat3<T>& m) noexcept {
     mat3<T> x, c;
     T det;
     if (!detail::polar_newton_prepare(m, x, c, det)) return polar_svd(m);
@@ -219,15 +228,76 @@ template <class T>
     detail::polar_newton_finish(m, step(x, c), r.sign, r.rotation, r.stretch);
     return r;
 }
+}  // namespace detail
 
-// The rotation nearest to M in the Frobenius norm, argmax of trace(R^T M) over SO(3) (the
+// polar(M) by the chosen method (see the header comment); polar(M, polar_method::newton) is polar(M).
+template <class T>
+[[nodiscard]] ROTA_FUNC polar_result<T> polar(const mat3<T>& m, polar_method method) noexcept {
+    switch (method) {
+        case polar_method::svd:
+            return detail::polar_svd(m);
+        case polar_method::unscaled_newton:
+            return detail::polar_unscaled_newton(m);
+        case polar_method::newton:
+        default:
+            return polar(m);
+    }
+}
+
+// How orthonormalize(M, method) turns M into a rotation.
+enum class orthonormalize_method {
+    nearest,       // the rotation nearest to M (the polar factor; default)
+    gram_schmidt,  // Gram-Schmidt in column order: keeps column 0's direction
+};
+
+namespace detail {
+// The rotation obtained from R by Gram-Schmidt, in column order (the "re-orthonormalise a drifted
+// rotation" step; the nearest rotation, the polar factor, is orthonormalize(R) in polar.hpp):
+//   x = normalize(col 0);  y = normalize(col 1 - (x . col 1) x);  z = x cross y.
+// The projection is applied twice ("twice is enough", Parlett; Giraud et al., Numer. Math. 101,
+// 2005), so x and y are orthogonal to rounding even when col 1 is nearly parallel to col 0. The
+// result is always a rotation (det +1): z comes from the cross product, so a mirrored input gets
+// its third column flipped where glm::orthonormalize keeps det = -1. Column 0 keeps its direction
+// (to rounding); the result is O(drift) away from R for a drifted rotation, but it is not the nearest
+// rotation (it favours column 0).
+// Degenerate input: a zero column 0 is taken as (1, 0, 0). When column 1 has no part
+// perpendicular to x (zero, or parallel within 16 epsilon of its length), column 2 gives the
+// frame instead: z = normalize(col 2 - (x . col 2) x), y = z cross x; when that is degenerate
+// too, the identity's columns (0, 1, 0), then (0, 0, 1), take their place. So the zero matrix
+// gives the identity, and so does diag(1, 0, 0). NaN or Inf gives NaN.
+template <class T>
+[[nodiscard]] ROTA_FUNC mat3<T> gram_schmidt(const mat3<T>& m) noexcept {
+    vec3<T> x = normalize(m.col[0]);
+    if (x == vec3<T>{}) x = {T(1), T(0), T(0)};
+    // The part of c perpendicular to x, projected twice; zero when c is in span(x) within rounding.
+    const auto perpendicular = [&x](const vec3<T>& c) {
+        vec3<T> r = c - dot(x, c) * x;
+        r = r - dot(x, r) * x;
+        return detail::length_robust(r) <= T(16) * epsilon<T> * detail::length_robust(c) ? vec3<T>{} : normalize(r);
+    };
+    vec3<T> y = perpendicular(m.col[1]);
+    if (y == vec3<T>{}) {
+        vec3<T> z = perpendicular(m.col[2]);
+        if (z == vec3<T>{}) {  // no usable column left: continue with the identity's
+            y = perpendicular(vec3<T>{0, 1, 0});
+            if (y == vec3<T>{}) z = perpendicular(vec3<T>{0, 0, 1});  // x = +-(0, 1, 0)
+        }
+        if (y == vec3<T>{}) y = cross(z, x);
+    }
+    return mat3<T>::from_cols(x, y, cross(x, y));
+}
+}  // namespace detail
+
+// orthonormalize(M) is the rotation nearest to M in the Frobenius norm, argmax of trace(R^T M) over SO(3) (the
 // orthogonal Procrustes / Kabsch solution): re-orthonormalises a rotation matrix that has drifted,
 // without favouring any axis (unlike Gram-Schmidt, glm::orthonormalize). For det M > 0 it is
 // polar(M).rotation. For det M < 0 it is U V^T from svd(M) (its s3 < 0), which differs from
 // polar(M).rotation (the rotation nearest -M). It is unique when s2 + s3 > 0; otherwise one of the
 // nearest rotations is returned (zero M: the identity). NaN or infinite elements: all NaN.
 template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> orthonormalize(const mat3<T>& m) noexcept {
+[[nodiscard]] ROTA_FUNC mat3<T> orthonormalize(const mat3<T>& m,
+                                               orthonormalize_method method = orthonormalize_method::nearest) noexcept {
+    if (method == orthonormalize_method::gram_schmidt) return detail::gram_schmidt(m);
     mat3<T> x0, c0;
     T det;
     if (detail::polar_newton_prepare(m, x0, c0, det) && det > T(0))
