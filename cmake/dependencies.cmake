@@ -12,7 +12,7 @@ macro(rota_require package debian_package)
       "rota: the ${package} package was not found; it is needed for ${rota_require_reason}.\n"
       "On Debian or Ubuntu install it with:  sudo apt-get install ${debian_package}\n"
       "(scripts/test and scripts/demo install it themselves), or turn the part off "
-      "(-DROTA_BUILD_TESTS=OFF, -DROTA_BUILD_EXAMPLES=OFF, -DROTA_BUILD_BENCHMARKS=OFF).")
+      "(-DROTA_BUILD_TESTS=OFF, -DROTA_BUILD_EXAMPLES=OFF, -DROTA_BUILD_APPS=OFF, -DROTA_BUILD_BENCHMARKS=OFF).")
   endif()
 endmacro()
 
@@ -30,14 +30,17 @@ if(ROTA_BUILD_BENCHMARKS)
   rota_require(Eigen3 libeigen3-dev 3.3 CONFIG)
 endif()
 
-if(ROTA_BUILD_EXAMPLES)
-  option(ROTA_WITH_OPENMESH "Build the examples that read and write meshes with OpenMesh" ON)
-  option(ROTA_WITH_GLFW "Build the interactive viewer (GLFW + OpenGL)" ON)
-  set(rota_require_reason "the mesh examples (ROTA_WITH_OPENMESH)")
+if(ROTA_BUILD_EXAMPLES OR ROTA_BUILD_APPS)
+  option(ROTA_WITH_OPENMESH "Build the examples and tools that read and write meshes with OpenMesh" ON)
+  set(rota_require_reason "the mesh example and tools (ROTA_WITH_OPENMESH)")
   if(ROTA_WITH_OPENMESH)
     # Debian's OpenMesh 9.0 ships no version file: asking for a version would fail.
     rota_require(OpenMesh libopenmesh-dev CONFIG)
   endif()
+endif()
+
+if(ROTA_BUILD_APPS)
+  option(ROTA_WITH_GLFW "Build the interactive viewer (GLFW + OpenGL)" ON)
   # The viewer is optional: when one of its packages is missing it is left out with a warning that
   # names the Debian packages, and everything else still builds.
   set(ROTA_BUILD_VIEWER OFF)

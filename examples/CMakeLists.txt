@@ -1,20 +1,14 @@
-# Small programs a user copies from. scripts/demo runs them on their built-in defaults.
-add_executable(rota_tour tour.cpp)
-target_link_libraries(rota_tour PRIVATE rota::rota rota_warnings)
+# Small programs a user copies from, each built and run as a ctest (example.*). scripts/demo runs
+# them on their built-in defaults. The tools (rota-deform, rota-viewer) are in apps/.
 
-if(ROTA_BUILD_TESTS)
-  add_test(NAME example.tour COMMAND rota_tour)
-endif()
+# rota_add_example(<name> <source> [LIBS <targets...>] [ARGS <arguments...>])
+function(rota_add_example name source)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "LIBS;ARGS")
+  add_executable(rota_${name} ${source})
+  target_link_libraries(rota_${name} PRIVATE rota::rota rota_warnings ${arg_LIBS})
+  if(ROTA_BUILD_TESTS)
+    add_test(NAME example.${name} COMMAND rota_${name} ${arg_ARGS})
+  endif()
+endfunction()
 
-# OpenMesh's VectorT leaves its elements uninitialised by design; g++ -O1 (the asan preset) then warns
-# inside OpenMesh's property containers (PropertyT::push_back). Not rota's code: silenced for the
-# targets that use OpenMesh.
-set(rota_openmesh_flags $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-
-if(ROTA_WITH_OPENMESH)
-  add_subdirectory(deform)
-endif()
-
-if(ROTA_BUILD_VIEWER)
-  add_subdirectory(viewer)
-endif()
+rota_add_example(tour tour.cpp)

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "../common/cli.hpp"
+#include "../common/mesh_io.hpp"
 #include "../common/meshes.hpp"
 #include "gl.hpp"
 #include "scene.hpp"
@@ -35,7 +36,7 @@
 namespace {
 
 using namespace rota_viewer;
-using rota_examples::usage_error;
+using rota_apps::usage_error;
 
 constexpr const char* usage_text =
     "usage: rota-viewer [MESH] [options]\n"
@@ -71,7 +72,7 @@ constexpr const char* help_text =
     "[ ]: move the lower bound   shift+[ ]: the upper bound   R: reset the deformers\n"
     "M: view / compare mode   space: animate the comparison   S: save a PNG   H: this help   Esc: quit";
 
-using rota_examples::failure;
+using rota_apps::failure;
 [[noreturn]] void fail(int status, const std::string& message) {
     throw failure{status, message};
 }
@@ -109,7 +110,7 @@ options parse_options(const std::vector<std::string>& args) {
             if (v != "view" && v != "compare") usage_error("--mode: expected view or compare, got '" + v + "'");
             o.mode = v == "view" ? view_mode::view : view_mode::compare;
         } else if (arg == "--camera") {
-            const vec3d c = rota_examples::parse_vec3(value(), "--camera");
+            const vec3d c = rota_apps::parse_vec3(value(), "--camera");
             if (!(c.z > 0)) usage_error("--camera: the distance must be > 0, got " + args[i]);
             o.camera = c;
         } else if (arg == "--orbit") {
@@ -117,21 +118,21 @@ options parse_options(const std::vector<std::string>& args) {
         } else if (arg == "--no-text") {
             o.text = false;
         } else if (arg == "--tilt") {
-            o.tilt_deg = rota_examples::parse_number(value(), arg);
+            o.tilt_deg = rota_apps::parse_number(value(), arg);
         } else if (arg == "--twist") {
-            o.deform.twist_deg = rota_examples::parse_number(value(), arg);
+            o.deform.twist_deg = rota_apps::parse_number(value(), arg);
         } else if (arg == "--taper") {
-            o.deform.taper = rota_examples::parse_number(value(), arg);
+            o.deform.taper = rota_apps::parse_number(value(), arg);
         } else if (arg == "--bend") {
-            o.deform.bend_deg = rota_examples::parse_number(value(), arg);
+            o.deform.bend_deg = rota_apps::parse_number(value(), arg);
         } else if (arg == "--axis") {
-            o.deform.axis = rota_examples::parse_axis(value(), arg);
+            o.deform.axis = rota_apps::parse_axis(value(), arg);
         } else if (arg == "--bounds") {
-            const std::vector<double> b = rota_examples::parse_list(value(), 2, arg);
+            const std::vector<double> b = rota_apps::parse_list(value(), 2, arg);
             if (!(b[0] < b[1])) usage_error("--bounds: LO must be less than HI, got " + args[i]);
             o.bounds = std::make_pair(b[0], b[1]);
         } else if (arg == "--gaussian") {
-            o.deform.drags.push_back(rota_examples::parse_gaussian(value(), arg));
+            o.deform.drags.push_back(rota_apps::parse_gaussian(value(), arg));
         } else if (arg == "--size") {
             const std::string& v = value();
             int w = 0, h = 0;
@@ -143,7 +144,7 @@ options parse_options(const std::vector<std::string>& args) {
             o.height = h;
         } else if (arg == "--screenshot") {
             o.screenshot = value();
-            if (rota_examples::extension_of(o.screenshot) != ".png")
+            if (rota_apps::extension_of(o.screenshot) != ".png")
                 usage_error("--screenshot: the file must end in .png, got '" + o.screenshot + "'");
         } else if (arg.size() > 1 && arg[0] == '-') {
             usage_error("unknown option '" + arg + "' (rota-viewer --help lists the options)");
@@ -164,18 +165,17 @@ mesh_t load_mesh(const options& o) {
     mesh_t m;
     bool file_normals = false;
     if (o.mesh_path.empty()) {
-        m = o.shape == "bar" ? rota_examples::make_bar<mesh_t>(12) : rota_examples::make_cylinder<mesh_t>(48);
+        m = o.shape == "bar" ? rota_apps::make_bar<mesh_t>(12) : rota_apps::make_cylinder<mesh_t>(48);
     } else {
         m.request_vertex_normals();
         m.request_face_normals();
         OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;
-        if (const auto problem = rota_examples::read_mesh(m, o.mesh_path, opt))
+        if (const auto problem = rota_apps::read_mesh(m, o.mesh_path, opt))
             fail(1, "cannot read '" + o.mesh_path + "': " + *problem);
         if (m.n_faces() == 0) fail(1, "cannot read '" + o.mesh_path + "': the mesh has no faces");
         if (!(bounding_box(m).radius() > 0))
             fail(1, "cannot read '" + o.mesh_path + "': all its vertices are at the same point");
-        file_normals =
-            opt.check(OpenMesh::IO::Options::VertexNormal) && rota_examples::extension_of(o.mesh_path) != ".stl";
+        file_normals = opt.check(OpenMesh::IO::Options::VertexNormal) && rota_apps::extension_of(o.mesh_path) != ".stl";
         m.update_face_normals();
         if (!file_normals) m.update_vertex_normals();
     }
@@ -803,6 +803,6 @@ int main(int argc, char** argv) {
     omerr().disable();
     omout().disable();
     omlog().disable();
-    return rota_examples::run_reporting_errors("rota-viewer",
-                                               [&] { return run(std::vector<std::string>(argv + 1, argv + argc)); });
+    return rota_apps::run_reporting_errors("rota-viewer",
+                                           [&] { return run(std::vector<std::string>(argv + 1, argv + argc)); });
 }

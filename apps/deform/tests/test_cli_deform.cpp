@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Tests of the rota-deform command line (examples/deform): the demo's bar converted to every
+// Tests of the rota-deform command line (apps/deform): the demo's bar converted to every
 // format, each operation and a chain checked point by point and normal by normal against the
 // closed-form formulas (computed here in long double, independently of rota's deformers), and every
 // error path (a one-line message, the documented exit status, no output file, no temporary left).
@@ -9,27 +9,41 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "support/test.hpp"
+#include <doctest/doctest.h>
+#include <rota/rota.hpp>
 
 #ifndef ROTA_DEFORM_EXE
 #error "ROTA_DEFORM_EXE (the path of rota-deform) must be defined by the build"
 #endif
 
 namespace fs = std::filesystem;
-using rota_test::gamma;
-using rota_test::ld;
 using v3 = rota::vec3<long double>;
 
 namespace {
+
+template <class X>
+constexpr long double ld(X x) {
+    return static_cast<long double>(x);
+}
+
+// Higham's gamma_n = n u / (1 - n u) for T's unit roundoff u ("Accuracy and Stability of Numerical
+// Algorithms", Lemma 3.1): the relative error bound of n operations in sequence.
+template <class T>
+constexpr long double gamma(int n) {
+    const long double u = static_cast<long double>(std::numeric_limits<T>::epsilon()) / 2;
+    return n * u / (1 - n * u);
+}
 
 struct traits : OpenMesh::DefaultTraits {
     typedef OpenMesh::Vec3d Point;
@@ -130,7 +144,7 @@ point_and_jacobian apply(const global_op& op, const v3& p) {
     };
     const long double len = op.hi - op.lo;
     if (op.kind == global_op::twist) {
-        // theta from 0 at lo to amount at hi (geometry-formulas.md 1.2, Jacobian with theta').
+        // theta from 0 at lo to amount at hi (Barr 1984; the Jacobian with theta').
         const long double rate = op.amount * pi / 180 / len, th = rate * (zh - op.lo), dth = inside ? rate : 0;
         const long double c = std::cos(th), sn = std::sin(th);
         at(r.q, u) = at(op.origin, u) + x * c - y * sn;
@@ -138,13 +152,13 @@ point_and_jacobian apply(const global_op& op, const v3& p) {
         set(u, u, c), set(u, w, -sn), set(u, s, -(x * sn + y * c) * dth);
         set(w, u, sn), set(w, w, c), set(w, s, (x * c - y * sn) * dth);
     } else if (op.kind == global_op::taper) {
-        // r from 1 at lo to amount at hi (1.1).
+        // r from 1 at lo to amount at hi (Barr's taper).
         const long double slope = (op.amount - 1) / len, rr = 1 + slope * (zh - op.lo), dr = inside ? slope : 0;
         at(r.q, u) = at(op.origin, u) + rr * x;
         at(r.q, w) = at(op.origin, w) + rr * y;
         set(u, u, rr), set(u, s, dr * x), set(w, w, rr), set(w, s, dr * y);
     } else {
-        // Barr's bend along s toward u, about w (1.3), centre y0 = origin, rate = total / (hi - lo).
+        // Barr's bend along s toward u, about w, centre y0 = origin, rate = total / (hi - lo).
         const long double k = op.amount * pi / 180 / len;
         const long double yb = z - at(op.origin, s), zb = x;  // length and toward coordinates
         const long double yh = clamp_ld(yb, op.lo - at(op.origin, s), op.hi - at(op.origin, s));
@@ -413,4 +427,134 @@ TEST_CASE("error paths: one line, the exit status, and no output written") {
     CHECK(fold.status == 0);
     CHECK(fold.err.rfind("rota-deform: warning: ", 0) == 0);
     CHECK(std::count(fold.err.begin(), fold.err.end(), '\n') == 1);
+}
+
+namespace {
+
+// A binary little-endian PLY: `nv` vertices as declared in the header, the float coordinates
+// `points` and the faces (lists of int indices) as given.
+std::string binary_ply(long long nv, const std::vector<float>& points, const std::vector<std::vector<int>>& faces) {
+    std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(nv) +
+                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                    std::to_string(faces.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+    auto put = [&](const void* p, std::size_t n) { s.append(static_cast<const char*>(p), n); };
+    for (const float f : points) put(&f, sizeof f);
+    for (const auto& face : faces) {
+        const auto n = static_cast<unsigned char>(face.size());
+        put(&n, 1);
+        for (const int i : face) put(&i, sizeof i);
+    }
+    return s;
+}
+
+void write_bytes(const std::string& file, const std::string& bytes) {
+    std::ofstream(file, std::ios::binary) << bytes;
+}
+
+const std::vector<float> triangle = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+
+// The error a run must give: status, one line naming the problem, no output, no temporary.
+void check_error(const std::vector<std::string>& args, int status, const std::string& says) {
+    fs::remove(path("out.off"));
+    const result r = run(args);
+    CHECK(r.status == status);
+    CHECK(r.out.empty());
+    CHECK(r.err.rfind("rota-deform: error: ", 0) == 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_MESSAGE(r.err.find(says) != std::string::npos, r.err);
+    CHECK_FALSE(fs::exists(path("out.off")));
+    CHECK_FALSE(has_temporaries(scratch));
+}
+
+}  // namespace
+
+TEST_CASE("a PLY header whose counts the file cannot hold is refused before anything is allocated") {
+    fresh_scratch();
+    // 10^12 vertices claimed by a file of about 200 bytes: refused at once (it once grew to 2.4 GB).
+    std::string huge = binary_ply(1000000000000LL, triangle, {{0, 1, 2}});
+    huge.resize(200, '\0');
+    write_bytes(path("huge.ply"), huge);
+    const auto start = std::chrono::steady_clock::now();
+    check_error({path("huge.ply"), path("out.off")}, 1, "announces 1000000000000 vertex records, the file has");
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(5));
+    // The face count too, and in ASCII files.
+    std::string many_faces = binary_ply(3, triangle, {{0, 1, 2}});
+    many_faces.replace(many_faces.find("element face 1"), 14, "element face 99999999");
+    write_bytes(path("faces.ply"), many_faces);
+    check_error({path("faces.ply"), path("out.off")}, 1, "announces 99999999 face records, the file has 13 at most");
+    write_bytes(path("huge_ascii.ply"),
+                "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\nproperty float y\n"
+                "property float z\nend_header\n0 0 0\n");
+    check_error({path("huge_ascii.ply"), path("out.off")}, 1, "announces 1000000000000 vertex records");
+}
+
+TEST_CASE("binary PLY faces with indices out of range or negative are an error, not dropped") {
+    fresh_scratch();
+    write_bytes(path("good.ply"), binary_ply(3, triangle, {{0, 1, 2}}));
+    REQUIRE(run({path("good.ply"), path("good.off")}).status == 0);
+    CHECK(read(path("good.off")).n_faces() == 1);
+    write_bytes(path("range.ply"), binary_ply(3, triangle, {{0, 1, 2}, {0, 1, 7}}));
+    check_error({path("range.ply"), path("out.off")}, 1, "face 1 refers to vertex '7' (there are 3)");
+    write_bytes(path("negative.ply"), binary_ply(3, triangle, {{0, -1, 2}}));
+    check_error({path("negative.ply"), path("out.off")}, 1, "face 0 refers to vertex '-1' (there are 3)");
+    write_bytes(path("short.ply"), binary_ply(3, triangle, {{0, 1, 2}}).substr(0, 190));
+    check_error({path("short.ply"), path("out.off")}, 1, "the file");
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    write_bytes(path("nan.ply"), binary_ply(3, {0, 0, 0, nan, 0, 0, 0, 1, 0}, {{0, 1, 2}}));
+    check_error({path("nan.ply"), path("out.off")}, 1, "vertex 1 needs finite coordinates");
+}
+
+TEST_CASE("a result that is not finite is not written (exit status 3)") {
+    fresh_scratch();
+    REQUIRE(run({"--demo", path("demo")}).status == 0);
+    const std::string bar = path("demo/bar.obj");
+    // A taper to 1e308: coordinates up to 5e307, beyond the 32-bit floats the file holds (and normals
+    // whose cofactors overflow).
+    check_error({bar, path("out.off"), "--taper", "1e308"}, 3, "--taper 1e308 gives ");
+    check_error({bar, path("out.off"), "--twist", "10", "--taper", "1e308"}, 3, "not a finite 32-bit float");
+    check_error({bar, path("out.off"), "--gaussian", "0,0,0:1e39,0,0:1e40"}, 3, "--gaussian 0,0,0:1e39,0,0:1e40 gives");
+    // A Gaussian narrower than the squares of doubles: written only when every value is finite (the
+    // vertex (0.5, 0, 0) of the bar is its centre, where exp(-0/0) is the trap).
+    const result tiny = run({bar, path("tiny.off"), "--gaussian", "0.5,0,0:1,0,0:1e-200"});
+    if (tiny.status == 0) {
+        const mesh_t m = read(path("tiny.off"));
+        for (auto v : m.vertices())
+            for (int c = 0; c < 3; ++c) {
+                CHECK(std::isfinite(m.point(v)[c]));
+                CHECK(std::isfinite(m.normal(v)[c]));
+            }
+    } else {
+        CHECK(tiny.status == 3);
+        CHECK(tiny.err.find("--gaussian 0.5,0,0:1,0,0:1e-200 gives ") != std::string::npos);
+        CHECK_FALSE(fs::exists(path("tiny.off")));
+    }
+    // Text input beyond the floats OpenMesh reads is refused (its OBJ reader dropped such a vertex).
+    std::ofstream(path("big.obj")) << "v 1e300 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    check_error({path("big.obj"), path("out.off")}, 1, "line 1: vertex 1 needs three finite coordinates");
+}
+
+TEST_CASE("OUTPUT may be INPUT: written through a temporary file and renamed") {
+    fresh_scratch();
+    REQUIRE(run({"--demo", path("demo")}).status == 0);
+    const std::string bar = path("demo/bar.obj");
+    REQUIRE(run({bar, path("apart.obj"), "--twist", "90"}).status == 0);
+    fs::copy_file(bar, path("inplace.obj"));
+    const result r = run({path("inplace.obj"), path("inplace.obj"), "--twist", "90"});
+    CHECK(r.status == 0);
+    CHECK(r.err.empty());
+    CHECK(slurp(path("inplace.obj")) == slurp(path("apart.obj")));  // the same bytes as a separate OUTPUT
+    CHECK_FALSE(has_temporaries(scratch));
+    // A failed run in place leaves INPUT whole.
+    const std::string before = slurp(path("inplace.obj"));
+    CHECK(run({path("inplace.obj"), path("inplace.obj"), "--taper", "1e308"}).status == 3);
+    CHECK(slurp(path("inplace.obj")) == before);
+    // Through a symbolic link: the file it points to is replaced, the link stays.
+    REQUIRE(run({path("apart.obj"), path("apart_back.obj"), "--twist", "-90"}).status == 0);
+    fs::create_symlink(path("inplace.obj"), path("link.obj"));
+    CHECK(run({path("link.obj"), path("link.obj"), "--twist", "-90"}).status == 0);
+    CHECK(fs::is_symlink(path("link.obj")));
+    CHECK(slurp(path("inplace.obj")) == slurp(path("apart_back.obj")));
+    // --help says so.
+    const result help = run({"--help"});
+    CHECK(help.out.find("OUTPUT may be INPUT") != std::string::npos);
 }

@@ -1,48 +1,44 @@
 // SPDX-License-Identifier: MIT
-// rota-deform: Barr's twist, taper and bend and the lecture's Gaussian local translation applied to a
-// mesh file, with normals carried by the Jacobian (rota/deform.hpp, rota/interop/openmesh.hpp).
+// rota-deform: Barr's twist, taper and bend and the Gaussian local translation (docs/lecture.md)
+// applied to a mesh file, with normals carried by the Jacobian (rota/deform/, rota/interop/openmesh.hpp).
 //
 //   rota-deform INPUT OUTPUT [operation...]     read, deform (operations in the order given), write
 //   rota-deform --demo OUTDIR                    a subdivided bar, and one result per deformer
 //   rota-deform --help
 //
 // Formats: OFF, OBJ, PLY, STL and OM (OpenMesh's own), chosen by the file extension. docs/deformers.md
-// explains every option. Errors print one line to stderr and exit with 2 (bad command line) or 1 (a
-// file could not be read or written); OUTPUT is written to a temporary file next to it and renamed
-// only when complete, so a failed run never leaves a partial OUTPUT behind.
+// explains every option. Errors print one line to stderr and exit with 2 (bad command line), 1 (a
+// file could not be read or written) or 3 (the result has a coordinate or normal that the output
+// cannot hold: NaN, or beyond the 32-bit floats OpenMesh writes). OUTPUT is written to a temporary
+// file in its directory and renamed only when complete, so a failed run never leaves a partial
+// OUTPUT behind, and OUTPUT may be INPUT (it is read whole first).
 #include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 #include <algorithm>
-#include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <random>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <rota/interop/openmesh.hpp>
 #include <rota/rota.hpp>
 
-#include "../common/cli.hpp"
-#include "../common/meshes.hpp"
+#include "common/cli.hpp"
+#include "common/meshes.hpp"
+#include "mesh_io.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct traits : OpenMesh::DefaultTraits {
-    typedef OpenMesh::Vec3d Point;
-    typedef OpenMesh::Vec3d Normal;
-};
-using mesh_t = OpenMesh::PolyMesh_ArrayKernelT<traits>;
+using rota_deform::mesh_t;
 using vec3 = rota::vec3d;
 
 constexpr const char* usage_text =
@@ -67,21 +63,27 @@ constexpr const char* usage_text =
     "  --origin X,Y,Z   the axis passes through it; the bend's centre (default: the centre of the\n"
     "                   mesh's bounding box at that point)\n"
     "\n"
+    "OUTPUT is written to a temporary file in its directory, then renamed over OUTPUT: a failed run\n"
+    "leaves OUTPUT as it was, and OUTPUT may be INPUT (INPUT is read whole first; a link is followed).\n"
+    "Nothing is written when a coordinate or normal of the result is NaN or beyond what the output's\n"
+    "32-bit floats hold.\n"
+    "\n"
     "--demo OUTDIR writes a subdivided 1 x 1 x 4 bar and its twist, taper, bend, Gaussian and\n"
     "twist-then-bend deformations as OBJ files into OUTDIR.\n"
-    "exit status: 0 success, 1 a file could not be read or written, 2 a bad command line\n";
+    "exit status: 0 success, 1 a file could not be read or written, 2 a bad command line,\n"
+    "3 the result is not finite (nothing written)\n";
 
-using rota_examples::failure;
-using rota_examples::usage_error;
+using rota_apps::failure;
+using rota_apps::usage_error;
 [[noreturn]] void file_error(const std::string& message) {
     throw failure{1, message};
 }
 
 // ---- parsing ------------------------------------------------------------------------------------------
 
-using rota_examples::parse_list;
-using rota_examples::parse_number;
-using rota_examples::parse_vec3;
+using rota_apps::parse_list;
+using rota_apps::parse_number;
+using rota_apps::parse_vec3;
 
 enum class op_kind { twist, taper, bend, gaussian };
 
@@ -93,6 +95,7 @@ struct operation {
     std::optional<vec3> origin{};
     vec3 center{}, translation{};  // gaussian
     double sigma = 1;
+    std::string text;  // the option as given ("--taper 0.5"), for messages
 
     static operation of(op_kind kind, double amount = 0) {
         operation op;
@@ -110,7 +113,7 @@ struct settings {
 };
 
 operation parse_gaussian(const std::string& text) {
-    const rota::local_translate<double> d = rota_examples::parse_gaussian(text, "--gaussian");
+    const rota::local_translate<double> d = rota_apps::parse_gaussian(text, "--gaussian");
     operation op = operation::of(op_kind::gaussian);
     op.center = d.center;
     op.translation = d.translation;
@@ -128,7 +131,7 @@ std::vector<operation> parse_operations(const std::vector<std::string>& args, st
             return args[++i];
         };
         if (arg == "--axis") {
-            pending.axis = rota_examples::parse_axis(value(), "--axis");
+            pending.axis = rota_apps::parse_axis(value(), "--axis");
         } else if (arg == "--bounds") {
             const std::vector<double> b = parse_list(value(), 2, "--bounds");
             if (!(b[0] < b[1])) usage_error("--bounds: LO must be less than HI, got " + args[i]);
@@ -139,6 +142,7 @@ std::vector<operation> parse_operations(const std::vector<std::string>& args, st
             operation op =
                 operation::of(arg == "--twist" ? op_kind::twist : (arg == "--taper" ? op_kind::taper : op_kind::bend));
             op.amount = parse_number(value(), arg);
+            op.text = arg + " " + args[i];
             op.axis = pending.axis.value_or(rota::deform_axis::z);
             op.bounds = pending.bounds;
             op.origin = pending.origin;
@@ -147,6 +151,7 @@ std::vector<operation> parse_operations(const std::vector<std::string>& args, st
         } else if (arg == "--gaussian") {
             if (pending.any()) usage_error("--axis, --bounds and --origin do not apply to --gaussian");
             ops.push_back(parse_gaussian(value()));
+            ops.back().text = arg + " " + args[i];
         } else if (arg.size() > 1 && arg[0] == '-') {
             usage_error("unknown option '" + arg + "' (rota-deform --help lists the options)");
         } else {
@@ -159,7 +164,7 @@ std::vector<operation> parse_operations(const std::vector<std::string>& args, st
 
 // ---- files ------------------------------------------------------------------------------------------------
 
-using rota_examples::extension_of;
+using rota_apps::extension_of;
 
 void check_format(const std::string& path, const char* role) {
     const std::string ext = extension_of(path);
@@ -168,34 +173,28 @@ void check_format(const std::string& path, const char* role) {
                     "' (use .off, .obj, .ply, .stl or .om)");
 }
 
-using rota_examples::quiet_openmesh;
+using rota_apps::quiet_openmesh;
 
 mesh_t read_input(const std::string& path, bool triangulate) {
     mesh_t m;
-    m.request_vertex_normals();
-    m.request_face_normals();
-    OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::FaceNormal;
-    if (const auto problem = rota_examples::read_mesh(m, path, opt))
+    if (const auto problem = rota_deform::read_mesh_file(path, m, triangulate))
         file_error("cannot read '" + path + "': " + *problem);
-    if (triangulate && !mesh_t::is_triangles()) m.triangulate();
-    // Normals the file does not carry are computed from the rest shape's faces (STL has none per
-    // vertex, whatever its reader claims).
-    const bool stl = extension_of(path) == ".stl";
-    if (!opt.check(OpenMesh::IO::Options::FaceNormal) || triangulate) m.update_face_normals();
-    if (!opt.check(OpenMesh::IO::Options::VertexNormal) || stl) m.update_vertex_normals();
     return m;
 }
 
-// Writes to a temporary file beside `path`, then renames it: `path` is complete or untouched.
-void write_output(const mesh_t& m, const std::string& path) {
-    const fs::path target(path);
-    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+// Where OUTPUT's bytes go: the file a symbolic link points to (the link stays), else OUTPUT.
+fs::path output_target(const std::string& path) {
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) file_error("cannot write '" + path + "': no such directory '" + dir.string() + "'");
-    if (fs::is_directory(target, ec)) file_error("cannot write '" + path + "': it is a directory");
-    const std::string ext = extension_of(path);
-    const fs::path temp =
-        dir / ("." + target.stem().string() + ".rota-deform-" + std::to_string(std::random_device{}()) + ext);
+    const fs::path target(path);
+    if (fs::is_symlink(target, ec) && fs::exists(target, ec)) {
+        const fs::path resolved = fs::canonical(target, ec);
+        if (!ec) return resolved;
+    }
+    return target;
+}
+
+// Writes `m` to `temp` as OpenMesh writes the format of `ext`; false when that fails.
+bool write_mesh_file(const mesh_t& m, const fs::path& temp, const std::string& ext) {
     OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;
     if (ext == ".stl") opt = OpenMesh::IO::Options::Binary | OpenMesh::IO::Options::FaceNormal;
     if (ext == ".om") opt = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::FaceNormal;
@@ -204,16 +203,62 @@ void write_output(const mesh_t& m, const std::string& path) {
         quiet_openmesh quiet;
         ok = OpenMesh::IO::write_mesh(m, temp.string(), opt, 17);
     }
+    std::error_code ec;
     const auto size = fs::file_size(temp, ec);
-    if (!ok || ec || size == 0) {
+    return ok && !ec && size > 0;
+}
+
+// Writes to a temporary file in OUTPUT's directory, then renames it over OUTPUT: OUTPUT is complete
+// or untouched (and keeps its permissions). OUTPUT may be INPUT, which was read whole before.
+void write_output(const mesh_t& m, const std::string& path) {
+    const fs::path target = output_target(path);
+    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) file_error("cannot write '" + path + "': no such directory '" + dir.string() + "'");
+    if (fs::is_directory(target, ec)) file_error("cannot write '" + path + "': it is a directory");
+    const std::string ext = extension_of(path);
+    const fs::path temp =
+        dir / ("." + target.stem().string() + ".rota-deform-" + std::to_string(std::random_device{}()) + ext);
+    if (!write_mesh_file(m, temp, ext)) {
         fs::remove(temp, ec);
         file_error("cannot write '" + path + "'");
     }
+    if (fs::exists(target, ec)) fs::permissions(temp, fs::status(target, ec).permissions(), ec);
     fs::rename(temp, target, ec);
     if (ec) {
         fs::remove(temp, ec);
         file_error("cannot write '" + path + "': " + ec.message());
     }
+}
+
+// ---- finite output ------------------------------------------------------------------------------------------
+
+// OpenMesh writes 32-bit floats: a value that is NaN or beyond FLT_MAX would be written as nan or inf.
+bool writable(const OpenMesh::Vec3d& v) {
+    for (int c = 0; c < 3; ++c)
+        if (!(std::fabs(v[c]) <= static_cast<double>(FLT_MAX))) return false;
+    return true;
+}
+
+std::string shown(const OpenMesh::Vec3d& v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")";
+    return s.str();
+}
+
+// What the first value of `m` that the output cannot hold is, or nothing.
+std::optional<std::string> unwritable_value(const mesh_t& m) {
+    for (auto v : m.vertices()) {
+        if (!writable(m.point(v))) return "vertex " + std::to_string(v.idx()) + " at " + shown(m.point(v));
+        if (m.has_vertex_normals() && !writable(m.normal(v)))
+            return "the normal " + shown(m.normal(v)) + " of vertex " + std::to_string(v.idx());
+    }
+    if (m.has_face_normals())
+        for (auto f : m.faces())
+            if (!writable(m.normal(f)))
+                return "the normal " + shown(m.normal(f)) + " of face " + std::to_string(f.idx());
+    return std::nullopt;
 }
 
 // ---- the deformations ---------------------------------------------------------------------------------------
@@ -273,13 +318,27 @@ void apply(mesh_t& m, const operation& op) {
     }
 }
 
+// Applies the operations in order, and refuses (status 3) a result that the output cannot hold,
+// naming the first operation that produced it.
+void apply_all(mesh_t& m, const std::vector<operation>& ops, const std::string& input) {
+    auto check = [&](const std::string& what) {
+        if (const auto bad = unwritable_value(m))
+            throw failure{3, what + " gives " + *bad + ": not a finite 32-bit float; nothing written"};
+    };
+    check("INPUT '" + input + "'");
+    for (const operation& op : ops) {
+        apply(m, op);
+        check(op.text);
+    }
+}
+
 // ---- the demo -------------------------------------------------------------------------------------------------
 
 void run_demo(const std::string& outdir) {
     std::error_code ec;
     fs::create_directories(outdir, ec);
     if (!fs::is_directory(outdir, ec)) file_error("cannot create the directory '" + outdir + "'");
-    const mesh_t bar = rota_examples::make_bar<mesh_t>(8);
+    const mesh_t bar = rota_apps::make_bar<mesh_t>(8);
     auto twist_op = [](double deg) { return operation::of(op_kind::twist, deg); };
     const operation taper_op = operation::of(op_kind::taper, 0.35);
     const operation bend_op = operation::of(op_kind::bend, 90);
@@ -320,7 +379,7 @@ int run(const std::vector<std::string>& args) {
     check_format(args[1], "OUTPUT");
     const std::vector<operation> ops = parse_operations(args, 2);
     mesh_t m = read_input(args[0], extension_of(args[1]) == ".stl");
-    for (const operation& op : ops) apply(m, op);
+    apply_all(m, ops, args[0]);
     write_output(m, args[1]);
     return 0;
 }
@@ -331,6 +390,6 @@ int main(int argc, char** argv) {
     omerr().disable();
     omout().disable();
     omlog().disable();
-    return rota_examples::run_reporting_errors("rota-deform",
-                                               [&] { return run(std::vector<std::string>(argv + 1, argv + argc)); });
+    return rota_apps::run_reporting_errors("rota-deform",
+                                           [&] { return run(std::vector<std::string>(argv + 1, argv + argc)); });
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Command-line parsing shared by rota-deform and rota-viewer: finite numbers, comma-separated lists,
-// 3-vectors, deformation axes and the lecture's Gaussian "CX,CY,CZ:TX,TY,TZ:SIGMA". A bad value
+// Command-line parsing shared by the tools: finite numbers, comma-separated lists, 3-vectors, axes
+// and the Gaussian local translation "CX,CY,CZ:TX,TY,TZ:SIGMA" (docs/lecture.md). A bad value
 // throws usage_failure with a one-line message naming the option; the programs print it and exit
 // with status 2. run_reporting_errors turns every failure into that one line and an exit status.
 #pragma once
@@ -18,7 +18,7 @@
 #include <rota/core/vec.hpp>
 #include <rota/rota.hpp>
 
-namespace rota_examples {
+namespace rota_apps {
 
 struct usage_failure {
     std::string message;
@@ -64,7 +64,9 @@ inline double parse_number(const std::string& text, const std::string& what) {
     return value;
 }
 
-inline std::vector<double> parse_list(const std::string& text, std::size_t count, const std::string& what) {
+// `min_count` to `max_count` comma-separated finite numbers.
+inline std::vector<double> parse_list(const std::string& text, std::size_t min_count, std::size_t max_count,
+                                      const std::string& what) {
     std::vector<double> values;
     std::size_t start = 0;
     for (;;) {
@@ -73,9 +75,16 @@ inline std::vector<double> parse_list(const std::string& text, std::size_t count
         if (comma == std::string::npos) break;
         start = comma + 1;
     }
-    if (values.size() != count)
-        usage_error(what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+    if (values.size() < min_count || values.size() > max_count) {
+        const std::string count =
+            std::to_string(min_count) + (max_count > min_count ? " or " + std::to_string(max_count) : std::string());
+        usage_error(what + ": expected " + count + " comma-separated numbers, got '" + text + "'");
+    }
     return values;
+}
+
+inline std::vector<double> parse_list(const std::string& text, std::size_t count, const std::string& what) {
+    return parse_list(text, count, count, what);
 }
 
 inline rota::vec3d parse_vec3(const std::string& text, const std::string& what) {
@@ -105,4 +114,4 @@ inline rota::local_translate<double> parse_gaussian(const std::string& text, con
     return d;
 }
 
-}  // namespace rota_examples
+}  // namespace rota_apps

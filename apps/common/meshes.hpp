@@ -1,82 +1,17 @@
 // SPDX-License-Identifier: MIT
-// What rota-deform and rota-viewer share about meshes: reading a file with one clear message when it
-// cannot be read (validate.hpp checks it first, OpenMesh's own chatter is silenced), and the built-in
-// test shapes of the deformers (Barr's subdivided bar, and a capped cylinder), for any OpenMesh mesh
-// type (a TriMesh splits the quads into triangles as they are added).
+// The built-in test shapes of the deformers that rota-deform and rota-viewer share (Barr's subdivided
+// bar, and a capped cylinder), for any OpenMesh mesh type (a TriMesh splits the quads into triangles
+// as they are added). Reading files is mesh_io.hpp.
 #pragma once
 
-#include <OpenMesh/Core/IO/MeshIO.hh>
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
+#include <cstddef>
 #include <map>
-#include <optional>
-#include <streambuf>
-#include <string>
 #include <tuple>
 #include <vector>
 
-#include "validate.hpp"
-
-namespace rota_examples {
-
-// The lower-case extension of `path`, with its dot (".obj"), or "".
-inline std::string extension_of(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
-
-// OpenMesh reports problems on its own streams and, in places, on std::cerr; the programs report
-// them themselves, in one line. This silences both while OpenMesh reads or writes.
-class quiet_openmesh {
-public:
-    quiet_openmesh() : cerr_(std::cerr.rdbuf(&null_)), clog_(std::clog.rdbuf(&null_)) {}
-    ~quiet_openmesh() {
-        std::cerr.rdbuf(cerr_);
-        std::clog.rdbuf(clog_);
-    }
-    quiet_openmesh(const quiet_openmesh&) = delete;
-    quiet_openmesh& operator=(const quiet_openmesh&) = delete;
-
-private:
-    struct null_buffer : std::streambuf {
-        int overflow(int c) override { return c; }
-    } null_;
-    std::streambuf* cerr_;
-    std::streambuf* clog_;
-};
-
-// Reads `path` into `mesh` (whose properties and `options` say what to read, as for
-// OpenMesh::IO::read_mesh; `options` then says what the file had). Returns what is wrong ("no such
-// file", "not a valid obj mesh", "line 7: ...", ...) or nothing on success; every vertex is finite.
-template <class Mesh>
-std::optional<std::string> read_mesh(Mesh& mesh, const std::string& path, OpenMesh::IO::Options& options) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (!fs::exists(path, ec)) return "no such file";
-    if (fs::is_directory(path, ec)) return "it is a directory";
-    if (!std::ifstream(path, std::ios::binary)) return "permission denied";
-    const std::string ext = extension_of(path);
-    if (auto problem = find_problem(path, ext)) return problem;
-    bool ok = false;
-    {
-        quiet_openmesh quiet;
-        ok = OpenMesh::IO::read_mesh(mesh, path, options);
-    }
-    if (!ok) return "not a valid " + (ext.empty() ? std::string("mesh file") : ext.substr(1) + " mesh");
-    if (mesh.n_vertices() == 0) return "the mesh has no vertices";
-    for (auto v : mesh.vertices()) {
-        const auto p = mesh.point(v);
-        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-            return "vertex " + std::to_string(v.idx()) + " is not finite";
-    }
-    return std::nullopt;
-}
+namespace rota_apps {
 
 // The bar [-0.5, 0.5]^2 x [-2, 2], watertight, subdivided into n x n x 4n squares (Barr's test
 // shape), with face and vertex normals when the mesh type has them.
@@ -150,4 +85,4 @@ Mesh make_cylinder(int segments) {
     return m;
 }
 
-}  // namespace rota_examples
+}  // namespace rota_apps

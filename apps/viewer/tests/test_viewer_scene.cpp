@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: MIT
-// The viewer's scene without OpenGL (examples/viewer/scene.hpp): the camera modes, the deformers
+// The viewer's scene without OpenGL (apps/viewer/scene.hpp): the camera modes, the deformers
 // recomputed from the rest mesh, picking, and the comparison's interpolations.
-#include "support/test.hpp"
+#include <doctest/doctest.h>
 
-#include "../../examples/common/meshes.hpp"
-#include "../../examples/viewer/scene.hpp"
+#include "common/meshes.hpp"
+#include "viewer/scene.hpp"
 
 using namespace rota_viewer;
 
 namespace {
 
 mesh_t bar() {
-    mesh_t m = rota_examples::make_bar<mesh_t>(4);
+    mesh_t m = rota_apps::make_bar<mesh_t>(4);
     m.request_halfedge_normals();
     m.update_halfedge_normals(rota::radians(44.0));
     return m;

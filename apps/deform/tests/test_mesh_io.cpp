@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+// rota-deform's mesh reading from memory (apps/deform/mesh_io.hpp), the entry point of a fuzzer:
+// every format read back, and bad bytes (every truncation and a byte flipped at every position of
+// small OFF, OBJ, PLY and STL files, ASCII and binary) answered with a message or a finite mesh,
+// never a crash or a hang. OM files are not checked before OpenMesh reads them: a damaged one can
+// trip OpenMesh's own assertions, so they are left out of that loop.
+#include <doctest/doctest.h>
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/meshes.hpp"
+#include "mesh_io.hpp"
+
+namespace fs = std::filesystem;
+using rota_deform::mesh_t;
+
+namespace {
+
+const char* const formats[] = {".off", ".obj", ".ply", ".stl", ".om"};
+
+// A tetrahedron written by OpenMesh in the format `ext` (binary where the format has it).
+std::string tetrahedron_bytes(const std::string& ext, bool binary) {
+    mesh_t m;
+    const auto a = m.add_vertex({0, 0, 0}), b = m.add_vertex({1, 0, 0}), c = m.add_vertex({0, 1, 0}),
+               d = m.add_vertex({0, 0, 1});
+    m.add_face(a, c, b);
+    m.add_face(a, b, d);
+    m.add_face(a, d, c);
+    m.add_face(b, c, d);
+    m.request_face_normals();
+    m.request_vertex_normals();
+    m.update_normals();
+    const fs::path file = fs::temp_directory_path() / ("rota-test-mesh-io" + ext);
+    OpenMesh::IO::Options opt = binary ? OpenMesh::IO::Options::Binary : OpenMesh::IO::Options::Default;
+    REQUIRE(OpenMesh::IO::write_mesh(m, file.string(), opt));
+    std::string bytes;
+    REQUIRE_FALSE(rota_apps::read_file(file.string(), bytes));
+    fs::remove(file);
+    return bytes;
+}
+
+// The reader's promise: a message, or a mesh whose every vertex is finite.
+bool answered(const std::string& bytes, const std::string& ext) {
+    mesh_t m;
+    const auto problem = rota_deform::read_mesh_from_memory(bytes, ext, m);
+    if (problem) return !problem->empty();
+    for (auto v : m.vertices())
+        for (int k = 0; k < 3; ++k)
+            if (!std::isfinite(m.point(v)[k])) return false;
+    return m.n_vertices() > 0;
+}
+
+}  // namespace
+
+TEST_CASE("every format reads back from memory, ASCII and binary") {
+    omerr().disable();
+    omlog().disable();
+    for (const std::string ext : formats)
+        for (const bool binary : {false, true}) {
+            CAPTURE(ext);
+            CAPTURE(binary);
+            mesh_t m;
+            const auto problem = rota_deform::read_mesh_from_memory(tetrahedron_bytes(ext, binary), ext, m);
+            CHECK_MESSAGE(!problem, *problem);
+            CHECK(m.n_vertices() == 4);
+            CHECK(m.n_faces() == 4);
+            CHECK(m.has_vertex_normals());
+        }
+    // The demo's bar, polygons and all, and triangulated on request.
+    const mesh_t bar = rota_apps::make_bar<mesh_t>(2);
+    mesh_t m;
+    const fs::path file = fs::temp_directory_path() / "rota-test-mesh-io-bar.off";
+    REQUIRE(OpenMesh::IO::write_mesh(bar, file.string()));
+    CHECK_FALSE(rota_deform::read_mesh_file(file.string(), m, true));
+    CHECK(m.n_faces() == 2 * bar.n_faces());
+    fs::remove(file);
+}
+
+TEST_CASE("bad bytes give a message: empty, unknown formats, every truncation, every byte flipped") {
+    mesh_t m;
+    CHECK(*rota_deform::read_mesh_from_memory("", ".off", m) == "the file is empty");
+    CHECK(rota_deform::read_mesh_from_memory("OFF\n3 1 0\n", ".xyz", m).has_value());
+    CHECK(rota_deform::read_mesh_from_memory("OFF\n3 1 0\n0 0 0\n", "", m).has_value());
+    for (const std::string ext : {".off", ".obj", ".ply", ".stl"})
+        for (const bool binary : {false, true}) {
+            const std::string good = tetrahedron_bytes(ext, binary);
+            CAPTURE(ext);
+            CAPTURE(binary);
+            for (std::size_t n = 0; n < good.size(); ++n) {
+                CAPTURE(n);
+                REQUIRE(answered(good.substr(0, n), ext));
+                std::string flipped = good;
+                flipped[n] = static_cast<char>(flipped[n] ^ 0x5a);
+                REQUIRE(answered(flipped, ext));
+            }
+        }
+}

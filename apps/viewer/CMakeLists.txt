@@ -1,0 +1,16 @@
+# rota-viewer: the interactive viewer (GLFW window, OpenGL 3.3 core through libepoxy, OpenMesh meshes,
+# PNG screenshots through stb_image_write). cmake/dependencies.cmake decides whether it is built.
+add_executable(rota-viewer app.cpp)
+target_link_libraries(rota-viewer PRIVATE rota_apps_common OpenMeshCore glfw PkgConfig::rota_epoxy
+  PkgConfig::rota_stb)
+# GLFW must not include the system's GL header: libepoxy provides the GL declarations.
+target_compile_definitions(rota-viewer PRIVATE GLFW_INCLUDE_NONE)
+target_compile_options(rota-viewer PRIVATE ${rota_openmesh_flags})
+
+if(ROTA_INSTALL)
+  install(TARGETS rota-viewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif()
+
+if(ROTA_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
