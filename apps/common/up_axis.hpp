@@ -27,18 +27,20 @@ inline const char* axis_name(rota::deform_axis a) {
 
 // The guess from the extents of the bounding box and the file's format, in this order:
 //  1. flat: the smallest extent is under half the middle one (a terrain, a plate, a relief): the
-//     smallest axis is up (it lies on the floor);
-//  2. elongated: the largest extent is over 1.5 times the middle one (a figure, a column, Barr's
-//     bar): the largest axis is up (it stands);
-//  3. otherwise the box says nothing and the format's habit decides: z for STL (CAD and 3-D
-//     printing are z-up), y for the others (OBJ, PLY, OFF and OM exports are mostly y-up, as glTF).
-// It is a guess: a car (long, not flat) would stand on its bumper. --up overrides it.
+//     smallest axis is up (the mesh lies on the floor);
+//  2. long in y or z: the largest extent is over 1.5 times the middle one and it is y or z (a
+//     figure, a column, Barr's bar): that axis is up (it stands). x is a horizontal axis in both the
+//     y-up and the z-up habits, so a mesh long in x lies (a car, a table, a dragon) and goes to 3;
+//  3. otherwise the format's habit: z for STL (CAD and 3-D printing are z-up), y for the others
+//     (OBJ, PLY, OFF and OM exports are mostly y-up, as glTF).
+// It is a guess: a y-up car facing +z would stand on its bumper. --up overrides it.
 inline up_guess guess_up(const rota::vec3d& extent, const std::string& ext) {
     std::array<std::size_t, 3> order{0, 1, 2};  // axes by increasing extent
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return extent[a] < extent[b]; });
     const double small = extent[order[0]], middle = extent[order[1]], large = extent[order[2]];
-    if (small < 0.5 * middle) return {static_cast<rota::deform_axis>(order[0]), "flat: the smallest extent is up"};
-    if (large > 1.5 * middle) return {static_cast<rota::deform_axis>(order[2]), "elongated: the largest extent is up"};
+    if (small < 0.5 * middle) return {static_cast<rota::deform_axis>(order[0]), "flat: its thinnest axis is up"};
+    if (large > 1.5 * middle && order[2] != 0)
+        return {static_cast<rota::deform_axis>(order[2]), "long: its longest axis is up"};
     if (ext == ".stl") return {rota::deform_axis::z, "no clear shape: STL files are mostly z-up"};
     return {rota::deform_axis::y,
             "no clear shape: " + (ext.empty() ? std::string("mesh") : ext.substr(1)) + " files are mostly y-up"};

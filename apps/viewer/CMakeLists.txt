@@ -1,6 +1,9 @@
 # rota-viewer: the interactive viewer (GLFW window, OpenGL 3.3 core through libepoxy, OpenMesh meshes,
 # PNG screenshots through stb_image_write). cmake/dependencies.cmake decides whether it is built.
-add_executable(rota-viewer app.cpp)
+# The parts: app.cpp (setting up, window, loop), options.cpp (command line), input.cpp (mouse and
+# keys), render.cpp (drawing); scene.hpp with camera.hpp, mesh.hpp and compare.hpp is the scene
+# without OpenGL, which tests/test_viewer_scene.cpp checks.
+add_executable(rota-viewer app.cpp options.cpp input.cpp render.cpp)
 target_link_libraries(rota-viewer PRIVATE rota_apps_common OpenMeshCore glfw PkgConfig::rota_epoxy
   PkgConfig::rota_stb)
 # GLFW must not include the system's GL header: libepoxy provides the GL declarations.

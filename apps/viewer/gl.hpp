@@ -41,8 +41,10 @@ inline std::array<float, 9> to_gl(const rota::mat3d& m) {
     return out;
 }
 
-// Lit meshes: view-space lighting from a light above and right of the camera, both faces lit (the
-// back face with the flipped normal, so a shape turned inside out by a deformer stays readable).
+// Lit meshes, in view space: a key light above and right of the camera, a weaker fill light from the
+// left, and a sky-and-ground ambient term (brighter on faces turned up on screen), so that the sides
+// a key light grazes stay readable; a small specular highlight. Both faces are lit (the back face
+// with the flipped normal, so a shape turned inside out by a deformer stays readable).
 // normal_matrix is cof(MV) = det(MV) MV^-T (rota::cofactor): defined for singular matrices, which the
 // matrix-lerp copies of the compare mode come close to.
 constexpr const char* mesh_vertex_shader = R"(#version 330 core
@@ -69,11 +71,13 @@ void main() {
     float len = length(v_normal);
     vec3 n = len > 1e-20 ? v_normal / len : vec3(0.0, 0.0, 1.0);
     if (!gl_FrontFacing) n = -n;
-    vec3 l = normalize(vec3(0.35, 0.6, 1.0));
+    vec3 key = normalize(vec3(0.35, 0.6, 1.0));
+    vec3 fill = normalize(vec3(-0.8, -0.1, 0.45));
     vec3 v = normalize(-v_position);
-    float diffuse = max(dot(n, l), 0.0);
-    float specular = pow(max(dot(n, normalize(l + v)), 0.0), 48.0);
-    frag_color = vec4(color * (0.2 + 0.8 * diffuse) + vec3(0.2 * specular), 1.0);
+    float ambient = mix(0.18, 0.32, 0.5 + 0.5 * n.y);
+    float diffuse = 0.55 * max(dot(n, key), 0.0) + 0.28 * max(dot(n, fill), 0.0);
+    float specular = 0.12 * pow(max(dot(n, normalize(key + v)), 0.0), 48.0);
+    frag_color = vec4(min(color * (ambient + diffuse) + vec3(specular), vec3(1.0)), 1.0);
 }
 )";
 // Lines and flat triangles (grid, axes, trails, text): position and colour.

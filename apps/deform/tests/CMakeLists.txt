@@ -21,3 +21,9 @@ target_link_libraries(test_deform_mesh_io PRIVATE rota_apps_test_main OpenMeshCo
 target_include_directories(test_deform_mesh_io PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_compile_options(test_deform_mesh_io PRIVATE ${rota_openmesh_flags})
 add_test(NAME deform.mesh_io COMMAND test_deform_mesh_io)
+
+# rota_mesh_svg's command line: --help, and a bad --up (one line, status 2).
+add_test(NAME cli.mesh_svg_help COMMAND rota_mesh_svg --help)
+set_tests_properties(cli.mesh_svg_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: rota_mesh_svg \\[--up x\\|y\\|z\\] MESH")
+add_test(NAME cli.mesh_svg_bad_up COMMAND rota_mesh_svg --up w "${CMAKE_CURRENT_BINARY_DIR}/demo/bar.obj")
+set_tests_properties(cli.mesh_svg_bad_up PROPERTIES WILL_FAIL ON)

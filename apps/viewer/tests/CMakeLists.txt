@@ -10,7 +10,7 @@ set(rota_viewer_check_command $<TARGET_FILE:rota_viewer_check> --viewer $<TARGET
 add_test(NAME viewer.errors COMMAND ${rota_viewer_check_command} errors)
 set(rota_viewer_tests viewer.errors)
 find_program(ROTA_XVFB_RUN xvfb-run)
-foreach(scenario screenshots camera compare reference no_gl33)
+foreach(scenario screenshots camera up compare reference no_gl33)
   if(ROTA_XVFB_RUN)
     add_test(NAME viewer.${scenario} COMMAND "${ROTA_XVFB_RUN}" -a ${rota_viewer_check_command} ${scenario})
     # Two xvfb-run -a started at the same moment can pick the same display number.
@@ -29,8 +29,14 @@ endforeach()
 set_tests_properties(${rota_viewer_tests} PROPERTIES TIMEOUT 60
   ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 
-# The scene without OpenGL: camera modes, deformers from the rest mesh, picking, the comparison.
-add_executable(test_viewer_scene test_viewer_scene.cpp)
-target_link_libraries(test_viewer_scene PRIVATE rota_apps_test_main OpenMeshCore)
+# The scene without OpenGL: camera modes and framing, deformers from the rest mesh, picking, the
+# comparison, the up axis, and the input functions (input.cpp; GLFW's codes, no window).
+add_executable(test_viewer_scene test_viewer_scene.cpp ../input.cpp)
+target_link_libraries(test_viewer_scene PRIVATE rota_apps_test_main OpenMeshCore glfw)
+target_compile_definitions(test_viewer_scene PRIVATE GLFW_INCLUDE_NONE)
 target_compile_options(test_viewer_scene PRIVATE ${rota_openmesh_flags})
 add_test(NAME viewer.scene COMMAND test_viewer_scene)
+
+# --help prints the usage (no display needed).
+add_test(NAME viewer.help COMMAND rota-viewer --help)
+set_tests_properties(viewer.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: rota-viewer \\[MESH\\].*--up x\\|y\\|z")

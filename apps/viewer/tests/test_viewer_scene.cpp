@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 
 #include "common/meshes.hpp"
+#include "common/up_axis.hpp"
+#include "viewer/input.hpp"
 #include "viewer/scene.hpp"
 
 using namespace rota_viewer;
@@ -172,4 +174,106 @@ TEST_CASE("comparison: the keys are shared, matrix lerp shrinks, Euler and slerp
         const double d = rota::determinant(rota::linear_part(interpolated(method::affine, i / 10.0)));
         CHECK(d >= std::min(d1, d2) * (1 - 1e-12));
     }
+}
+
+TEST_CASE("up axis: the guess from the box, and the turn that stands the mesh up") {
+    using rota::deform_axis;
+    using rota_apps::guess_up;
+    CHECK(guess_up({10, 0.5, 8}, ".obj").axis == deform_axis::y);   // flat: a terrain in y-up
+    CHECK(guess_up({10, 8, 0.5}, ".obj").axis == deform_axis::z);   // flat in z
+    CHECK(guess_up({1, 1, 4}, ".obj").axis == deform_axis::z);      // Barr's bar stands
+    CHECK(guess_up({0.6, 3, 0.6}, ".ply").axis == deform_axis::y);  // a column, a figure
+    CHECK(guess_up({2, 1, 1.2}, ".obj").axis == deform_axis::y);    // long in x: lies (a table)
+    CHECK(guess_up({1, 1, 1}, ".off").axis == deform_axis::y);      // no shape: the format's habit
+    CHECK(guess_up({1, 1, 1}, ".stl").axis == deform_axis::z);
+    CHECK(guess_up({1, 1, 1}, ".stl").reason.find("STL") != std::string::npos);
+    // to_z_up takes the up axis to +z (exact: quarter turns have entries 0 and +-1 up to rounding of
+    // cos(pi/2) ~ 6e-17), and a y-up model's front (+z) to -y, where theta = 0 looks from.
+    for (const deform_axis a : {deform_axis::x, deform_axis::y, deform_axis::z}) {
+        vec3d e{};
+        e[static_cast<std::size_t>(a)] = 1;
+        CHECK(rota::approx_equal(rota::rotate(rota_apps::to_z_up(a), e), vec3d{0, 0, 1}, 1e-15));
+    }
+    CHECK(rota::approx_equal(rota::rotate(rota_apps::to_z_up(deform_axis::y), vec3d{0, 0, 1}), vec3d{0, -1, 0}, 1e-15));
+}
+
+TEST_CASE("framing: the whole displayed mesh in view, deformed, tilted and stood up") {
+    scene s;
+    s.rest = bar();
+    s.rest_box = bounding_box(s.rest);
+    s.mesh = s.rest;
+    s.width = 320;
+    s.height = 200;
+    s.deform.bend_deg = 120;  // moves the mesh away from the rest box's centre
+    s.up = rota_apps::to_z_up(rota::deform_axis::y);
+    s.tilt = rota::from_axis_angle(rota::normalize(vec3d{1, 1, 0}), 0.7);
+    for (const double theta : {0.0, 60.0, 200.0})
+        for (const double phi : {10.0, 68.0, 150.0}) {
+            CAPTURE(theta);
+            CAPTURE(phi);
+            s.pose = camera_pose{theta, phi, {}};
+            s.reset_camera();
+            for (auto v : s.mesh.vertices()) {
+                const vec3d w = rota::transform_point(s.model(), rota::from_openmesh(s.mesh.point(v)));
+                const vec3d p = rota::project(w, s.view(), s.projection(), s.viewport());
+                REQUIRE(p.x >= 0);
+                REQUIRE(p.x <= s.width);
+                REQUIRE(p.y >= 0);
+                REQUIRE(p.y <= s.height);
+            }
+        }
+    // A given distance is kept; the target is still the mesh's centre.
+    s.pose = camera_pose{30, 60, 2.5};
+    s.reset_camera();
+    CHECK(s.cam.orbit.distance == 2.5);
+    CHECK(rota::approx_equal(s.cam.orbit.target, bounding_sphere(s.mesh, s.model()).center, 1e-12));
+}
+
+TEST_CASE("input: the keys change the scene as docs/viewer.md says (no window needed)") {
+    scene s;
+    s.rest = bar();
+    s.rest_box = bounding_box(s.rest);
+    s.mesh = s.rest;
+    s.update_mesh();
+    key(s, GLFW_KEY_T, 0);
+    CHECK(s.deform.twist_deg == 15);
+    CHECK(s.dirty);
+    key(s, GLFW_KEY_T, GLFW_MOD_SHIFT);
+    key(s, GLFW_KEY_T, GLFW_MOD_SHIFT);
+    CHECK(s.deform.twist_deg == -15);
+    key(s, GLFW_KEY_P, 0);
+    CHECK(std::abs(s.deform.taper - 0.9) < 1e-15);
+    key(s, GLFW_KEY_X, 0);
+    CHECK(s.deform.axis == rota::deform_axis::x);
+    key(s, GLFW_KEY_RIGHT_BRACKET, GLFW_MOD_SHIFT);
+    CHECK(s.deform.hi == 1.0);  // clamped to the extent
+    key(s, GLFW_KEY_LEFT_BRACKET, GLFW_MOD_SHIFT);
+    CHECK(std::abs(s.deform.hi - 0.95) < 1e-15);
+    key(s, GLFW_KEY_K, 0);
+    CHECK(std::abs(rota::angle(s.tilt) - rota::radians(55.0)) < 1e-12);
+    key(s, GLFW_KEY_K, 0);
+    CHECK(rota::angle(s.tilt) == 0);
+    key(s, GLFW_KEY_A, 0);
+    CHECK(s.cam.ball.style == rota::arcball_style::shoemake);
+    key(s, GLFW_KEY_C, 0);
+    CHECK(s.cam.ball.constraint == rota::arcball_constraint::camera_axes);
+    key(s, GLFW_KEY_O, 0);
+    CHECK(s.cam.orbit_mode);
+    key(s, GLFW_KEY_M, 0);
+    CHECK(s.mode == view_mode::compare);
+    const double radius = s.deform.radius;
+    key(s, GLFW_KEY_R, 0);
+    CHECK(s.deform.twist_deg == 0);
+    CHECK(s.deform.axis == rota::deform_axis::z);
+    CHECK(s.deform.radius == radius);
+    // A rotate drag with the arcball: press, move, release commits the orientation.
+    key(s, GLFW_KEY_O, 0);
+    s.width = 200;
+    s.height = 100;
+    const quatd before = s.cam.ball.orientation;
+    press(s, GLFW_MOUSE_BUTTON_LEFT, 0, {100, 50});
+    move(s, {130, 40}, false);
+    release(s);
+    CHECK(s.dragging == drag_kind::none);
+    CHECK(rota::angle_between(s.cam.ball.orientation, before) > 0.1);
 }

@@ -9,6 +9,7 @@
 //   screenshots  the default bar, a twisted, tapered and bent one, the cylinder with a Gaussian drag
 //                and a loaded OFF file: none of them blank
 //   camera       two camera poses of the same scene give different pictures
+//   up           a y-up OBJ column stands when its up axis is guessed, and lies with --up x
 //   compare      the comparison shows the four trails, each in its own colour in its own column
 //   reference    a known scene matches tests/data/viewer_reference.png within the tolerance below
 //                (--update rewrites the reference instead)
@@ -26,6 +27,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -125,7 +127,8 @@ void scenario_errors() {
         {{"--twist", "abc"}, 2, "--twist: 'abc' is not a finite number", ""},
         {{"--size", "100"}, 2, "--size: expected WxH", ""},
         {{"--mode", "sideways"}, 2, "--mode: expected view or compare", ""},
-        {{"--camera", "1,2"}, 2, "--camera: expected 3 comma-separated numbers", ""},
+        {{"--camera", "1"}, 2, "--camera: expected 2 or 3 comma-separated numbers", ""},
+        {{"--up", "w"}, 2, "--up: expected x, y or z", ""},
         {{"--screenshot", out_dir + "/x.jpg"}, 2, "must end in .png", ""},
         {{"a.obj", "b.obj"}, 2, "unexpected argument 'b.obj'", ""},
         {{out_dir + "/missing.obj", "--screenshot", png}, 1, "missing.obj': no such file", ""},
@@ -160,6 +163,33 @@ void scenario_screenshots() {
         const double c = coverage(shot(name, args, 160, 120));
         check(c > 0.05, name + ": not blank (" + std::to_string(100 * c) + " % of the pixels are not background)");
     }
+}
+
+// The box of the lit mesh's pixels (brighter than the background, 28..36, and the floor grid, at
+// most 92): its width and height.
+std::pair<int, int> content_size(const image& im) {
+    int x0 = im.w, x1 = -1, y0 = im.h, y1 = -1;
+    for (int y = 0; y < im.h; ++y)
+        for (int x = 0; x < im.w; ++x)
+            if (im.at(x, y)[0] > 110) {
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+            }
+    return {x1 - x0 + 1, y1 - y0 + 1};
+}
+
+// A y-up column (an OBJ, 0.6 x 3 x 0.6): guessed y-up, it stands (taller than wide on screen, and
+// framed: inside the picture); told --up x, it lies (seen from the side: theta = 90).
+void scenario_up() {
+    const std::string obj = out_dir + "/column.obj";
+    std::ofstream(obj) << "v -0.3 0 -0.3\nv 0.3 0 -0.3\nv 0.3 0 0.3\nv -0.3 0 0.3\n"
+                          "v -0.3 3 -0.3\nv 0.3 3 -0.3\nv 0.3 3 0.3\nv -0.3 3 0.3\n"
+                          "f 1 2 3 4\nf 8 7 6 5\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 4 8 5 1\n";
+    const auto [sw, sh] = content_size(shot("up_guessed", {obj, "--no-text", "--camera", "0,80"}, 240, 160));
+    check(sh > 2 * sw && sh < 150, "guessed y-up: the column stands (" + std::to_string(sw) + " x " +
+                                       std::to_string(sh) + " pixels) and is framed");
+    const auto [lw, lh] = content_size(shot("up_x", {obj, "--no-text", "--up", "x", "--camera", "90,80"}, 240, 160));
+    check(lw > 2 * lh && lw < 230,
+          "--up x: the column lies (" + std::to_string(lw) + " x " + std::to_string(lh) + " pixels)");
 }
 
 void scenario_camera() {
@@ -281,6 +311,8 @@ int main(int argc, char** argv) {
         scenario_errors();
     else if (scenario == "screenshots")
         scenario_screenshots();
+    else if (scenario == "up")
+        scenario_up();
     else if (scenario == "camera")
         scenario_camera();
     else if (scenario == "compare")
