@@ -12,3 +12,10 @@ function(rota_add_example name source)
 endfunction()
 
 rota_add_example(tour tour.cpp)
+rota_add_example(arcball arcball.cpp)
+if(ROTA_WITH_OPENMESH)
+  # OpenMesh's VectorT is uninitialised by design; g++ -O1 (the asan preset) warns inside it.
+  rota_add_example(deform_mesh deform_mesh.cpp LIBS OpenMeshCore
+    ARGS "${CMAKE_CURRENT_SOURCE_DIR}/data/bar.off" "${CMAKE_CURRENT_BINARY_DIR}/bar_twist_bend.obj")
+  target_compile_options(rota_deform_mesh PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+endif()

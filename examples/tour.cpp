@@ -34,7 +34,8 @@ int main() {
     const vec3d v{1, 0, 0};
     std::cout << "R v            " << r * v << '\n'
               << "rotate(q, v)   " << rotate(q, v) << "   (v + 2w (s x v) + 2 s x (s x v))\n"
-              << "q v q*         " << vector_part(q * pure_quat(v) * conjugate(q)) << "   (the lecture's definition)\n";
+              << "q v q*         " << vector_part(q * pure_quat(v) * conjugate(q))
+              << "   (the definition, docs/lecture.md)\n";
 
     section("composition: q1 * q2 applies q2 first");
     const quatd about_z = from_axis_angle(vec3d{0, 0, 1}, radians(90.0));
@@ -44,7 +45,7 @@ int main() {
               << "(about_x * about_z) y = " << rotate(about_x * about_z, vec3d{0, 1, 0})
               << "   (z-turn takes y to -x, x-turn keeps -x)\n";
 
-    section("the lecture's gimbal lock: Rx(a) Ry(pi/2) Rz(c) depends on a + c only");
+    section("gimbal lock (docs/lecture.md): Rx(a) Ry(pi/2) Rz(c) depends on a + c only");
     const mat3d first = to_mat3(rotation_x(0.3)) * to_mat3(rotation_y(half_pi<double>)) * to_mat3(rotation_z(0.5));
     const mat3d second = to_mat3(rotation_x(0.6)) * to_mat3(rotation_y(half_pi<double>)) * to_mat3(rotation_z(0.2));
     std::cout << "a = 0.3, c = 0.5   " << first << '\n'
