@@ -1,6 +1,7 @@
-# rota's test suite: one doctest executable per header (GLM and Eigen as references), a
-# self-containment check per public header, and packaging tests that consume rota the three
-# supported ways.
+# rota's test suite: one doctest executable per header, in folders that mirror include/rota/ (GLM,
+# Eigen and tests/reference as references), shared helpers in support/, a self-containment and
+# layering check per public header, packaging tests that consume rota the supported ways, and the
+# verification harness (verify/) and fuzzers (fuzz/).
 
 add_library(rota_test_main STATIC support/main.cpp)
 target_link_libraries(rota_test_main PUBLIC rota::rota doctest::doctest rota_warnings)
@@ -8,35 +9,57 @@ target_include_directories(rota_test_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # rota's precondition checks report to the runner (support/asserts.hpp), in every test program.
 target_compile_options(rota_test_main PUBLIC -include "${CMAKE_CURRENT_SOURCE_DIR}/support/asserts.hpp")
 
-# rota_add_test(<name> [LIBS <targets...>]) builds test_<name>.cpp into its own executable.
-function(rota_add_test name)
+# rota_add_test(<dir>/<name> [LIBS <targets...>]) builds <dir>/test_<name>.cpp (the tests mirror
+# include/rota/: tests/core/test_vec.cpp tests rota/core/vec.hpp) into test_<dir>_<name> and adds it
+# to ctest as <dir>.<name>; a test of a top-level header (rota/batch.hpp) has no <dir>.
+function(rota_add_test path)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LIBS")
-  add_executable(test_${name} test_${name}.cpp)
-  target_link_libraries(test_${name} PRIVATE rota_test_main ${arg_LIBS})
-  add_test(NAME ${name} COMMAND test_${name})
+  get_filename_component(dir "${path}" DIRECTORY)
+  get_filename_component(name "${path}" NAME)
+  if(dir)
+    set(source "${dir}/test_${name}.cpp")
+    set(target "test_${dir}_${name}")
+    set(test_name "${dir}.${name}")
+  else()
+    set(source "test_${name}.cpp")
+    set(target "test_${name}")
+    set(test_name "${name}")
+  endif()
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE rota_test_main ${arg_LIBS})
+  add_test(NAME ${test_name} COMMAND ${target})
 endfunction()
 
-rota_add_test(scalar)
 rota_add_test(config)
-rota_add_test(vec LIBS glm::glm)
-rota_add_test(mat LIBS glm::glm)
-rota_add_test(quat LIBS glm::glm)
-rota_add_test(quat_glm_ctor_init LIBS glm::glm)
 rota_add_test(io)
-rota_add_test(rotation LIBS glm::glm)
-rota_add_test(axis_angle LIBS glm::glm Eigen3::Eigen)
-rota_add_test(polar LIBS glm::glm Eigen3::Eigen)
-rota_add_test(affine LIBS glm::glm Eigen3::Eigen)
-rota_add_test(euler LIBS glm::glm Eigen3::Eigen)
-rota_add_test(camera LIBS glm::glm)
-rota_add_test(arcball LIBS glm::glm)
-rota_add_test(interop_glm LIBS glm::glm)
-rota_add_test(interop_glm_wxyz LIBS glm::glm)
-rota_add_test(interop_eigen LIBS Eigen3::Eigen)
-rota_add_test(interpolate LIBS glm::glm Eigen3::Eigen)
-rota_add_test(dual_quat LIBS glm::glm)
-rota_add_test(interpolate_glm_init LIBS glm::glm)
-rota_add_test(deform)
+rota_add_test(core/scalar)
+rota_add_test(core/vec LIBS glm::glm)
+rota_add_test(core/mat LIBS glm::glm)
+rota_add_test(core/quat LIBS glm::glm)
+rota_add_test(rotation/matrix LIBS glm::glm)
+rota_add_test(rotation/euler LIBS glm::glm Eigen3::Eigen)
+rota_add_test(rotation/axis_angle LIBS glm::glm Eigen3::Eigen)
+rota_add_test(rotation/so3 LIBS glm::glm Eigen3::Eigen)
+rota_add_test(transform/affine LIBS glm::glm Eigen3::Eigen)
+rota_add_test(transform/polar LIBS glm::glm Eigen3::Eigen)
+rota_add_test(transform/dual_quat LIBS glm::glm)
+rota_add_test(interpolate/rotation LIBS glm::glm Eigen3::Eigen)
+rota_add_test(interpolate/rigid LIBS glm::glm Eigen3::Eigen)
+rota_add_test(interpolate/spline LIBS glm::glm Eigen3::Eigen)
+rota_add_test(view/camera LIBS glm::glm)
+rota_add_test(view/projection LIBS glm::glm)
+rota_add_test(view/picking LIBS glm::glm)
+rota_add_test(view/trackball)
+rota_add_test(deform/deformer)
+rota_add_test(deform/global)
+rota_add_test(deform/local)
+rota_add_test(interact/arcball)
+rota_add_test(interact/cameras)
+rota_add_test(interact/drag)
+rota_add_test(interop/glm LIBS glm::glm)
+rota_add_test(interop/glm_wxyz LIBS glm::glm)
+rota_add_test(interop/glm_ctor_init LIBS glm::glm)
+rota_add_test(interop/eigen LIBS Eigen3::Eigen)
 rota_add_test(batch)
 # batch.hpp's explicit AVX2 path is compiled only for AVX2 + FMA targets (the presets build for the
 # baseline x86-64): build its tests a second time for x86-64-v3 when this machine can run them.
@@ -55,14 +78,14 @@ if(ROTA_CXX_HAS_AVX2_FLAGS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND
     message(STATUS "rota: this CPU lacks AVX2 or FMA: test batch_avx2 is not built")
   endif()
 endif()
-# OpenMesh is required by the examples; the tests use it whenever it is there.
+# OpenMesh is required by the apps; the tests use it whenever it is there.
 if(NOT TARGET OpenMeshCore)
   find_package(OpenMesh CONFIG QUIET)
 endif()
 if(TARGET OpenMeshCore)
-  rota_add_test(openmesh LIBS OpenMeshCore)
+  rota_add_test(interop/openmesh LIBS OpenMeshCore)
   # OpenMesh's VectorT is uninitialised by design; g++ -O1 warns inside its property containers.
-  target_compile_options(test_openmesh PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  target_compile_options(test_interop_openmesh PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
 include(headers.cmake)

@@ -25,3 +25,8 @@ endif()
 add_executable(header_check ${rota_header_sources})
 target_link_libraries(header_check PRIVATE ${rota_header_libraries})
 add_test(NAME headers COMMAND header_check)
+
+# The layering rule (docs/design.md, "Layers"): a header includes only its own layer or lower ones.
+add_test(NAME headers.layers
+  COMMAND "${CMAKE_COMMAND}" "-DROTA_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/include" -P
+    "${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.cmake")

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Shared test support: doctest printing of rota's types, error bounds and a seeded generator.
+// Shared test support: doctest printing of rota's types, error bounds, a seeded generator and the
+// elementary rotations (comparators: compare.hpp; cameras: view_cases.hpp).
 #pragma once
 
 #include <doctest/doctest.h>
@@ -13,6 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include "compare.hpp"
+
 namespace rota_test {
 
 // Every value printed with enough digits to round-trip.
@@ -24,34 +27,6 @@ std::string to_string(const X& x) {
     return out.str();
 }
 
-// x in long double, explicitly (clang's -Wdouble-promotion flags the implicit widening).
-template <class X>
-constexpr long double ld(X x) {
-    return static_cast<long double>(x);
-}
-
-// |a - b| computed in long double.
-template <class A, class B>
-constexpr long double abs_diff(A a, B b) {
-    const long double d = ld(a) - ld(b);
-    return d < 0 ? -d : d;
-}
-
-// The Frobenius norm of a matrix, computed in long double.
-template <class M, rota::detail::enable_if_matrix<M> = 0>
-long double frobenius_ld(const M& m) {
-    return rota::frobenius_norm(rota::cast<long double>(m));
-}
-
-// True when every element of a matrix is NaN (the documented "no answer" of inverse, polar, ...).
-template <class M, rota::detail::enable_if_matrix<M> = 0>
-bool all_nan(const M& m) {
-    for (std::size_t c = 0; c < M::dimension; ++c)
-        for (std::size_t r = 0; r < M::dimension; ++r)
-            if (!std::isnan(m(r, c))) return false;
-    return true;
-}
-
 // Machine epsilon of T as a long double, for bounds computed in long double.
 template <class T>
 constexpr long double eps = static_cast<long double>(std::numeric_limits<T>::epsilon());
@@ -61,6 +36,15 @@ constexpr long double eps = static_cast<long double>(std::numeric_limits<T>::eps
 // Algorithms", 2nd ed., Lemma 3.1).
 template <class T>
 constexpr long double unit_roundoff = static_cast<long double>(std::numeric_limits<T>::epsilon()) / 2;
+
+template <class T>
+constexpr long double u = unit_roundoff<T>;
+
+// The quiet NaN of T.
+template <class T>
+T nan_v() {
+    return std::numeric_limits<T>::quiet_NaN();
+}
 
 template <class T>
 constexpr long double gamma(int n) {

@@ -39,19 +39,11 @@ template <class T>
     return {T(0), T(0), std::sin(angle / T(2)), std::cos(angle / T(2))};
 }
 
-// The rotation matrix of q (lecture, "Correspondance quaternion to rotation matrix"), with the
-// factor 2 replaced by 2 / |q|^2 (Shoemake) so that any non-zero q gives the rotation of q / |q|
-// and the result is orthonormal even when q has drifted off the unit sphere. The zero quaternion
-// gives the identity; NaN gives NaN.
+namespace detail {
+// The lecture's matrix of q ("Correspondance quaternion to rotation matrix") with its factor 2
+// replaced by s: 2 for a unit q, 2 / |q|^2 (Shoemake) for any other.
 template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const quat<T>& q_in) noexcept {
-    T n2 = dot(q_in, q_in);
-    quat<T> q = q_in;
-    if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) {
-        q = normalize(q_in);  // zero, tiny, huge or non-finite: normalize() handles each
-        n2 = T(1);
-    }
-    const T s = T(2) / n2;
+[[nodiscard]] ROTA_KERNEL constexpr mat3<T> scaled_rotation_matrix(const quat<T>& q, T s) noexcept {
     const T xs = q.x * s, ys = q.y * s, zs = q.z * s;
     const T wx = q.w * xs, wy = q.w * ys, wz = q.w * zs;
     const T xx = q.x * xs, xy = q.x * ys, xz = q.x * zs;
@@ -59,6 +51,20 @@ template <class T>
     return mat3<T>::from_rows({T(1) - (yy + zz), xy - wz, xz + wy},  //
                               {xy + wz, T(1) - (xx + zz), yz - wx},  //
                               {xz - wy, yz + wx, T(1) - (xx + yy)});
+}
+}  // namespace detail
+
+// The rotation matrix of q (lecture, "Correspondance quaternion to rotation matrix"), with the
+// factor 2 replaced by 2 / |q|^2 (Shoemake) so that any non-zero q gives the rotation of q / |q|
+// and the result is orthonormal even when q has drifted off the unit sphere. The zero quaternion
+// gives the identity; NaN gives NaN.
+template <class T>
+[[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const quat<T>& q) noexcept {
+    const T n2 = dot(q, q);
+    if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())
+        return detail::scaled_rotation_matrix(q, T(2) / n2);
+    // zero, tiny, huge or non-finite: normalize() handles each (zero stays zero: the identity)
+    return detail::scaled_rotation_matrix(normalize(q), T(2));
 }
 
 // to_mat3 for a quaternion that is already unit: the lecture's matrix with the factor 2 as it
@@ -68,13 +74,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> to_mat3_unit(const quat<T>& q) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q), "rota::to_mat3_unit: q is not unit");
-    const T xs = q.x * T(2), ys = q.y * T(2), zs = q.z * T(2);
-    const T wx = q.w * xs, wy = q.w * ys, wz = q.w * zs;
-    const T xx = q.x * xs, xy = q.x * ys, xz = q.x * zs;
-    const T yy = q.y * ys, yz = q.y * zs, zz = q.z * zs;
-    return mat3<T>::from_rows({T(1) - (yy + zz), xy - wz, xz + wy},  //
-                              {xy + wz, T(1) - (xx + zz), yz - wx},  //
-                              {xz - wy, yz + wx, T(1) - (xx + yy)});
+    return detail::scaled_rotation_matrix(q, T(2));
 }
 
 // The rigid transform that rotates by q, then translates by t: [R(q) t; 0 1].

@@ -13,6 +13,7 @@
 
 using namespace rota;
 using rota_test::gamma;
+using rota_test::max_error;
 using rota_test::rng;
 
 static_assert(std::is_trivially_copyable_v<quatf> && std::is_standard_layout_v<quatd>);

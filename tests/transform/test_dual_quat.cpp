@@ -16,6 +16,7 @@
 using namespace rota;
 using rota_test::gamma;
 using rota_test::ld;
+using rota_test::max_error;
 using rota_test::rng;
 using ldouble = long double;
 

@@ -20,6 +20,7 @@ using namespace rota;
 using rota_test::all_nan;
 using rota_test::frobenius_ld;
 using rota_test::ld;
+using rota_test::max_error;
 using rota_test::rng;
 using L = long double;
 

@@ -14,6 +14,7 @@
 
 using namespace rota;
 using rota_test::gamma;
+using rota_test::max_error;
 using rota_test::rng;
 
 namespace {

@@ -29,6 +29,7 @@
 #include "support/test.hpp"
 
 using namespace rota;
+using rota_test::all_nan;
 using rota_test::gamma;
 using rota_test::ld;
 using rota_test::rng;

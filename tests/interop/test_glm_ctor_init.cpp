@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
-// rota's squad against GLM's, with GLM_FORCE_CTOR_INIT defined (without it glm::exp returns the
-// zero quaternion for a zero vector part, and glm::intermediate / glm::squad inherit that:
-// test_interpolate.cpp shows it). GLM is right here only for keys on the same side: its
-// intermediate() takes logs without the hemisphere check.
+// Tests of rota's interop with GLM built with GLM_FORCE_CTOR_INIT (a separate program: the macro
+// changes GLM's types): which of GLM's quaternion quirks the macro repairs (exp at a zero vector part,
+// intermediate, squad), and that rota's results do not depend on it.
 #define GLM_FORCE_CTOR_INIT
+#include <cmath>
+#include <glm/ext/quaternion_exponential.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
 #include <rota/interop/glm.hpp>
@@ -13,6 +14,7 @@
 
 using namespace rota;
 using rota_test::rng;
+using rota_test::rotation_angle_between;
 using ldouble = long double;
 
 namespace {
@@ -62,4 +64,22 @@ TEST_CASE_TEMPLATE("glm::intermediate ignores the hemisphere: a neighbour given 
     CHECK(rotation_angle_between(squad_control(q0, q1, -q2), right) <= 64 * u<T>);
     const quat<T> glm_flipped = from_glm(glm::intermediate(to_glm(q0), to_glm(q1), to_glm(-q2)));
     CHECK(rotation_angle_between(glm_flipped, right) > T(0.5));
+}
+
+TEST_CASE("with GLM_FORCE_CTOR_INIT, glm::exp at a zero vector part is the identity whatever w is; rota's is e^w") {
+    const glm::quat id = glm::exp(glm::log(glm::quat(1, 0, 0, 0)));
+    CHECK(id == glm::quat(1, 0, 0, 0));  // the macro repairs this case
+    CHECK(exp(log(quatf::identity())) == quatf::identity());
+    // exp((0, 0, 0, 1)) = e and exp((0, 0, 0, -1)) = 1/e: GLM still returns 1 for both.
+    CHECK(glm::exp(glm::dquat(1, 0, 0, 0)) == glm::dquat(1, 0, 0, 0));
+    CHECK(glm::exp(glm::dquat(-1, 0, 0, 0)) == glm::dquat(1, 0, 0, 0));
+    CHECK(std::abs(exp(quatd{0, 0, 0, 1}).w - std::exp(1.0)) <= 2 * epsilon<double>);
+    CHECK(std::abs(exp(quatd{0, 0, 0, -1}).w - std::exp(-1.0)) <= epsilon<double>);
+    // Below epsilon the vector part is dropped too: exp of (1e-9, 0, 0, 0) keeps sin(1e-9) ~ 1e-9 in rota.
+    const glm::quat tiny = glm::exp(glm::quat(0, 1e-9f, 0, 0));
+    CHECK(tiny.x == 0);
+    CHECK(exp(quatf{1e-9f, 0, 0, 0}).x == 1e-9f);
+    // A default-constructed glm::quat is the identity with the macro (and uninitialised without).
+    const glm::quat d;
+    CHECK(from_glm(d) == quatf::identity());
 }
