@@ -59,7 +59,7 @@ struct line_reader {
         while (position < text.size()) {
             const std::size_t end = std::min(text.find('\n', position), text.size());
             const std::string_view line = text.substr(position, end - position);
-            position = end + 1;
+            position = std::min(end + 1, text.size());
             ++number;
             out = tokens(line);
             if (!out.empty()) return true;
@@ -86,7 +86,8 @@ inline std::optional<std::string> check_off_binary(std::string_view bytes, std::
     const auto nf = static_cast<std::int32_t>(little_endian(bytes.data() + at + 4, 4));
     if (nv < 0 || nf < 0) return "negative vertex or face counts";
     at += 12;
-    const unsigned long long left = bytes.size() - at, need = nv * vertex_size + 4ULL * static_cast<unsigned>(nf);
+    const unsigned long long left = bytes.size() - at, need = static_cast<unsigned long long>(nv) * vertex_size +
+                                                              4ULL * static_cast<unsigned>(nf);
     if (need > left)
         return "the header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                " faces, which need at least " + std::to_string(need) + " bytes; the file has " + std::to_string(left);

@@ -235,7 +235,7 @@ void write_output(const mesh_t& m, const std::string& path) {
 
 // OpenMesh writes 32-bit floats: a value that is NaN or beyond FLT_MAX would be written as nan or inf.
 bool writable(const OpenMesh::Vec3d& v) {
-    for (int c = 0; c < 3; ++c)
+    for (std::size_t c = 0; c < 3; ++c)
         if (!(std::fabs(v[c]) <= static_cast<double>(FLT_MAX))) return false;
     return true;
 }

@@ -519,7 +519,7 @@ TEST_CASE("a result that is not finite is not written (exit status 3)") {
     if (tiny.status == 0) {
         const mesh_t m = read(path("tiny.off"));
         for (auto v : m.vertices())
-            for (int c = 0; c < 3; ++c) {
+            for (std::size_t c = 0; c < 3; ++c) {
                 CHECK(std::isfinite(m.point(v)[c]));
                 CHECK(std::isfinite(m.normal(v)[c]));
             }

@@ -50,7 +50,7 @@ bool answered(const std::string& bytes, const std::string& ext) {
     const auto problem = rota_deform::read_mesh_from_memory(bytes, ext, m);
     if (problem) return !problem->empty();
     for (auto v : m.vertices())
-        for (int k = 0; k < 3; ++k)
+        for (std::size_t k = 0; k < 3; ++k)
             if (!std::isfinite(m.point(v)[k])) return false;
     return m.n_vertices() > 0;
 }
@@ -86,6 +86,15 @@ TEST_CASE("bad bytes give a message: empty, unknown formats, every truncation, e
     CHECK(*rota_deform::read_mesh_from_memory("", ".off", m) == "the file is empty");
     CHECK(rota_deform::read_mesh_from_memory("OFF\n3 1 0\n", ".xyz", m).has_value());
     CHECK(rota_deform::read_mesh_from_memory("OFF\n3 1 0\n0 0 0\n", "", m).has_value());
+    // A header that ends the file without a newline: no data, and nothing read past the end (an
+    // out-of-bounds read that AddressSanitizer found in the flipped-byte loop below).
+    const auto no_data = rota_deform::read_mesh_from_memory(
+        "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+        "property float z\nend_header",
+        ".ply", m);
+    REQUIRE(no_data);
+    CHECK(no_data->find("announces 1 vertex records, the file has 0 at most") != std::string::npos);
+    CHECK(rota_deform::read_mesh_from_memory("OFF BINARY", ".off", m).has_value());
     for (const std::string ext : {".off", ".obj", ".ply", ".stl"})
         for (const bool binary : {false, true}) {
             const std::string good = tetrahedron_bytes(ext, binary);
