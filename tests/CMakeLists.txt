@@ -90,3 +90,4 @@ endif()
 
 include(headers.cmake)
 include(package/package.cmake)
+add_subdirectory(verify)

@@ -6,8 +6,16 @@
 //   ROTA_KERNEL   ROTA_FUNC plus always_inline (g++, clang++), on the per-element kernels in
 //                 rota/detail that batch.hpp runs per SIMD lane: a call left in a loop (GCC's -O2
 //                 size limits keep large functions out of line) stops the loop from vectorising.
-//   ROTA_SIMD_AVX2  1 when batch.hpp compiles its explicit AVX2 path (g++ or clang++ targeting
-//                 AVX2 and FMA, e.g. -march=x86-64-v3), else 0.
+//   ROTA_SIMD_VECTORS  1 when the compilers' vector extensions are there (g++ >= 12 or clang++, not
+//                 nvcc or hipcc): every SIMD path of rota is written with them, no intrinsics.
+//   ROTA_SIMD_SSE2, ROTA_SIMD_NEON  1 when the translation unit targets SSE2 (every x86-64) or
+//                 NEON (aarch64) and has vector extensions, else 0.
+//   ROTA_SIMD_AVX2, ROTA_SIMD_AVX512  1 when the translation unit itself targets AVX2 + FMA
+//                 (-march=x86-64-v3) or AVX-512 F/DQ/VL/BW (-march=x86-64-v4), else 0: batch.hpp
+//                 then needs no run-time check for those levels.
+//   ROTA_SIMD_DISPATCH  1 on x86-64 with vector extensions: batch.hpp also compiles its kernels
+//                 for AVX2 and AVX-512 (ROTA_TARGET_AVX2, ROTA_TARGET_AVX512: the target and flatten
+//                 attributes of those entry points) and picks one at run time (docs/bench.md).
 //   ROTA_SIMD_PACKED4_FLOAT, ROTA_SIMD_PACKED4_DOUBLE
 //                 1 when single calls may pack one quaternion into a 4-lane vector of the compilers'
 //                 vector extensions (g++ or clang++; float where 16-byte vectors are native, SSE2 or
@@ -16,6 +24,9 @@
 //                 Define ROTA_NO_SIMD to turn every SIMD path off (portable loops and plain scalar
 //                 code everywhere; the results stay within the same bounds). Only rota/detail/simd.hpp
 //                 reads these: it is the one door to ISA-specific code.
+//   ROTA_HAS_BIT_CAST  1 when the compiler has __builtin_bit_cast in constant expressions (g++ >= 11,
+//                 clang++ >= 9; not nvcc or its device pass), else 0: core/scalar.hpp then classifies
+//                 NaN and infinity by their bits, which -ffast-math cannot fold away.
 //   ROTA_UNROLL   before a loop in rota/detail: unroll it fully (fixed trip counts over register
 //                 arrays, which GCC's -O2 would otherwise keep in memory).
 //   ROTA_ASSERT   precondition checks, on by default unless NDEBUG is defined. Force them with
@@ -48,13 +59,59 @@
 #define ROTA_DEVICE_PASS 0
 #endif
 
-#if !defined(ROTA_NO_SIMD) && !ROTA_DEVICE_PASS && defined(__GNUC__) && defined(__AVX2__) && defined(__FMA__)
+// The compilers' vector extensions with __builtin_shufflevector (g++ >= 12, clang++), host code only
+// (nvcc's front end is kept out of them in both of its passes).
+#if !defined(ROTA_NO_SIMD) && !ROTA_DEVICE_PASS && !defined(__CUDACC__) && !defined(__HIPCC__) && defined(__GNUC__) && \
+    defined(__has_builtin)
+#if __has_builtin(__builtin_shufflevector)
+#define ROTA_SIMD_VECTORS 1
+#endif
+#endif
+#ifndef ROTA_SIMD_VECTORS
+#define ROTA_SIMD_VECTORS 0
+#endif
+
+#if ROTA_SIMD_VECTORS && defined(__SSE2__)
+#define ROTA_SIMD_SSE2 1
+#else
+#define ROTA_SIMD_SSE2 0
+#endif
+#if ROTA_SIMD_VECTORS && defined(__ARM_NEON)
+#define ROTA_SIMD_NEON 1
+#else
+#define ROTA_SIMD_NEON 0
+#endif
+#if ROTA_SIMD_VECTORS && defined(__AVX2__) && defined(__FMA__)
 #define ROTA_SIMD_AVX2 1
 #else
 #define ROTA_SIMD_AVX2 0
 #endif
+#if ROTA_SIMD_AVX2 && defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+#define ROTA_SIMD_AVX512 1
+#else
+#define ROTA_SIMD_AVX512 0
+#endif
 
-#if !defined(ROTA_NO_SIMD) && !ROTA_DEVICE_PASS && defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
+// Run-time dispatch of the batch kernels (x86-64): functions compiled for AVX2 and AVX-512 by
+// target attributes, whatever the flags of the translation unit, chosen by a cached CPU check.
+#if ROTA_SIMD_VECTORS && (defined(__x86_64__) || defined(_M_X64))
+#define ROTA_SIMD_DISPATCH 1
+#if defined(__clang__)
+#define ROTA_TARGET_AVX2 __attribute__((target("avx2,fma"), flatten))
+#define ROTA_TARGET_AVX512 \
+    __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,avx2,fma"), flatten, min_vector_width(512)))
+#else
+#define ROTA_TARGET_AVX2 __attribute__((target("avx2,fma"), flatten))
+#define ROTA_TARGET_AVX512 \
+    __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,avx2,fma,prefer-vector-width=512"), flatten))
+#endif
+#else
+#define ROTA_SIMD_DISPATCH 0
+#define ROTA_TARGET_AVX2
+#define ROTA_TARGET_AVX512
+#endif
+
+#if ROTA_SIMD_SSE2 || ROTA_SIMD_NEON
 #define ROTA_SIMD_PACKED4_FLOAT 1
 #else
 #define ROTA_SIMD_PACKED4_FLOAT 0
@@ -63,6 +120,17 @@
 #define ROTA_SIMD_PACKED4_DOUBLE 1
 #else
 #define ROTA_SIMD_PACKED4_DOUBLE 0
+#endif
+
+#ifndef ROTA_HAS_BIT_CAST
+#if defined(__has_builtin) && !ROTA_DEVICE_PASS && (!defined(__CUDACC__) || defined(__clang__))
+#if __has_builtin(__builtin_bit_cast)
+#define ROTA_HAS_BIT_CAST 1
+#endif
+#endif
+#endif
+#ifndef ROTA_HAS_BIT_CAST
+#define ROTA_HAS_BIT_CAST 0
 #endif
 
 #if defined(__GNUC__)

@@ -99,7 +99,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr quat<T> canonical(const quat<T>& q) noexcept {
     if (q.w > T(0)) return q;
     if (q.w < T(0)) return -q;
-    if (q.w != q.w) return q;
+    if (detail::is_nan(q.w)) return q;
     // w is +0 or -0: the sign of the vector part decides; w comes out as +0.
     const bool flip = q.x != T(0) ? q.x < T(0) : (q.y != T(0) ? q.y < T(0) : q.z < T(0));
     return flip ? quat<T>{-q.x, -q.y, -q.z, T(0)} : quat<T>{q.x, q.y, q.z, T(0)};
@@ -203,16 +203,29 @@ template <class T>
 //   - Small |v| uses sin(t)/t = 1 - t^2/6 (scalar.hpp's sinc): no 0/0, no precision loss.
 //   - Accuracy: within (6 + 3|v|) u e^w of the exact value in every component (the |v| term is the
 //     rounding of the angle |v| itself, inherent to the problem: a few ulps for rotation use).
+//   - A finite v whose length overflows (components beyond max / sqrt 3) is taken through its half
+//     length h = |v / 2|: sin|v| = 2 sin h cos h, cos|v| = 1 - 2 sin^2 h (the double-angle
+//     formulas), never NaN.
 //   - w = -inf gives the zero quaternion, w = +inf infinite components (zeros stay zero), a finite w
 //     beyond ln(max T) overflows in the same way; a NaN component or an infinite vector part
 //     gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> exp(const quat<T>& q) noexcept {
-    if (q.w != q.w) return detail::all_nan<quat<T>>();
+    if (detail::is_nan(q.w)) return detail::all_nan<quat<T>>();
     const vec3<T> v = vector_part(q);
     const T theta = detail::length_robust(v);
-    const vec3<T> s = v * sinc(theta);
-    const T c = std::cos(theta), e = std::exp(q.w);
+    vec3<T> s;
+    T c;
+    if (detail::is_finite(theta) || !is_finite(v)) {
+        s = v * sinc(theta);
+        c = std::cos(theta);
+    } else {
+        const T h = detail::length_robust(v * T(0.5));
+        const T sh = std::sin(h), ch = std::cos(h);
+        s = normalize(v) * (T(2) * sh * ch);
+        c = T(1) - T(2) * (sh * sh);
+    }
+    const T e = std::exp(q.w);
     return {detail::scale_keeping_zero(s.x, e), detail::scale_keeping_zero(s.y, e), detail::scale_keeping_zero(s.z, e),
             detail::scale_keeping_zero(c, e)};
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -18,15 +19,58 @@ namespace detail {
 template <class T>
 inline constexpr bool is_scalar_v = std::is_floating_point_v<T>;
 
-// x is NaN / x is neither NaN nor infinite: the only two tests rota makes on a scalar's class (one
-// place to keep them right under every compiler flag; constexpr, unlike std::isnan in C++17).
+// x is NaN / x is neither NaN nor infinite: the only two tests rota makes on a scalar's class, in
+// one place so that they stay right under every compiler flag. Where the compiler has
+// __builtin_bit_cast (config.hpp's ROTA_HAS_BIT_CAST) they read the IEEE 754 bits (IEEE 754-2008,
+// section 3.4: the exponent field all ones is infinity or NaN, NaN with a non-zero fraction), an
+// integer test that -ffast-math (-ffinite-math-only) cannot fold to false the way it folds x != x;
+// constexpr either way (std::isnan is not constexpr in C++17). Formats without a bit test here
+// (long double as binary128 or double-double) and compilers without the builtin compare values.
+namespace float_bits {
+// The x87 80-bit format: 64-bit significand with an explicit integer bit, then sign and exponent.
+struct x87_extended {
+    std::uint64_t significand;
+    std::uint16_t sign_exponent;
+};
+template <class T>
+inline constexpr bool bit_testable = ROTA_HAS_BIT_CAST&& std::numeric_limits<T>::is_iec559 &&
+                                     ((std::numeric_limits<T>::digits == 24 && sizeof(T) == 4) ||
+                                      (std::numeric_limits<T>::digits == 53 && sizeof(T) == 8) ||
+                                      (std::numeric_limits<T>::digits == 64 && sizeof(T) == sizeof(x87_extended)));
+// 0: finite, 1: infinite, 2: NaN (only where bit_testable<T>).
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr int classify(T x) noexcept {
+#if ROTA_HAS_BIT_CAST
+    if constexpr (std::numeric_limits<T>::digits == 24) {
+        const std::uint32_t b = __builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu;
+        return b < 0x7f800000u ? 0 : (b == 0x7f800000u ? 1 : 2);
+    } else if constexpr (std::numeric_limits<T>::digits == 53) {
+        const std::uint64_t b = __builtin_bit_cast(std::uint64_t, x) & 0x7fffffffffffffffull;
+        return b < 0x7ff0000000000000ull ? 0 : (b == 0x7ff0000000000000ull ? 1 : 2);
+    } else {
+        const x87_extended b = __builtin_bit_cast(x87_extended, x);
+        if ((b.sign_exponent & 0x7fffu) != 0x7fffu) return 0;
+        return (b.significand << 1) == 0 ? 1 : 2;  // the integer bit does not count
+    }
+#else
+    return x != x ? 2 : (x - x == T(0) ? 0 : 1);
+#endif
+}
+}  // namespace float_bits
+
 template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool is_nan(T x) noexcept {
-    return x != x;
+    if constexpr (float_bits::bit_testable<T>)
+        return float_bits::classify(x) == 2;
+    else
+        return x != x;
 }
 template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool is_finite(T x) noexcept {
-    return x - x == T(0);
+    if constexpr (float_bits::bit_testable<T>)
+        return float_bits::classify(x) == 0;
+    else
+        return x - x == T(0);
 }
 
 // sqrt(epsilon<T>) as a constant: the scale of rota's precondition tolerances (2 sqrt(epsilon) on

@@ -30,8 +30,9 @@
 //   - bend: material with 1 - rate * z_b <= 0 (at or beyond the centre of curvature, z_b the
 //     coordinate toward the bend) folds through it; det J <= 0 there and deform_normal flips, as
 //     the cofactor rule does wherever det J < 0. bend_radius(b) = 1 / rate tells where.
-//   - NaN in any parameter or coordinate gives NaN points and Jacobians (never a silent partial
-//     result); infinite coordinates give non-finite results.
+//   - NaN in any parameter or coordinate, an infinite coordinate, or an angle or scale factor that
+//     is not finite gives all-NaN points and Jacobians (docs/design.md's bad-input policy: never a
+//     silent partial result).
 //   - an axis value outside x, y, z is treated as z.
 #pragma once
 
@@ -161,13 +162,13 @@ template <class T>
 struct deform_span {
     T lo, hi;
 
-    [[nodiscard]] ROTA_FUNC constexpr T clamp(T s) const noexcept { return lo != lo ? lo : rota::clamp(s, lo, hi); }
+    [[nodiscard]] ROTA_FUNC constexpr T clamp(T s) const noexcept { return is_nan(lo) ? lo : rota::clamp(s, lo, hi); }
     // True where the profile varies (the derivative counts): inside a non-empty range, ends included.
     [[nodiscard]] ROTA_FUNC constexpr bool inside(T s) const noexcept { return lo < hi && lo <= s && s <= hi; }
 };
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr deform_span<T> make_deform_span(T lo, T hi) noexcept {
-    if (lo != lo || hi != hi) return {nan<T>, nan<T>};
+    if (is_nan(lo) || is_nan(hi)) return {nan<T>, nan<T>};
     return lo > hi ? deform_span<T>{hi, lo} : deform_span<T>{lo, hi};
 }
 
@@ -201,6 +202,7 @@ struct twist {
         const auto frame = detail::cross_section_frame<T>(axis);
         const vec3<T> l = frame.to_local(p - origin);
         const T theta = static_cast<T>(angle(detail::make_deform_span(lo, hi).clamp(l.z)));
+        if (!is_finite(l) || !detail::is_finite(theta)) return detail::all_nan<vec3<T>>();
         const T sh = std::sin(theta / 2), s = std::sin(theta);
         const T c1 = -2 * sh * sh;  // cos - 1 without cancellation
         return p + frame.to_world(vec3<T>{l.x * c1 - l.y * s, l.x * s + l.y * c1, T(0)});
@@ -212,6 +214,7 @@ struct twist {
         const vec3<T> l = frame.to_local(p - origin);
         const T s_hat = range.clamp(l.z);
         const T theta = static_cast<T>(angle(s_hat));
+        if (!is_finite(l) || !detail::is_finite(theta)) return detail::all_nan<mat3<T>>();
         const T rate = range.inside(l.z) ? static_cast<T>(angle.derivative(s_hat)) : T(0);
         const T c = std::cos(theta), s = std::sin(theta);
         return frame.to_world(mat3<T>::from_rows({c, -s, -(l.x * s + l.y * c) * rate},
@@ -236,6 +239,7 @@ struct taper {
         const auto frame = detail::cross_section_frame<T>(axis);
         const vec3<T> l = frame.to_local(p - origin);
         const T r1 = static_cast<T>(scale(detail::make_deform_span(lo, hi).clamp(l.z))) - T(1);
+        if (!is_finite(l) || detail::is_nan(r1)) return detail::all_nan<vec3<T>>();
         return p + frame.to_world(vec3<T>{l.x * r1, l.y * r1, T(0)});
     }
 
@@ -245,6 +249,7 @@ struct taper {
         const vec3<T> l = frame.to_local(p - origin);
         const T s_hat = range.clamp(l.z);
         const T r = static_cast<T>(scale(s_hat));
+        if (!is_finite(l) || detail::is_nan(r)) return detail::all_nan<mat3<T>>();
         const T rate = range.inside(l.z) ? static_cast<T>(scale.derivative(s_hat)) : T(0);
         return frame.to_world(mat3<T>::from_rows({r, T(0), rate * l.x}, {T(0), r, rate * l.y}, {T(0), T(0), T(1)}));
     }
@@ -278,11 +283,12 @@ struct bend {
         const T y_hat = detail::make_deform_span(lo, hi).clamp(l.y);
         const T e = l.y - y_hat;
         const T theta = rate * y_hat;
+        if (!is_finite(l) || !detail::is_finite(theta)) return detail::all_nan<vec3<T>>();
         const T sh = std::sin(theta / 2), s = std::sin(theta);
         const T c1 = -2 * sh * sh;  // cos - 1 without cancellation
         const T dy = y_hat * (sinc(theta) - T(1)) - s * l.z + c1 * e;
         const T dz = y_hat * sh * sinc(theta / 2) + c1 * l.z + s * e;
-        return p + frame.to_world(vec3<T>{l.x - l.x, dy, dz});  // l.x - l.x: 0, or NaN for a NaN origin
+        return p + frame.to_world(vec3<T>{T(0), dy, dz});
     }
 
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
@@ -290,6 +296,7 @@ struct bend {
         const auto range = detail::make_deform_span(lo, hi);
         const vec3<T> l = frame.to_local(p - origin);
         const T theta = rate * range.clamp(l.y);
+        if (!is_finite(l) || !detail::is_finite(theta)) return detail::all_nan<mat3<T>>();
         const T c = std::cos(theta), s = std::sin(theta);
         const T f = range.inside(l.y) ? T(1) - rate * l.z : T(1);
         return frame.to_world(mat3<T>::from_rows({T(1), T(0), T(0)}, {T(0), c * f, -s}, {T(0), s * f, c}));
@@ -345,7 +352,7 @@ private:
         const T theta = std::atan2(a, b);
         const T t_lo = k * range.lo, t_hi = k * range.hi;
         const T t_min = t_lo < t_hi ? t_lo : t_hi, t_max = t_lo < t_hi ? t_hi : t_lo;
-        if (range.lo != range.lo) return {detail::nan<T>, detail::nan<T>, detail::nan<T>};
+        if (detail::is_nan(range.lo)) return {detail::nan<T>, detail::nan<T>, detail::nan<T>};
         if (t_min <= theta && theta <= t_max) {
             const T y = b > T(0) ? (l.y / b) * detail::deform_atanc(a / b) : theta / k;
             const T z = (2 * l.z - k * (l.y * l.y + l.z * l.z)) / (T(1) + std::hypot(a, b));

@@ -32,38 +32,65 @@ enum class falloff : unsigned char { gaussian, smooth, linear, constant };
 
 namespace detail {
 
+// w(p) and sigma grad w(p): the gradient times sigma, a quantity of size ~1 (the gradient itself is
+// ~1 / sigma and overflows for subnormal sigma even where the Jacobians it enters do not).
 template <class T>
 struct weight_gradient {
     T w;
-    vec3<T> grad;
+    vec3<T> sigma_grad;
 };
 
-// w(p) and its gradient for the offset v = p - c (sigma <= 0: 0; NaN sigma or offset: NaN).
+// w(p) and sigma grad w for the offset v = p - c (sigma <= 0: 0; NaN sigma, NaN or infinite offset:
+// NaN). x^2 = |v|^2 / sigma^2 is the lecture's quotient where both squares are normal numbers (the
+// weight is then the lecture's formula bit for bit), else dot(q, q) with q = v / sigma; the gradient
+// is always written in q, sigma grad w = (d w / d x) q / x. So no square under- or overflows for any
+// sigma > 0: the weight at the centre is exactly 1, far away exactly 0, and sigma grad w is 0
+// wherever w is 0.
 template <class T>
 [[nodiscard]] ROTA_FUNC weight_gradient<T> falloff_weight(falloff shape, T sigma, const vec3<T>& v) noexcept {
-    const T d2 = dot(v, v);
-    if (sigma != sigma || d2 != d2) return {nan<T>, {nan<T>, nan<T>, nan<T>}};
+    if (is_nan(sigma) || !is_finite(v)) return {nan<T>, {nan<T>, nan<T>, nan<T>}};
     if (sigma <= T(0)) return {T(0), {}};
-    const T x2 = d2 / (sigma * sigma);
+    const vec3<T> q = v / sigma;  // components overflow to infinity only far outside any falloff
+    const T d2 = dot(v, v), s2 = sigma * sigma;
+    constexpr T lo = std::numeric_limits<T>::min(), hi = std::numeric_limits<T>::max();
+    const bool normal = s2 >= lo && s2 <= hi && (d2 == T(0) || (d2 >= lo && d2 <= hi));
+    const T x2 = normal ? d2 / s2 : dot(q, q);  // +inf far outside, which every shape maps to weight 0
     switch (shape) {
         case falloff::smooth: {
             if (!(x2 < T(1))) return {T(0), {}};
             const T a = T(1) - x2;
-            return {a * a * a, v * (T(-6) * a * a / (sigma * sigma))};
+            return {a * a * a, q * (T(-6) * a * a)};
         }
         case falloff::linear: {
-            const T d = std::sqrt(d2);
-            if (!(d < sigma)) return {T(0), {}};
-            return {T(1) - d / sigma, d > T(0) ? v * (T(-1) / (d * sigma)) : vec3<T>{}};
+            const T x = length_robust(q);
+            if (!(x < T(1))) return {T(0), {}};
+            return {T(1) - x, x > T(0) ? q * (T(-1) / x) : vec3<T>{}};
         }
         case falloff::constant:
-            return {d2 < sigma * sigma ? T(1) : T(0), {}};
+            return {length_robust(q) < T(1) ? T(1) : T(0), {}};
         case falloff::gaussian:
         default: {
             const T w = std::exp(-x2);
-            return {w, v * (T(-2) * w / (sigma * sigma))};
+            if (w == T(0)) return {T(0), {}};
+            return {w, q * (T(-2) * w)};
         }
     }
+}
+
+// a (sigma grad w)^T / sigma = a grad(w)^T, element by element as (a_i / sigma) g_j (two roundings,
+// and no subnormal intermediate when a and sigma are both tiny), or (a_i g_j) / sigma where
+// a_i / sigma overflows; 0 wherever a_i or g_j is 0. It overflows only where the exact element does.
+template <class T>
+[[nodiscard]] ROTA_FUNC mat3<T> outer_gradient(const vec3<T>& a, const weight_gradient<T>& wg, T sigma) noexcept {
+    mat3<T> m = mat3<T>::zero();
+    for (std::size_t r = 0; r < 3; ++r) {
+        const T ratio = a[r] / sigma;
+        for (std::size_t c = 0; c < 3; ++c) {
+            const T g = wg.sigma_grad[c];
+            m(r, c) = a[r] == T(0) || g == T(0) ? T(0) : (is_finite(ratio) ? ratio * g : (a[r] * g) / sigma);
+        }
+    }
+    return m;
 }
 
 }  // namespace detail
@@ -84,7 +111,8 @@ struct local_translate {
     }
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept { return p + translation * weight(p); }
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
-        return mat3<T>::identity() + outer(translation, detail::falloff_weight(shape, sigma, p - center).grad);
+        return mat3<T>::identity() +
+               detail::outer_gradient(translation, detail::falloff_weight(shape, sigma, p - center), sigma);
     }
 };
 
@@ -105,7 +133,7 @@ template <class T>
 // sigma <= 0 (the identity) gives +infinity; NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC T fold_free_limit(falloff shape, T sigma) noexcept {
-    if (sigma != sigma) return sigma;
+    if (detail::is_nan(sigma)) return sigma;
     if (sigma <= T(0) || shape == falloff::constant) return std::numeric_limits<T>::infinity();
     switch (shape) {
         case falloff::smooth:
@@ -124,7 +152,7 @@ template <class T>
 // |t| < fold_free_limit: det J > 0 everywhere (false for NaN).
 template <class T>
 [[nodiscard]] ROTA_FUNC bool is_fold_free(const local_translate<T>& d) noexcept {
-    return length(d.translation) < fold_free_limit(d);
+    return detail::length_robust(d.translation) < fold_free_limit(d);
 }
 
 // The same deformer with |t| limited to `fraction` of the fold-free limit (0.99 by default): a drag
@@ -132,7 +160,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC local_translate<T> clamp_fold_free(const local_translate<T>& d, T fraction = T(0.99)) noexcept {
     const T limit = fold_free_limit(d) * fraction;
-    const T n = length(d.translation);
+    const T n = detail::length_robust(d.translation);  // |t| without over- or underflow
     local_translate<T> r = d;
     if (n > limit) r.translation = d.translation * (limit / n);
     return r;
@@ -170,7 +198,7 @@ struct local_rotate {
         const mat3<T> k = hat(a);
         const T sh = std::sin(phi / 2);
         const mat3<T> r = mat3<T>::identity() + k * std::sin(phi) + (k * k) * (2 * sh * sh);
-        return r + outer(cross(a, r * v) * angle, wg.grad);
+        return r + detail::outer_gradient(cross(a, r * v) * angle, wg, sigma);
     }
 };
 
@@ -194,7 +222,7 @@ struct local_scale {
         const vec3<T> v = p - center;
         const vec3<T> s1 = scale - vec3<T>{T(1), T(1), T(1)};
         const auto wg = detail::falloff_weight(shape, sigma, v);
-        return mat3<T>::diagonal(vec3<T>{T(1), T(1), T(1)} + s1 * wg.w) + outer(s1 * v, wg.grad);
+        return mat3<T>::diagonal(vec3<T>{T(1), T(1), T(1)} + s1 * wg.w) + detail::outer_gradient(s1 * v, wg, sigma);
     }
 };
 

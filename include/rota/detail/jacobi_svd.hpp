@@ -55,4 +55,14 @@ ROTA_FUNC void one_sided_jacobi(mat3<T>& w, mat3<T>& v) noexcept {
     }
 }
 
+// One step of the Bjorck-Bowie iteration V <- V + V (I - V^T V) / 2 toward the nearest orthogonal
+// matrix (A. Bjorck and C. Bowie, "An iterative algorithm for computing the best estimate of an
+// orthogonal matrix", SIAM J. Numer. Anal. 8, 1971): an error e = |V^T V - I| becomes ~3 e^2 / 4 plus
+// the step's own rounding, a few u. For a V that is orthogonal to ~1e-6 or better.
+template <class T>
+[[nodiscard]] ROTA_FUNC mat3<T> orthogonality_step(const mat3<T>& v) noexcept {
+    const mat3<T> e = mat3<T>::identity() - transpose(v) * v;
+    return v + (v * e) * T(0.5);
+}
+
 }  // namespace rota::detail

@@ -47,12 +47,14 @@ namespace rota {
 // Normalised lerp on the shortest path: normalize((1 - t) q1 + t q2'), q2' = +-q2 on q1's side
 // (lecture, "Interpolation of Quaternion - LERP"). The path is the same great arc as slerp's but
 // the angular speed is not constant (up to 8 degrees off at the worst t between opposite
-// rotations); it is exact to rounding for nearby keys. The result is always unit (all-zero input
-// gives the identity); normalize(q1) at t = 0 and normalize(+-q2) at t = 1. glm::fastMix has no
-// shortest-path flip; Unity's Quaternion.Lerp is this function with t clamped.
+// rotations); it is exact to rounding for nearby keys. The result is unit (all-zero input gives
+// the zero quaternion, as normalize does); normalize(q1) at t = 0 and normalize(+-q2) at t = 1; t
+// outside [0, 1] extrapolates along the same great circle (t keeps its sign: q2' is flipped, not
+// t). glm::fastMix has no shortest-path flip; Unity's Quaternion.Lerp is this function with t
+// clamped.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> nlerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
-    return normalize((T(1) - t) * q1 + std::copysign(t, dot(q1, q2)) * q2);
+    return normalize((T(1) - t) * q1 + (dot(q1, q2) < T(0) ? -t : t) * q2);
 }
 
 // Spherical linear interpolation on the shortest path (lecture, "Interpolation of Quaternion -

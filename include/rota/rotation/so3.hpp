@@ -49,11 +49,18 @@ template <class T>
 // series sin(t)/t = 1 - t^2/6 (sinc, scalar.hpp): no 0/0 and no precision loss, so from_rotvec of
 // 1e-30 * x is (5e-31, 0, 0, 1) to the last bit. Every component is within a few ulps. Any
 // length works: |r| > pi gives a quaternion with w < 0 (the same rotation as the short rotation
-// vector; to_rotvec returns that one). Zero gives the identity; NaN or Inf gives NaN.
+// vector; to_rotvec returns that one). A finite r whose length overflows (components beyond
+// max / sqrt 3) takes its half angle as |r / 2|, which does not. Zero gives the identity; NaN or
+// Inf gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> from_rotvec(const vec3<T>& r) noexcept {
-    const T half = detail::length_robust(r) / T(2);
-    return quat<T>::from_parts(r * (sinc(half) / T(2)), std::cos(half));
+    const T length = detail::length_robust(r);
+    if (detail::is_finite(length) || !is_finite(r)) {
+        const T half = length / T(2);
+        return quat<T>::from_parts(r * (sinc(half) / T(2)), std::cos(half));
+    }
+    const T half = detail::length_robust(r * T(0.5));
+    return quat<T>::from_parts(normalize(r) * std::sin(half), std::cos(half));
 }
 
 // The rotation vector of q: the logarithm map, axis(q) * angle(q) with the angle in [0, pi], i.e.

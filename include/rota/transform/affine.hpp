@@ -30,7 +30,7 @@
 // Among the 24 equivalent (stretch_rotation, scale) pairs -- permutations and sign changes of the
 // principal axes -- the one whose rotation is smallest is chosen (Shoemake's "snuggle"), so a pure
 // scale gives stretch_rotation = identity and scale = the per-axis factors in x, y, z order; when
-// two or three factors are equal (to 128 u), the free rotation within their eigenspace is chosen
+// two or three factors are equal (to 16 u of the largest), the free rotation within their eigenspace is chosen
 // the same way.
 //
 // interpolate_affine(M1, M2, t) is the lecture's algorithm for the in-between of two affine
@@ -218,15 +218,20 @@ ROTA_FUNC void snuggle_plane(mat3<T>& v, std::size_t i, std::size_t j) noexcept 
 
 // The Shoemake-Duff factors of an affine matrix (see the header comment and affine_parts).
 // Accepted input: a last row (0, 0, 0, w) with w finite and non-zero (w != 1 means the affine map
-// M / w, as in GLM). Refused (valid = false, every other field NaN): a projective last row (any
-// of m(3, 0..2) non-zero), w = 0, and NaN or infinite elements. Singular linear parts are fine:
+// M / w, as in GLM; subnormal w included). Refused (valid = false, every other field NaN): a
+// projective last row (any of m(3, 0..2) non-zero), w = 0, NaN or infinite elements, and an M / w
+// whose elements or scale factors (singular values, up to 3 max|l_ij|) overflow. Every accepted
+// input gives finite parts. Singular linear parts are fine:
 // a zero scale factor gives scale 0 along that axis (GLM's decompose returns false there).
 template <class T>
 [[nodiscard]] ROTA_FUNC affine_parts<T> decompose_affine(const mat4<T>& m) noexcept {
     const T w = m(3, 3);
     if (!is_finite(m) || m(3, 0) != T(0) || m(3, 1) != T(0) || m(3, 2) != T(0) || w == T(0))
         return detail::invalid_affine_parts<T>();
-    const mat4<T> a = w == T(1) ? m : m * (T(1) / w);
+    // M / w element by element: one rounding each, and an overflow only where the map M / w itself
+    // has no finite representation (M * (1 / w) overflows for every subnormal w).
+    const mat4<T> a = w == T(1) ? m : m / w;
+    if (!is_finite(a)) return detail::invalid_affine_parts<T>();
     affine_parts<T> parts;
     parts.translation = translation_part(a);
 
@@ -240,8 +245,9 @@ template <class T>
     mat3<T> v = d.v;
     vec3<T> k{d.singular_values.x, d.singular_values.y, detail::abs(d.singular_values.z)};
     detail::snuggle_axes(v, k);
-    // Factors within 128 u of each other (the SVD's own error is ~30 u |L|) count as equal.
-    const T tol = T(64) * epsilon<T> * (k[0] > k[1] ? (k[0] > k[2] ? k[0] : k[2]) : (k[1] > k[2] ? k[1] : k[2]));
+    // Factors within 16 u of the largest count as equal (below the SVD's own error on them, 24 u):
+    // snuggling such a pair rotates S by up to their difference, 16 u |L|.
+    const T tol = T(8) * epsilon<T> * (k[0] > k[1] ? (k[0] > k[2] ? k[0] : k[2]) : (k[1] > k[2] ? k[1] : k[2]));
     const bool e01 = detail::abs(k[0] - k[1]) <= tol, e02 = detail::abs(k[0] - k[2]) <= tol,
                e12 = detail::abs(k[1] - k[2]) <= tol;
     if (e01 && e02 && e12) {
@@ -255,13 +261,17 @@ template <class T>
     }
     parts.stretch_rotation = to_quat(v);
     parts.scale = k;
+    if (!is_finite(k)) return detail::invalid_affine_parts<T>();  // a singular value beyond max
     return parts;
 }
 
 // The matrix of the parts: T(translation) * (sign I) * R(rotation) * U diag(scale) U^T with
 // U = R(stretch_rotation), last row (0, 0, 0, 1). compose_affine(decompose_affine(M)) = M / w with
-// the translation exact and the linear part L within 64 u |L|_F (the SVD's backward error, two
-// quaternion round trips and three products; measured 12.5 u). Invalid parts give all-NaN elements.
+// the translation exact (M / w rounded once) and the linear part L within 128 u |L|_F: the SVD's
+// backward error (24 u), the snuggling of near-equal factors (16 u), and the rotations' quaternion
+// round trips (to_quat and to_mat3, 8 u per element each: 28 u in the Frobenius norm), which enter
+// R once and S twice, plus the products (tests/verify measures it: docs/accuracy.md). Invalid parts
+// give all-NaN elements.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> compose_affine(const affine_parts<T>& parts) noexcept {
     if (!parts.valid) return detail::all_nan<mat4<T>>();

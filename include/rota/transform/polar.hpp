@@ -118,8 +118,12 @@ template <class T>
 }  // namespace detail
 
 // The SVD M = U diag(s) V^T with U, V in SO(3) and s3 carrying the sign of det M (svd_result), by
-// one-sided Jacobi (rota/detail/jacobi_svd.hpp) on M / max|m_ij|. Backward error
-// |M - U diag(s) V^T| <= 8 u |M|, |U^T U - I|, |V^T V - I| <= 8 u.
+// one-sided Jacobi (rota/detail/jacobi_svd.hpp) on M / max|m_ij|. Error bounds (Frobenius, u =
+// eps / 2), from the steps' rounding: W = M V (gamma_3 sqrt 3 |M|, 5.2 u), the columns of W
+// orthogonal to 4 eps (the sweep's stopping rule: 11 u |M| for the dropped off-diagonal parts), the
+// unit columns of U and V (5 u and 1.5 u): backward error |M - U diag(s) V^T| <= 24 u |M|; each
+// singular value within 24 u |M| of the exact one (Weyl); |U^T U - I|, |V^T V - I| <= 12 u
+// (the diagonal's 5 u, the cross product's 3 u). tests/verify measures them (docs/accuracy.md).
 // Rank-deficient M: the left singular vectors of zero singular values complete U to a rotation
 // (u2 = any vector perpendicular to u1, u3 = u1 x u2). Zero M: U = V = I, s = 0. NaN or infinite
 // elements: all NaN.
@@ -137,8 +141,14 @@ template <class T>
         unscale = scale / up;
     }
     w = w * (T(1) / scale);  // elements in [-1, 1]: no square below over- or underflows
+    const mat3<T> w0 = w;
     mat3<T> v;
     detail::one_sided_jacobi(w, v);
+    // V is a product of up to a few dozen rounded plane rotations, each of which adds ~3 u to
+    // |V^T V - I|: one Bjorck-Bowie step brings it back to ~2 u, and W = M V is formed again for
+    // that V (its columns stay orthogonal to rounding: V moved by ~u only).
+    v = detail::orthogonality_step(v);
+    w = w0 * v;
 
     // Sort the columns by decreasing norm; each swap negates one column of W and V (W = M V still
     // holds and det V stays +1).
@@ -154,12 +164,28 @@ template <class T>
     if (length_squared(w.col[1]) < length_squared(w.col[2])) swap_columns(1, 2);
 
     // U from the columns: u1 = w1 / |w1| (|w1| >= 1/sqrt(3): some element of w is +-1), u2 from w2
-    // with its tiny u1 component removed, u3 = u1 x u2, so det U = +1 and s3 = u3 . w3 is signed.
+    // with its u1 component removed twice ("twice is enough", Parlett; Giraud et al., Numer. Math.
+    // 101, 2005), u3 = u1 x u2, so det U = +1 and s3 = u3 . w3 is signed. Where the remainder is
+    // within 16 epsilon of |w2| -- w2 is then rounding noise along u1 (rank 1: the sweep leaves the
+    // orthogonal columns and W = M V makes the others noise of size ~u |M|), and its "perpendicular"
+    // part has no direction -- or too small to normalise accurately (below min / epsilon), u2 is any
+    // perpendicular to u1; what is dropped is below 32 u |w2|.
     const vec3<T> u0 = normalize(w.col[0]);
-    vec3<T> u1 = normalize(w.col[1] - u0 * dot(u0, w.col[1]));
-    if (u1 == vec3<T>{}) u1 = any_perpendicular(u0);
-    const vec3<T> u2 = cross(u0, u1);
+    vec3<T> r = w.col[1] - u0 * dot(u0, w.col[1]);
+    r = r - u0 * dot(u0, r);
+    const T lr = detail::length_robust(r);
+    vec3<T> u1 =
+        lr > T(16) * epsilon<T> * detail::length_robust(w.col[1]) && lr >= std::numeric_limits<T>::min() / epsilon<T>
+            ? normalize(r)
+            : any_perpendicular(u0);
+    vec3<T> u2 = normalize(cross(u0, u1));  // unit to rounding, not to |u0| |u1| sin
     vec3<T> s{dot(u0, w.col[0]), dot(u1, w.col[1]), dot(u2, w.col[2])};
+    if (s.y < T(0)) {  // any_perpendicular's orientation: negate u2, u3 with s2, s3 (U S V^T, det U kept)
+        u1 = -u1;
+        u2 = -u2;
+        s.y = -s.y;
+        s.z = -s.z;
+    }
     // Equal singular values can come out in the wrong order by a rounding error: restore the
     // order (a change far below the backward error).
     s.y = s.y > s.x ? s.x : s.y;
@@ -266,7 +292,11 @@ namespace detail {
 // too, the identity's columns (0, 1, 0), then (0, 0, 1), take their place. So the zero matrix
 // gives the identity, and so does diag(1, 0, 0). NaN or Inf gives NaN.
 template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> gram_schmidt(const mat3<T>& m) noexcept {
+[[nodiscard]] ROTA_FUNC mat3<T> gram_schmidt(const mat3<T>& m_in) noexcept {
+    // On M / max|m_ij|: the same directions, and no product below is subnormal (whose rounding,
+    // absolute, would undo the orthogonality of tiny columns).
+    const T largest = detail::max_abs_element(m_in);
+    const mat3<T> m = largest > T(0) && detail::is_finite(largest) ? m_in / largest : m_in;
     vec3<T> x = normalize(m.col[0]);
     if (x == vec3<T>{}) x = {T(1), T(0), T(0)};
     // The part of c perpendicular to x, projected twice; zero when c is in span(x) within rounding.

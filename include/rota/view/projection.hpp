@@ -57,7 +57,7 @@ template <class T>
 
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool valid_depth(T n, T f) noexcept {
-    return n > T(0) && is_finite(n) && f > T(0) && f != n && f == f;  // f may be +inf
+    return n > T(0) && is_finite(n) && f > T(0) && f != n && !is_nan(f);  // f may be +inf
 }
 
 // The frustum projection (l, r, b, t on the near plane n), glFrustum / glm::frustumRH: rows

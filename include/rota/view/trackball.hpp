@@ -36,38 +36,57 @@ namespace rota {
 
 // ---- ball points and rotations ----------------------------------------------------------------------
 
+namespace detail {
+// |p| / r and r / |p| for r > 0 finite, without forming |p| (which overflows for |p| > max even when
+// both ratios are representable): with m = max |p_i| and k = |p / m| in [1, sqrt 2],
+// |p| / r = k (m / r) and r / |p| = (r / m) / k. p = 0 gives (0, +inf).
+template <class T>
+struct ball_ratios {
+    T to_radius, from_radius;
+};
+template <class T>
+[[nodiscard]] ROTA_FUNC ball_ratios<T> ball_ratios_of(const vec2<T>& p, T radius) noexcept {
+    const T ax = abs(p.x), ay = abs(p.y);
+    const T m = ax > ay ? ax : ay;
+    if (m == T(0)) return {T(0), std::numeric_limits<T>::infinity()};
+    const T k = std::sqrt(square(ax / m) + square(ay / m));
+    return {k * (m / radius), (radius / m) / k};
+}
+}  // namespace detail
+
 // The lecture's ArcBallProjection, with a radius r (default 1; SGI's trackball.c uses 0.8):
 //   d = |p|;  d < r / sqrt 2:  (p, sqrt(r^2 - d^2))   (the sphere)
 //             otherwise:       (p, r^2 / (2 d))        (the hyperbola; 1/(2d) for r = 1)
 // The two pieces meet at d = r / sqrt 2 with the same value and slope (C^1), so the rotation has no
 // jump at the rim and the whole screen is usable (G. Bell's virtual trackball, 1993). The result is
 // not unit: arcball_rotation only uses its direction. p = 0 gives (0, 0, r); points far outside
-// give z -> 0+. A radius <= 0, infinite or NaN, or a NaN or infinite p, gives all-NaN.
+// give z -> 0+. Computed from s = |p| / r as r sqrt((1 - s)(1 + s)) and r (r / |p|) / 2, the ratios
+// without forming |p| or a square: every finite p and positive finite radius give a finite point,
+// z within 8 u of the exact value (relative; it underflows to 0 only where the exact z does). A radius <= 0, infinite
+// or NaN, or a NaN or infinite p, gives all-NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> trackball_point(const vec2<T>& p, detail::non_deduced_t<T> radius = T(1)) noexcept {
     if (!(radius > T(0) && detail::is_finite(radius) && is_finite(p))) return detail::all_nan<vec3<T>>();
-    const T d2 = dot(p, p), r2 = radius * radius;
-    if (d2 < r2 / T(2)) return {p.x, p.y, std::sqrt(r2 - d2)};
-    return {p.x, p.y, r2 / (T(2) * std::sqrt(d2))};
+    const detail::ball_ratios<T> k = detail::ball_ratios_of(p, T(radius));
+    if (k.to_radius < inv_sqrt2<T>) return {p.x, p.y, radius * std::sqrt((T(1) - k.to_radius) * (T(1) + k.to_radius))};
+    return {p.x, p.y, radius * (k.from_radius / T(2))};
 }
 
 // Shoemake's arcball projection (MouseOnSphere): the sphere of radius r (default 1) for |p| <= r,
 // and outside it the nearest point of the rim, (r p / |p|, 0): dragging outside the ball rolls about
-// the view axis. The result lies on the sphere of radius r. A radius <= 0, infinite or NaN, or a
-// NaN or infinite p, gives all-NaN.
+// the view axis. The result lies on the sphere of radius r (within 6 u r, with no square under- or
+// overflowing, as trackball_point). A radius <= 0, infinite or NaN, or a NaN or infinite p, gives
+// all-NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> arcball_point(const vec2<T>& p, detail::non_deduced_t<T> radius = T(1)) noexcept {
     if (!(radius > T(0) && detail::is_finite(radius) && is_finite(p))) return detail::all_nan<vec3<T>>();
-    const T d2 = dot(p, p), r2 = radius * radius;
-    if (d2 > r2) {
-        const T s = radius / std::sqrt(d2);
-        return {p.x * s, p.y * s, T(0)};
-    }
-    return {p.x, p.y, std::sqrt(r2 - d2)};
+    const detail::ball_ratios<T> k = detail::ball_ratios_of(p, T(radius));
+    if (k.to_radius > T(1)) return {p.x * k.from_radius, p.y * k.from_radius, T(0)};
+    return {p.x, p.y, radius * std::sqrt((T(1) - k.to_radius) * (T(1) + k.to_radius))};
 }
 
 // The rotation of a drag from ball point p1 to p2 (lecture, "Algorithm": q_i = ArcBallProjection(p_i),
-// R = rotation between q1 and q2; DESIGN.md): rotation_between(trackball_point(p1), trackball_point(p2)),
+// R = rotation between q1 and q2; docs/lecture.md): rotation_between(trackball_point(p1), trackball_point(p2)),
 // the minimal rotation taking the direction of the first onto the second, by the arc angle between
 // them (the angle of the rotation is the angle seen at the ball's centre). p1 == p2 gives the
 // identity exactly; NaN gives NaN.
@@ -93,18 +112,24 @@ template <class T>
 
 // Shoemake's ConstrainToAxis: the unit point nearest to v on the great circle perpendicular to
 // `axis`, taken on the near half of the ball (z >= 0), so that rotations between two constrained
-// points turn about the axis only. v parallel to the axis (no nearest point) gives a fixed
-// perpendicular: (1, 0, 0) for axis = +-z, else normalize(-axis.y, axis.x, 0). A zero axis
-// constrains nothing: normalize(v). NaN gives NaN.
+// points turn about the axis only. The part of v perpendicular to the axis is projected twice
+// ("twice is enough", Parlett; Giraud et al., Numer. Math. 101, 2005), so the result is
+// perpendicular to the axis to a few ulps. v parallel to the axis (no nearest point: that part is
+// within 16 epsilon |v| of zero, rounding noise) gives a fixed perpendicular: (1, 0, 0) for
+// axis = +-z, else normalize(-axis.y, axis.x, 0). A zero axis constrains nothing: normalize(v).
+// NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> constrain_to_axis(const vec3<T>& v, const vec3<T>& axis) noexcept {
     const vec3<T> a = normalize(axis);
     if (a == vec3<T>{}) return normalize(v);
-    vec3<T> p = normalize(v - a * dot(a, v));
-    if (p == vec3<T>{}) {
-        p = normalize(vec3<T>{-a.y, a.x, T(0)});
+    if (!is_finite(v)) return detail::all_nan<vec3<T>>();
+    vec3<T> r = v - a * dot(a, v);
+    r = r - a * dot(a, r);
+    if (!(detail::length_robust(r) > T(16) * epsilon<T> * detail::length_robust(v))) {
+        const vec3<T> p = normalize(vec3<T>{-a.y, a.x, T(0)});
         return p == vec3<T>{} ? vec3<T>{T(1), T(0), T(0)} : p;
     }
+    const vec3<T> p = normalize(r);
     return p.z < T(0) ? -p : p;
 }
 
@@ -122,8 +147,8 @@ template <class T>
 }
 
 // The world-space rotation that equals the camera-space rotation q under the rigid view V:
-// R_V^T R(q) R_V (geometry-formulas.md §4.6). Apply it to an object's world orientation (before it:
-// R_m <- R_w R_m) to make the object turn on screen by q.
+// R_V^T R(q) R_V (the rotation q conjugated by the view's rotation R_V). Apply it to an object's world orientation
+// (before it: R_m <- R_w R_m) to make the object turn on screen by q.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> view_rotation_to_world(const quat<T>& q, const mat4<T>& view) noexcept {
     const quat<T> v = to_quat(linear_part(view));

@@ -1,0 +1,30 @@
+# tests/verify: the property / differential harness (rota_verify) and the regression tests of the bugs
+# it found (test_regressions). See harness.hpp; scripts/verify runs the long version.
+
+# The harness runs ~10^4 cases per family in CI: optimised even in Debug builds (its own code and
+# rota's; the reference is long double, never __float128, so no libquadmath is needed).
+add_executable(rota_verify
+  harness.cpp
+  families_core.cpp
+  families_view.cpp
+  families_deform.cpp
+  families_transform.cpp
+  families_interpolate.cpp
+)
+target_link_libraries(rota_verify PRIVATE rota::rota rota_warnings)
+target_include_directories(rota_verify PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/.." "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_options(rota_verify PRIVATE $<$<CONFIG:Debug>:-O2> -DROTA_REF_NO_FLOAT128)
+set(ROTA_VERIFY_CASES 10000 CACHE STRING "Cases per family and type of the 'verify' test")
+add_test(NAME verify.harness COMMAND rota_verify --cases ${ROTA_VERIFY_CASES} --quiet)
+
+# The regression tests of the bugs the harness found (issue 13 and beyond), with the failing inputs.
+add_executable(test_verify_regressions test_regressions.cpp)
+target_link_libraries(test_verify_regressions PRIVATE rota_test_main)
+add_test(NAME verify.regressions COMMAND test_verify_regressions)
+# The same with FMA contraction on (x86-64-v3, GNU mode): the issue's slerp_no_flip case needs it.
+if(rota_avx2_runs EQUAL 0 AND rota_avx2_compiles)
+  add_executable(test_verify_regressions_v3 test_regressions.cpp)
+  target_link_libraries(test_verify_regressions_v3 PRIVATE rota_test_main)
+  target_compile_options(test_verify_regressions_v3 PRIVATE -march=x86-64-v3)
+  add_test(NAME verify.regressions_v3 COMMAND test_verify_regressions_v3)
+endif()
