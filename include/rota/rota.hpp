@@ -13,6 +13,7 @@
 #include "version.hpp"
 // core: the value types and their algebra
 #include "core/mat.hpp"
+#include "core/mat2.hpp"
 #include "core/quat.hpp"
 #include "core/scalar.hpp"
 #include "core/vec.hpp"
@@ -20,6 +21,7 @@
 #include "rotation/axis_angle.hpp"
 #include "rotation/euler.hpp"
 #include "rotation/matrix.hpp"
+#include "rotation/rotation2d.hpp"
 #include "rotation/so3.hpp"
 // transform: affine matrices, polar decomposition, dual quaternions
 #include "transform/affine.hpp"
