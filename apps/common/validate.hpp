@@ -37,13 +37,13 @@ inline std::vector<std::string> tokens(std::string_view line) {
 inline bool finite_number(const std::string& t) {
     char* end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
-    return end != t.c_str() && *end == '\0' && std::fabs(v) <= static_cast<double>(FLT_MAX);
+    return !t.empty() && end == t.c_str() + t.size() && std::fabs(v) <= static_cast<double>(FLT_MAX);
 }
 
 inline bool integer(const std::string& t, long long& value) {
     char* end = nullptr;
     value = std::strtoll(t.c_str(), &end, 10);
-    return end != t.c_str() && *end == '\0';
+    return !t.empty() && end == t.c_str() + t.size();  // the whole token: no NUL byte inside it
 }
 
 inline std::string at_line(std::size_t n) {
@@ -54,11 +54,15 @@ inline std::string at_line(std::size_t n) {
 struct line_reader {
     std::string_view text;
     std::size_t position = 0, number = 0;
+    std::string_view line;  // the last line read, as it is
+
+    line_reader() = default;
+    explicit line_reader(std::string_view t) : text(t) {}
 
     bool next(std::vector<std::string>& out) {
         while (position < text.size()) {
             const std::size_t end = std::min(text.find('\n', position), text.size());
-            const std::string_view line = text.substr(position, end - position);
+            line = text.substr(position, end - position);
             position = std::min(end + 1, text.size());
             ++number;
             out = tokens(line);
@@ -67,6 +71,26 @@ struct line_reader {
         return false;
     }
 };
+
+// Text formats hold printable ASCII outside comments: OpenMesh's readers misread control characters
+// and other bytes in their tokens (a NUL inside an OBJ number made it drop the vertex and then set
+// the normal of a vertex that does not exist). Checks bytes[0, end); "#" starts a comment.
+inline std::optional<std::string> check_text(std::string_view bytes, std::size_t end) {
+    std::size_t line = 1;
+    bool comment = false;
+    for (std::size_t i = 0; i < end && i < bytes.size(); ++i) {
+        const auto c = static_cast<unsigned char>(bytes[i]);
+        if (c == '\n') {
+            ++line;
+            comment = false;
+        } else if (c == '#') {
+            comment = true;
+        } else if (!comment && (c < 0x20 || c > 0x7e) && c != '\t' && c != '\r') {
+            return at_line(line) + "a byte that is not printable text (" + std::to_string(c) + ")";
+        }
+    }
+    return std::nullopt;
+}
 
 // A little-endian unsigned integer of `n` bytes at `p`.
 inline std::uint32_t little_endian(const char* p, int n) {
@@ -99,7 +123,8 @@ inline std::optional<std::string> check_off_binary(std::string_view bytes, std::
         if (bytes.size() - at < 4) return "the file ends inside face " + std::to_string(i);
         const auto n = static_cast<std::int32_t>(little_endian(bytes.data() + at, 4));
         const unsigned long long record = 4 + 4ULL * static_cast<std::uint32_t>(n) + (color ? 12 : 0);
-        if (n < 1 || record > bytes.size() - at) return "face " + std::to_string(i) + " is incomplete";
+        if (n < 3 || record > bytes.size() - at)
+            return "face " + std::to_string(i) + " is incomplete (a face needs three vertices)";
         for (std::int32_t k = 1; k <= n; ++k) {
             const auto index =
                 static_cast<std::int32_t>(little_endian(bytes.data() + at + 4 * static_cast<unsigned>(k), 4));
@@ -134,8 +159,8 @@ inline std::optional<std::string> check_off_counts(line_reader& r, long long& nv
 inline std::optional<std::string> check_off_face(const std::vector<std::string>& t, long long i, long long nv,
                                                  std::size_t line) {
     long long n = 0;
-    if (!integer(t[0], n) || n < 1 || static_cast<long long>(t.size()) < n + 1)
-        return at_line(line) + "face " + std::to_string(i) + " is incomplete";
+    if (!integer(t[0], n) || n < 3 || n > static_cast<long long>(t.size()) - 1)
+        return at_line(line) + "face " + std::to_string(i) + " is incomplete (a face needs three vertices)";
     for (long long k = 1; k <= n; ++k) {
         long long index = 0;
         const std::string& token = t[static_cast<std::size_t>(k)];
@@ -147,6 +172,9 @@ inline std::optional<std::string> check_off_face(const std::vector<std::string>&
 }
 
 inline std::optional<std::string> check_off(std::string_view bytes) {
+    const bool binary = bytes.substr(0, std::min(bytes.find('\n'), bytes.size())).find("BINARY") != std::string::npos;
+    if (auto problem = check_text(bytes, binary ? std::min(bytes.find('\n'), bytes.size()) : bytes.size()))
+        return problem;
     line_reader r{bytes};
     long long nv = 0, nf = 0;
     if (auto problem = check_off_counts(r, nv, nf)) return problem;
@@ -166,24 +194,50 @@ inline std::optional<std::string> check_off(std::string_view bytes) {
     return std::nullopt;
 }
 
+// Whether the k-th part ("v", "vt" or "vn" index) of an OBJ face corner refers to one of `count`
+// values read so far (1-based, or negative from the end); an empty texture or normal part is allowed.
+inline bool obj_index_in_range(const std::string& part, long long count, bool may_be_empty) {
+    long long index = 0;
+    if (part.empty()) return may_be_empty;
+    return integer(part, index) && index != 0 && index <= count && index >= -count;
+}
+
+inline std::optional<std::string> check_obj_face(const std::vector<std::string>& t, const long long (&counts)[3],
+                                                 std::size_t line) {
+    if (t.size() < 4) return at_line(line) + "a face needs at least three vertices";
+    static const char* const names[3] = {"vertex", "texture coordinate", "normal"};
+    for (std::size_t k = 1; k < t.size(); ++k) {
+        std::size_t start = 0;
+        for (int part = 0; part < 3 && start <= t[k].size(); ++part) {
+            const std::size_t slash = std::min(t[k].find('/', start), t[k].size());
+            const std::string index = t[k].substr(start, slash - start);
+            if (!obj_index_in_range(index, counts[part], part > 0))
+                return at_line(line) + "the face refers to " + names[part] + " '" + index + "' (there are " +
+                       std::to_string(counts[part]) + " so far)";
+            start = slash + 1;
+        }
+    }
+    return std::nullopt;
+}
+
 inline std::optional<std::string> check_obj(std::string_view bytes) {
+    if (auto problem = check_text(bytes, bytes.size())) return problem;
     line_reader r{bytes};
     std::vector<std::string> t;
-    long long vertices = 0;
+    long long counts[3] = {0, 0, 0};  // v, vt, vn
     while (r.next(t)) {
         if (t[0] == "v") {
             if (t.size() < 4 || !finite_number(t[1]) || !finite_number(t[2]) || !finite_number(t[3]))
-                return at_line(r.number) + "vertex " + std::to_string(vertices + 1) + " needs three finite coordinates";
-            ++vertices;
+                return at_line(r.number) + "vertex " + std::to_string(counts[0] + 1) +
+                       " needs three finite coordinates";
+            ++counts[0];
+        } else if (t[0] == "vt" || t[0] == "vn") {
+            for (std::size_t k = 1; k < t.size(); ++k)
+                if (!finite_number(t[k])) return at_line(r.number) + "'" + t[0] + "' needs finite numbers";
+            if (t[0] == "vn" && t.size() < 4) return at_line(r.number) + "a normal needs three numbers";
+            ++counts[t[0] == "vt" ? 1 : 2];
         } else if (t[0] == "f") {
-            if (t.size() < 4) return at_line(r.number) + "a face needs at least three vertices";
-            for (std::size_t k = 1; k < t.size(); ++k) {
-                long long index = 0;
-                const std::string first = t[k].substr(0, t[k].find('/'));
-                if (!integer(first, index) || index == 0 || index > vertices || index < -vertices)
-                    return at_line(r.number) + "the face refers to vertex '" + first + "' (there are " +
-                           std::to_string(vertices) + " so far)";
-            }
+            if (auto problem = check_obj_face(t, counts, r.number)) return problem;
         }
     }
     return std::nullopt;
@@ -208,6 +262,7 @@ inline std::optional<std::string> check_binary_stl(std::string_view bytes) {
 
 inline std::optional<std::string> check_stl(std::string_view bytes) {
     if (is_binary_stl(bytes)) return check_binary_stl(bytes);
+    if (auto problem = check_text(bytes, bytes.size())) return problem;
     line_reader r{bytes};
     std::vector<std::string> t;
     if (!r.next(t) || t[0] != "solid")

@@ -114,6 +114,9 @@ inline std::optional<std::string> parse_ply_header(std::string_view bytes, ply_h
     for (;;) {
         if (!h.lines.next(t)) return "the header has no end_header";
         const std::size_t line = h.lines.number;
+        // PLY has no "#" comments (OpenMesh reads "end_header#" as another header line, forever).
+        if (h.lines.line.find('#') != std::string_view::npos && t[0] != "comment" && t[0] != "obj_info")
+            return at_line(line) + "a '#' outside a comment line";
         std::optional<std::string> problem;
         if (t[0] == "end_header") break;
         if (t[0] == "format") {
@@ -186,18 +189,29 @@ inline std::optional<std::string> check_ply_index(double value, const std::strin
     return "face " + std::to_string(i) + " refers to vertex '" + shown + "' (there are " + std::to_string(nv) + ")";
 }
 
+// Whether an ASCII value parses as the property's type: an integer for the integer types, a finite
+// number for float and double (OpenMesh's stream reads stop at the first bad one).
+inline bool ascii_value(const std::string& token, ply_type type) {
+    long long n = 0;
+    return type == ply_type::float32 || type == ply_type::float64 ? finite_number(token) : integer(token, n);
+}
+
 inline std::optional<std::string> check_ply_ascii_list(const ply_element& e, const ply_property& p,
                                                        const std::vector<std::string>& t, std::size_t& at, long long i,
                                                        long long nv) {
     long long n = 0;
-    if (!integer(t[at], n) || n < 0 || at + 1 + static_cast<std::size_t>(n) > t.size())
+    if (!integer(t[at], n) || n < 0 || n >= static_cast<long long>(t.size() - at))
         return e.name + " " + std::to_string(i) + " is incomplete";
-    if (e.name == "face" && ply_element::is_index_list(p))
-        for (std::size_t k = at + 1; k <= at + static_cast<std::size_t>(n); ++k) {
-            long long index = 0;
-            if (!integer(t[k], index)) return "face " + std::to_string(i) + " refers to vertex '" + t[k] + "'";
+    const bool indices = e.name == "face" && ply_element::is_index_list(p);
+    for (std::size_t k = at + 1; k <= at + static_cast<std::size_t>(n); ++k) {
+        long long index = 0;
+        if (indices && !integer(t[k], index)) return "face " + std::to_string(i) + " refers to vertex '" + t[k] + "'";
+        if (indices) {
             if (auto problem = check_ply_index(static_cast<double>(index), t[k], i, nv)) return problem;
+        } else if (!ascii_value(t[k], p.type)) {
+            return e.name + " " + std::to_string(i) + ": '" + t[k] + "' is not a " + p.name + " value";
         }
+    }
     at += 1 + static_cast<std::size_t>(n);
     return std::nullopt;
 }
@@ -209,12 +223,15 @@ inline std::optional<std::string> check_ply_ascii_record(const ply_element& e, c
         if (at >= t.size()) return e.name + " " + std::to_string(i) + " is incomplete";
         if (p.list) {
             if (auto problem = check_ply_ascii_list(e, p, t, at, i, nv)) return problem;
-        } else {
-            if (is_coordinate(e, p) && !finite_number(t[at]))
-                return "vertex " + std::to_string(i) + " needs finite coordinates";
-            ++at;
+            continue;
         }
+        if (is_coordinate(e, p) && !finite_number(t[at]))
+            return "vertex " + std::to_string(i) + " needs finite coordinates";
+        if (!ascii_value(t[at], p.type))
+            return e.name + " " + std::to_string(i) + ": '" + t[at] + "' is not a " + p.name + " value";
+        ++at;
     }
+    if (at != t.size()) return e.name + " " + std::to_string(i) + " has more values than its properties";
     return std::nullopt;
 }
 
@@ -226,6 +243,8 @@ inline std::optional<std::string> check_ply_ascii(ply_header& h) {
             if (!h.lines.next(t))
                 return "the header announces " + std::to_string(e.count) + " " + e.name + " records, the file has " +
                        std::to_string(i);
+            if (h.lines.line.find('#') != std::string_view::npos)
+                return at_line(h.lines.number) + "a '#' in a record (PLY has no comments there)";
             if (auto problem = check_ply_ascii_record(e, t, i, nv)) return at_line(h.lines.number) + *problem;
         }
     return std::nullopt;
@@ -318,6 +337,7 @@ inline std::optional<std::string> check_ply_binary(std::string_view bytes, const
 inline std::optional<std::string> check_ply(std::string_view bytes) {
     ply_header h;
     if (auto problem = parse_ply_header(bytes, h)) return problem;
+    if (auto problem = check_text(bytes, h.format == ply_format::ascii ? bytes.size() : h.data_offset)) return problem;
     if (auto problem = check_ply_counts(bytes, h)) return problem;
     return h.format == ply_format::ascii ? check_ply_ascii(h) : check_ply_binary(bytes, h);
 }

@@ -109,3 +109,34 @@ TEST_CASE("bad bytes give a message: empty, unknown formats, every truncation, e
             }
         }
 }
+
+TEST_CASE("what a libFuzzer run of read_mesh_from_memory found (each crashed, hung or exhausted memory)") {
+    mesh_t m;
+    auto says = [&](const std::string& bytes, const std::string& ext, const std::string& what) {
+        const auto problem = rota_deform::read_mesh_from_memory(bytes, ext, m);
+        CHECK_MESSAGE(problem, bytes);
+        if (problem) CHECK_MESSAGE(problem->find(what) != std::string::npos, *problem);
+    };
+    const std::string tri = "v 0 0 0\nvn 0 0 1\nv 1 0 0\nvn 0 0 1\nv 0 1 0\nvn 0 0 1\n";
+    // A NUL inside an OBJ number: OpenMesh dropped the vertex, then set a normal past the end (assert).
+    says(std::string("v 0.0") + '\0' + "00 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", ".obj", "line 1: a byte that is not");
+    // A normal index beyond the normals.
+    says(tri + "f 1//1 2//2 3//9\n", ".obj", "refers to normal '9' (there are 3 so far)");
+    says(tri + "f 1/7/1 2//2 3//3\n", ".obj", "refers to texture coordinate '7'");
+    // OFF: a vertex count near LLONG_MAX in a face (signed overflow), and faces of one vertex (OpenMesh
+    // then ran out of memory).
+    says("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n9223372036854775807 0 1 2\n", ".off", "face 0 is incomplete");
+    says("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1 1\n", ".off", "a face needs three vertices");
+    // ASCII PLY: a value that is not a number, extra values, and "#" where PLY has no comments
+    // ("end_header#" made OpenMesh read the binary data as header lines, forever).
+    const std::string header =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "property float nz\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    says(header + "0 0 0 1\n1 0 0 0.-16497\n0 1 0 1\n3 0 1 2\n", ".ply",
+         "line 12: vertex 1: '0.-16497' is not a nz value");
+    says(header + "0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2 z\n", ".ply", "face 0 has more values than its properties");
+    says(header + "0 0 0 1 # a comment\n1 0 0 1\n0 1 0 1\n3 0 1 2\n", ".ply", "a '#' in a record");
+    std::string hashed = header;
+    hashed.replace(hashed.find("end_header"), 10, "end_header#");
+    says(hashed + "0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n", ".ply", "a '#' outside a comment line");
+}
