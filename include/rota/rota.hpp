@@ -22,6 +22,7 @@
 #include "rotation/euler.hpp"
 #include "rotation/kinematics.hpp"
 #include "rotation/matrix.hpp"
+#include "rotation/random.hpp"
 #include "rotation/rotation2d.hpp"
 #include "rotation/so3.hpp"
 // transform: affine matrices, polar decomposition, dual quaternions
