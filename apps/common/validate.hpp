@@ -72,9 +72,9 @@ struct line_reader {
     }
 };
 
-// Text formats hold printable ASCII outside comments: OpenMesh's readers misread control characters
-// and other bytes in their tokens (a NUL inside an OBJ number made it drop the vertex and then set
-// the normal of a vertex that does not exist). Checks bytes[0, end); "#" starts a comment.
+// Text formats hold no control characters outside comments (UTF-8 names are fine): OpenMesh's
+// readers misread them in their tokens (a NUL inside an OBJ number made it drop the vertex and then
+// set the normal of a vertex that does not exist). Checks bytes[0, end); "#" starts a comment.
 inline std::optional<std::string> check_text(std::string_view bytes, std::size_t end) {
     std::size_t line = 1;
     bool comment = false;
@@ -85,7 +85,7 @@ inline std::optional<std::string> check_text(std::string_view bytes, std::size_t
             comment = false;
         } else if (c == '#') {
             comment = true;
-        } else if (!comment && (c < 0x20 || c > 0x7e) && c != '\t' && c != '\r') {
+        } else if (!comment && (c < 0x20 || c == 0x7f) && c != '\t' && c != '\r') {
             return at_line(line) + "a byte that is not printable text (" + std::to_string(c) + ")";
         }
     }

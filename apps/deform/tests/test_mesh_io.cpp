@@ -71,6 +71,11 @@ TEST_CASE("every format reads back from memory, ASCII and binary") {
             CHECK(m.n_faces() == 4);
             CHECK(m.has_vertex_normals());
         }
+    // UTF-8 in names and comments is text.
+    mesh_t named;
+    CHECK_FALSE(
+        rota_deform::read_mesh_from_memory("# Wür\no Würfel\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", ".obj", named));
+    CHECK(named.n_faces() == 1);
     // The demo's bar, polygons and all, and triangulated on request.
     const mesh_t bar = rota_apps::make_bar<mesh_t>(2);
     mesh_t m;
