@@ -30,6 +30,7 @@
 #include "transform/dual_quat.hpp"
 #include "transform/polar.hpp"
 // interpolate: two keys, many keys, rigid and affine motion
+#include "interpolate/direction.hpp"
 #include "interpolate/rigid.hpp"
 #include "interpolate/rotation.hpp"
 #include "interpolate/spline.hpp"
