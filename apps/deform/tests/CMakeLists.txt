@@ -1,6 +1,6 @@
 # rota-deform's and rota_mesh_svg's tests: the command line on generated meshes in every format,
 # exact against the formulas, and its errors (cli.deform); the in-memory reader that a fuzzer calls
-# (deform.mesh_io); the demo and the SVG pictures of its meshes.
+# (cli.deform_mesh_io); the demo and the SVG pictures of its meshes.
 add_executable(test_cli_deform test_cli_deform.cpp)
 target_link_libraries(test_cli_deform PRIVATE rota_apps_test_main OpenMeshCore)
 target_compile_options(test_cli_deform PRIVATE ${rota_openmesh_flags})
@@ -20,7 +20,7 @@ add_executable(test_deform_mesh_io test_mesh_io.cpp)
 target_link_libraries(test_deform_mesh_io PRIVATE rota_apps_test_main OpenMeshCore)
 target_include_directories(test_deform_mesh_io PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_compile_options(test_deform_mesh_io PRIVATE ${rota_openmesh_flags})
-add_test(NAME deform.mesh_io COMMAND test_deform_mesh_io)
+add_test(NAME cli.deform_mesh_io COMMAND test_deform_mesh_io)
 
 # rota_mesh_svg's command line: --help, and a bad --up (one line, status 2).
 add_test(NAME cli.mesh_svg_help COMMAND rota_mesh_svg --help)
