@@ -20,6 +20,7 @@
 // rotation: representations and conversions
 #include "rotation/axis_angle.hpp"
 #include "rotation/euler.hpp"
+#include "rotation/joint_limits.hpp"
 #include "rotation/kinematics.hpp"
 #include "rotation/matrix.hpp"
 #include "rotation/random.hpp"
