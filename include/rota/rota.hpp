@@ -20,6 +20,7 @@
 // rotation: representations and conversions
 #include "rotation/axis_angle.hpp"
 #include "rotation/euler.hpp"
+#include "rotation/euler_continuity.hpp"
 #include "rotation/joint_limits.hpp"
 #include "rotation/kinematics.hpp"
 #include "rotation/matrix.hpp"
@@ -29,6 +30,7 @@
 // transform: affine matrices, polar decomposition, dual quaternions
 #include "transform/affine.hpp"
 #include "transform/dual_quat.hpp"
+#include "transform/fit.hpp"
 #include "transform/polar.hpp"
 // interpolate: two keys, many keys, rigid and affine motion
 #include "interpolate/direction.hpp"
