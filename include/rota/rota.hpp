@@ -29,6 +29,7 @@
 #include "rotation/so3.hpp"
 // transform: affine matrices, polar decomposition, dual quaternions
 #include "transform/affine.hpp"
+#include "transform/basis.hpp"
 #include "transform/dual_quat.hpp"
 #include "transform/fit.hpp"
 #include "transform/polar.hpp"
