@@ -40,6 +40,7 @@
 #include "interpolate/spline.hpp"
 // view: look-at, projections, picking, the trackball's mappings
 #include "view/camera.hpp"
+#include "view/frustum.hpp"
 #include "view/picking.hpp"
 #include "view/projection.hpp"
 #include "view/trackball.hpp"
