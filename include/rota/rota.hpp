@@ -38,6 +38,7 @@
 #include "interpolate/rigid.hpp"
 #include "interpolate/rotation.hpp"
 #include "interpolate/spline.hpp"
+#include "interpolate/track.hpp"
 // view: look-at, projections, picking, the trackball's mappings
 #include "view/camera.hpp"
 #include "view/frustum.hpp"
