@@ -268,3 +268,39 @@ TEST_CASE(
     // (It was 1.0e-11 off, 1557 u of |omega| = 59: the cubic's terms of size |w| D = 450 cancelled.)
     CHECK(length(v0 - v1) <= 200 * u<double> * length(v1));
 }
+
+// ---- found by the fuzz targets (tests/fuzz) ---------------------------------------------------------------
+
+TEST_CASE("pow(q, t) with t phi beyond max: |q|^t on the identity, not NaN (fuzz_rotations)") {
+    // |q| = 0.5: q^t underflows to 0 (its angle t phi overflowed to inf, and exp gave NaN).
+    const quatf p{0xb.4b499p-41f, -0xb.5939ap-15f, 0.0f, -0.5f};
+    CHECK(pow(p, 0xd.fffffp+123f) == quatf{0, 0, 0, 0});
+    // |q| = 1 exactly, t phi = DBL_MAX pi / 2 overflows: |q|^t = 1 and the angle undetermined: the identity.
+    const quatd r = pow(quatd{0, 0, 1, 0}, DBL_MAX);
+    CHECK(is_finite(r));
+    CHECK(r == quatd{});
+}
+
+TEST_CASE("arcball_point's rim point for a subnormal radius and a huge p (fuzz_view)") {
+    const vec3f a = arcball_point(vec2f{0xb.fffffp+123f, 0x8p-129f}, 0xf.9bdp-137f);
+    CHECK(a.x == 0xf.9bdp-137f);  // it was (0, 0, 0): r / |p| underflowed
+    CHECK(a.z == 0);
+}
+
+TEST_CASE("constrain_to_axis of a subnormal v is perpendicular to the axis (fuzz_view)") {
+    const vec3f axis{0x8p-129f, 0x8p-129f, 0x8p-129f};
+    const vec3f p = constrain_to_axis(vec3f{0xd.7p-145f, 0, 0}, axis);
+    CHECK(std::fabs(dot(p, normalize(axis))) <= 16 * FLT_EPSILON);
+}
+
+TEST_CASE("orthonormalize (gram_schmidt) with a column far smaller than the others (fuzz_polar)") {
+    const mat3f m = mat3f::from_cols(vec3f{0.5f, -0.5f, -0.5f}, vec3f{0xa.3p-145f, 0, 0}, vec3f{0, 0, 0});
+    CHECK(is_rotation(orthonormalize(m, orthonormalize_method::gram_schmidt), 16 * FLT_EPSILON / 2));
+}
+
+TEST_CASE("the linear falloff's Jacobian for a huge sigma and a tiny offset (fuzz_deform)") {
+    // x = |v| / sigma is subnormal: the gradient's -q / x was formed as q * (-1 / x), and 1 / x overflowed.
+    const local_translate<float> d{vec3f{0xfp-26f, 0xep-27f, 0xep-27f}, vec3f{0xep-27f, 0xep-27f, 0xap-26f},
+                                   0xd.fffffp+123f, falloff::linear};
+    CHECK(is_finite(d.jacobian(vec3f{0xep-27f, 0xep-27f, 0xep-27f})));
+}

@@ -258,11 +258,15 @@ template <class T>
 //   - Small angles keep their precision (glm::pow drops angles below sqrt(epsilon) entirely).
 //   - Accuracy: within (6 + |t| (33 phi + 4 + 3 |ln|q||)) u |q|^t of the exact value in every
 //     component (phi = atan2(|v|, w)): log's error scaled by t, the product's rounding, then exp's.
+//   - |t| so large that t phi overflows (beyond max / pi) leaves the angle undetermined (its ulp
+//     exceeds 2 pi): the result is |q|^t on the identity, (0, 0, 0, |q|^t), never NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> pow(const quat<T>& q, T t) noexcept {
     if (!is_finite(q) || !detail::is_finite(t)) return detail::all_nan<quat<T>>();
     if (t == T(0)) return {};
-    return exp(log(q) * t);
+    const quat<T> lt = log(q) * t;
+    if (is_finite(vector_part(lt))) return exp(lt);
+    return exp(quat<T>{T(0), T(0), T(0), lt.w});
 }
 
 }  // namespace rota

@@ -64,7 +64,7 @@ template <class T>
         case falloff::linear: {
             const T x = length_robust(q);
             if (!(x < T(1))) return {T(0), {}};
-            return {T(1) - x, x > T(0) ? q * (T(-1) / x) : vec3<T>{}};
+            return {T(1) - x, x > T(0) ? q / (-x) : vec3<T>{}};  // (q * (-1 / x) overflows for subnormal x)
         }
         case falloff::constant:
             return {length_robust(q) < T(1) ? T(1) : T(0), {}};

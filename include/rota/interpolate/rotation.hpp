@@ -127,6 +127,9 @@ template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_no_flip(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q1) && detail::unit_or_not_finite(q2),
                 "rota::slerp_no_flip: q1 or q2 is not unit");
+    // (a test, not left to the arithmetic: under -ffast-math slerp_arc's antipodal test can take NaN
+    // input to the finite z-axis arc)
+    if (!is_finite(q1) || !is_finite(q2) || detail::is_nan(t)) return detail::all_nan<quat<T>>();
     if constexpr (detail::has_slerp_kernel<T>::value) {
         // On q1's side (d > 0, the same d the kernel's flip reads, so it cannot flip) the kernel's
         // short arc is this arc; d <= 0 is left to the arc.

@@ -50,9 +50,9 @@ template <class T>
 // with assertions off). The zero axis gives the identity.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> from_axis_angle(const vec3<T>& unit_axis, T angle) noexcept {
+    if (!is_finite(unit_axis)) return detail::all_nan<quat<T>>();
     if (unit_axis == vec3<T>{}) return {};
     ROTA_ASSERT(detail::unit_or_not_finite(unit_axis), "rota::from_axis_angle: the axis is not a unit vector");
-    if (!is_finite(unit_axis)) return detail::all_nan<quat<T>>();
     const T half = angle / T(2);
     return quat<T>::from_parts(unit_axis * std::sin(half), std::cos(half));
 }
@@ -73,9 +73,9 @@ template <class T>
 // value, which is not a rotation). The zero axis gives the identity; NaN or Inf gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const vec3<T>& unit_axis, T angle) noexcept {
+    if (!is_finite(unit_axis)) return detail::all_nan<mat3<T>>();
     if (unit_axis == vec3<T>{}) return {};
     ROTA_ASSERT(detail::unit_or_not_finite(unit_axis), "rota::to_mat3(axis, angle): the axis is not a unit vector");
-    if (!is_finite(unit_axis)) return detail::all_nan<mat3<T>>();
     const vec3<T> n = unit_axis;
     const T s = std::sin(angle), v = detail::versine(angle);
     const vec3<T> sn = n * s;
@@ -98,9 +98,9 @@ template <class T>
 // Precondition: |unit_axis| = 1 (ROTA_ASSERT). The zero axis leaves v as it is; NaN or Inf gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> rotate(const vec3<T>& unit_axis, T angle, const vec3<T>& v) noexcept {
+    if (!is_finite(unit_axis)) return detail::all_nan<vec3<T>>();
     if (unit_axis == vec3<T>{}) return v;
     ROTA_ASSERT(detail::unit_or_not_finite(unit_axis), "rota::rotate(axis, angle, v): the axis is not a unit vector");
-    if (!is_finite(unit_axis)) return detail::all_nan<vec3<T>>();
     return std::cos(angle) * v + std::sin(angle) * cross(unit_axis, v) +
            (detail::versine(angle) * dot(unit_axis, v)) * unit_axis;
 }

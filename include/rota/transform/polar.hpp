@@ -299,8 +299,13 @@ template <class T>
     const mat3<T> m = largest > T(0) && detail::is_finite(largest) ? m_in / largest : m_in;
     vec3<T> x = normalize(m.col[0]);
     if (x == vec3<T>{}) x = {T(1), T(0), T(0)};
-    // The part of c perpendicular to x, projected twice; zero when c is in span(x) within rounding.
-    const auto perpendicular = [&x](const vec3<T>& c) {
+    // The part of c perpendicular to x, projected twice (on c / max|c_i|, so that a column far smaller
+    // than the others is not projected among subnormal products); zero when c is in span(x) within
+    // rounding.
+    const auto perpendicular = [&x](const vec3<T>& c_in) {
+        const T c_largest = detail::max_abs_component(c_in, detail::indices<vec3<T>>{});
+        if (!(c_largest > T(0))) return vec3<T>{};
+        const vec3<T> c = c_in / c_largest;
         vec3<T> r = c - dot(x, c) * x;
         r = r - dot(x, r) * x;
         return detail::length_robust(r) <= T(16) * epsilon<T> * detail::length_robust(c) ? vec3<T>{} : normalize(r);

@@ -43,14 +43,15 @@ namespace detail {
 template <class T>
 struct ball_ratios {
     T to_radius, from_radius;
+    T largest, k;  // m and k, for the rim point (p / m) (r / k)
 };
 template <class T>
 [[nodiscard]] ROTA_FUNC ball_ratios<T> ball_ratios_of(const vec2<T>& p, T radius) noexcept {
     const T ax = abs(p.x), ay = abs(p.y);
     const T m = ax > ay ? ax : ay;
-    if (m == T(0)) return {T(0), std::numeric_limits<T>::infinity()};
+    if (m == T(0)) return {T(0), std::numeric_limits<T>::infinity(), T(0), T(1)};
     const T k = std::sqrt(square(ax / m) + square(ay / m));
-    return {k * (m / radius), (radius / m) / k};
+    return {k * (m / radius), (radius / m) / k, m, k};
 }
 }  // namespace detail
 
@@ -81,7 +82,11 @@ template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> arcball_point(const vec2<T>& p, detail::non_deduced_t<T> radius = T(1)) noexcept {
     if (!(radius > T(0) && detail::is_finite(radius) && is_finite(p))) return detail::all_nan<vec3<T>>();
     const detail::ball_ratios<T> k = detail::ball_ratios_of(p, T(radius));
-    if (k.to_radius > T(1)) return {p.x * k.from_radius, p.y * k.from_radius, T(0)};
+    if (k.to_radius > T(1)) {
+        // r p / |p| as (p / m) (r / k): no factor underflows unless the exact component does.
+        const T s = radius / k.k;
+        return {(p.x / k.largest) * s, (p.y / k.largest) * s, T(0)};
+    }
     return {p.x, p.y, radius * std::sqrt((T(1) - k.to_radius) * (T(1) + k.to_radius))};
 }
 
@@ -123,9 +128,12 @@ template <class T>
     const vec3<T> a = normalize(axis);
     if (a == vec3<T>{}) return normalize(v);
     if (!is_finite(v)) return detail::all_nan<vec3<T>>();
-    vec3<T> r = v - a * dot(a, v);
+    // On v / max|v_i| (the same direction): no product below is subnormal.
+    const T largest = detail::max_abs_component(v, detail::indices<vec3<T>>{});
+    const vec3<T> u = largest > T(0) ? v / largest : v;
+    vec3<T> r = u - a * dot(a, u);
     r = r - a * dot(a, r);
-    if (!(detail::length_robust(r) > T(16) * epsilon<T> * detail::length_robust(v))) {
+    if (!(detail::length_robust(r) > T(16) * epsilon<T> * detail::length_robust(u))) {
         const vec3<T> p = normalize(vec3<T>{-a.y, a.x, T(0)});
         return p == vec3<T>{} ? vec3<T>{T(1), T(0), T(0)} : p;
     }
