@@ -10,7 +10,7 @@
 // less than pi long). Exactly antiparallel directions have no unique short arc: every function here
 // then turns about the axis p = any_perpendicular(from) (core/vec.hpp), through p x from: the path of
 // rotation_between(from, -from) (rotation/axis_angle.hpp). NaN in any argument gives NaN components.
-//   slerp(u, v, t)                     the lecture's SLERP (Shoemake 1985) on the unit sphere S^2
+//   slerp(u, v, t)                     SLERP (Shoemake 1985; docs/lecture.md) on the unit sphere S^2
 //                                      instead of S^3: constant angular speed, exact ends.
 //   rotate_towards(from, to, step)     from turned toward `to` by at most `step` radians along the
 //                                      short arc, exactly `to` when it is closer (Unity's
@@ -60,7 +60,7 @@ template <class T>
 
 // Spherical linear interpolation of unit directions: the point at the fraction t of the short great
 // arc from u to v, moving at constant angular speed (Shoemake, "Animating Rotation with Quaternion
-// Curves", SIGGRAPH 1985, on S^2; the lecture's SLERP): cos(t theta) u + sin(t theta) e, theta the
+// Curves", SIGGRAPH 1985, on S^2; the SLERP of docs/lecture.md): cos(t theta) u + sin(t theta) e, theta the
 // angle between u and v and e the unit tangent at u toward v (detail::arc_between), equal to
 // sin((1 - t) theta) / sin(theta) u + sin(t theta) / sin(theta) v without the division.
 //   - exactly u at t = 0 and exactly v at t = 1; the angle from u is t theta to a few ulps;
