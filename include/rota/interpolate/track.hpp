@@ -36,7 +36,6 @@
 // the one before) by cubic_spline_keys.
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
 #include <type_traits>
 
@@ -142,8 +141,16 @@ template <class V>
     const std::size_t n = tr.count;
     if (!(t > tr.times[0])) return cubic ? detail::finish(value(0)) : value(0);
     if (!(t < tr.times[n - 1])) return cubic ? detail::finish(value(n - 1)) : value(n - 1);
-    // The last key at or before t: t_k <= t < t_{k+1} (upper_bound on [t_1, t_{n-1})).
-    const std::size_t k = static_cast<std::size_t>(std::upper_bound(tr.times + 1, tr.times + n - 1, t) - tr.times) - 1;
+    // The last key at or before t: t_k <= t < t_{k+1}, by bisection on [0, n - 1) (t_0 < t < t_{n-1}
+    // here; written out rather than std::upper_bound so that device code can call it).
+    std::size_t k = 0, past = n - 1;  // t_k <= t < t_past
+    while (past - k > 1) {
+        const std::size_t mid = k + (past - k) / 2;
+        if (tr.times[mid] <= t)
+            k = mid;
+        else
+            past = mid;
+    }
     const T t0 = tr.times[k], t1 = tr.times[k + 1], duration = t1 - t0;
     ROTA_ASSERT(t0 <= t1, "rota::sample: key times decrease or are NaN");
     if (!(duration > T(0))) return value(k);  // only for decreasing or NaN times
