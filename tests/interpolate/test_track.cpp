@@ -21,6 +21,11 @@ using rota_test::max_error;
 using rota_test::rng;
 
 namespace {
+// The vector tangents are constexpr: (5 - 0) / (3 - 0) at the middle key.
+constexpr double cx_times[3] = {0, 1, 3}, cx_values[3] = {0, 1, 5};
+static_assert(kochanek_bartels_tangents(cx_times, cx_values, 3, 1).in > 1.666 &&
+              kochanek_bartels_tangents(cx_times, cx_values, 3, 1).in < 1.667);
+
 using vld = vec3<long double>;
 using qld = quat<long double>;
 

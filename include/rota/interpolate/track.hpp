@@ -180,9 +180,9 @@ template <class V>
 // zero tangents. Precondition: k < n and non-null arrays (ROTA_ASSERT; with assertions off, zero
 // tangents).
 template <class V, class T>
-[[nodiscard]] ROTA_FUNC hermite_tangents<V> kochanek_bartels_tangents(const T* times, const V* values, std::size_t n,
-                                                                      std::size_t k,
-                                                                      tcb_parameters<T> p = {}) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr hermite_tangents<V> kochanek_bartels_tangents(const T* times, const V* values,
+                                                                                std::size_t n, std::size_t k,
+                                                                                tcb_parameters<T> p = {}) noexcept {
     ROTA_ASSERT(k < n && times != nullptr && values != nullptr, "rota::kochanek_bartels_tangents: no key k");
     if (!(k < n) || times == nullptr || values == nullptr || n < 2) return {};
     const std::size_t first = k > 0 ? k - 1 : k, last = k + 1 < n ? k + 1 : k;
