@@ -72,8 +72,12 @@ rota_add_test(interop/glm_wxyz LIBS glm::glm)
 rota_add_test(interop/glm_ctor_init LIBS glm::glm)
 rota_add_test(interop/eigen LIBS Eigen3::Eigen)
 rota_add_test(batch)
-# batch.hpp's explicit AVX2 path is compiled only for AVX2 + FMA targets (the presets build for the
-# baseline x86-64): build its tests a second time for x86-64-v3 when this machine can run them.
+# The batch kernels are checked as users run them: optimised (at -O0 their vector code is ~50x
+# slower, and every level runs the whole file).
+target_compile_options(test_batch PRIVATE -O2)
+# test_batch runs every level the machine supports through the run-time dispatch from a baseline
+# build; build it a second time for AVX2 + FMA as a translation unit (the level then compiled in,
+# FP_FAST_FMA set) when this machine can run it.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mfma" ROTA_CXX_HAS_AVX2_FLAGS)
 if(ROTA_CXX_HAS_AVX2_FLAGS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING)
@@ -82,7 +86,7 @@ if(ROTA_CXX_HAS_AVX2_FLAGS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND
   if(rota_avx2_compiles AND rota_avx2_runs EQUAL 0)
     add_executable(test_batch_avx2 test_batch.cpp)
     target_link_libraries(test_batch_avx2 PRIVATE rota_test_main)
-    target_compile_options(test_batch_avx2 PRIVATE -mavx2 -mfma)
+    target_compile_options(test_batch_avx2 PRIVATE -O2 -mavx2 -mfma)
     target_compile_definitions(test_batch_avx2 PRIVATE ROTA_TEST_EXPECT_AVX2)
     add_test(NAME batch_avx2 COMMAND test_batch_avx2)
   else()

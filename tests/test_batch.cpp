@@ -27,27 +27,49 @@ constexpr L u = rota_test::unit_roundoff<T>;
 template <class T>
 constexpr std::size_t block = detail::batch_vectorised<T> ? detail::batch_lanes<T> : 8;
 
-// The explicit SIMD path's register width and its largest group of registers (1 and block
-// without it), whose edges the sizes below straddle.
-#if ROTA_SIMD_AVX2
+// The register width of the active level and its largest group of registers (1 and block at the
+// portable level), whose edges the sizes below straddle.
 template <class T>
-constexpr std::size_t simd_width = [] {
-    if constexpr (detail::batch_vectorised<T>)
-        return detail::simd_of<T>::lanes;
-    else
-        return std::size_t(1);
-}();
+std::size_t level_width() {
+    switch (batch::active_level()) {
+        case batch::level::avx512:
+            return detail::register_width<batch::level::avx512, T>;
+        case batch::level::avx2:
+            return detail::register_width<batch::level::avx2, T>;
+        case batch::level::sse2:
+        case batch::level::neon:
+            return detail::register_width<batch::level::sse2, T>;
+        default:
+            return 0;
+    }
+}
+// 1 where the level runs T on the portable loops.
 template <class T>
-constexpr std::size_t simd_group = detail::batch_vectorised<T> ? simd_width<T>* detail::batch_simd_registers : block<T>;
-#else
+std::size_t simd_width() {
+    return level_width<T>() >= 4 ? level_width<T>() : 1;
+}
 template <class T>
-constexpr std::size_t simd_width = 1;
-template <class T>
-constexpr std::size_t simd_group = block<T>;
-#endif
+std::size_t simd_group() {
+    const std::size_t w = simd_width<T>();
+    return w >= 4 ? w * detail::batch_simd_registers : block<T>;
+}
+
+// Runs f at every level this CPU supports (batch::force_level), naming the level in failures.
+template <class F>
+void for_each_level(F f) {
+    for (const batch::level l :
+         {batch::level::portable, batch::level::sse2, batch::level::neon, batch::level::avx2, batch::level::avx512}) {
+        batch::force_level(l);
+        if (batch::active_level() != l) continue;  // not supported here (lowered): done at a lower level
+        const std::string level = batch::level_name(l);
+        CAPTURE(level);
+        f();
+    }
+    batch::reset_level();
+}
 
 #ifdef ROTA_TEST_EXPECT_AVX2
-static_assert(ROTA_SIMD_AVX2 == 1, "this build of the tests must exercise batch.hpp's AVX2 path");
+static_assert(ROTA_SIMD_AVX2 == 1, "this build of the tests must be compiled for AVX2 (-mavx2 -mfma)");
 #endif
 
 template <class T>
@@ -146,122 +168,133 @@ void check_slerp(const quat<T>* a, const quat<T>* b, const T* t, const quat<T>* 
 
 TEST_CASE_TEMPLATE("batch::slerp equals slerp within its bound for every n around the block size", T,
                    ROTA_TEST_SCALARS) {
-    rng g(701);
-    const std::size_t k = block<T>, w = simd_width<T>, r = simd_group<T>;
-    for (const std::size_t n : {std::size_t(0), std::size_t(1), w - 1 + (w == 1), w, w + 1, k - 1, k, k + 1, 2 * k + 3,
-                                r - 1, r, r + 1, r + w, 2 * r + w + 1, std::size_t(1000)}) {
-        CAPTURE(n);
-        const slerp_case<T> c = random_pairs<T>(g, n);
-        std::vector<quat<T>> out(n, quat<T>{nan_v<T>(), nan_v<T>(), nan_v<T>(), nan_v<T>()});
-        batch::slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n);
-        check_slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n);
-    }
-    // n = 0 touches nothing: null pointers are fine
-    const quat<T>* none = nullptr;
-    quat<T>* none_out = nullptr;
-    batch::slerp(none, none, static_cast<const T*>(nullptr), none_out, 0);
-    batch::slerp(none, none, T(0.5), none_out, 0);
+    for_each_level([&] {
+        rng g(701);
+        const std::size_t k = block<T>, w = simd_width<T>(), r = simd_group<T>();
+        for (const std::size_t n : {std::size_t(0), std::size_t(1), w - 1 + (w == 1), w, w + 1, k - 1, k, k + 1,
+                                    2 * k + 3, r - 1, r, r + 1, r + w, 2 * r + w + 1, std::size_t(1000)}) {
+            CAPTURE(n);
+            const slerp_case<T> c = random_pairs<T>(g, n);
+            std::vector<quat<T>> out(n, quat<T>{nan_v<T>(), nan_v<T>(), nan_v<T>(), nan_v<T>()});
+            batch::slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n);
+            check_slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n);
+        }
+        // n = 0 touches nothing: null pointers are fine
+        const quat<T>* none = nullptr;
+        quat<T>* none_out = nullptr;
+        batch::slerp(none, none, static_cast<const T*>(nullptr), none_out, 0);
+        batch::slerp(none, none, T(0.5), none_out, 0);
+    });
 }
 
 TEST_CASE_TEMPLATE("batch::slerp on 10^5 random pairs: the scalar bound, and the ends exact", T, float, double) {
-    rng g(702);
-    const std::size_t n = 100003;  // not a multiple of the block
-    slerp_case<T> c = random_pairs<T>(g, n);
-    for (std::size_t i = 0; i < n; i += 97) c.t[i] = T(i % 2);  // t = 0 and t = 1 exactly
-    std::vector<quat<T>> out(n);
-    batch::slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n);
-    check_slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n);
-    // the kernel's ends are exact, as the scalar slerp's: a at t = 0, +-b at t = 1
-    std::size_t inexact_ends = 0;
-    for (std::size_t i = 0; i < n; i += 97) {
-        const quat<T> want = c.t[i] == T(0) ? c.a[i] : (dot(c.a[i], c.b[i]) < T(0) ? -c.b[i] : c.b[i]);
-        if (!(out[i] == want)) ++inexact_ends;
-    }
-    CHECK(inexact_ends == 0);
+    for_each_level([&] {
+        rng g(702);
+        const std::size_t n = 100003;  // not a multiple of the block
+        slerp_case<T> c = random_pairs<T>(g, n);
+        for (std::size_t i = 0; i < n; i += 97) c.t[i] = T(i % 2);  // t = 0 and t = 1 exactly
+        std::vector<quat<T>> out(n);
+        batch::slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n);
+        check_slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n);
+        // the kernel's ends are exact, as the scalar slerp's: a at t = 0, +-b at t = 1
+        std::size_t inexact_ends = 0;
+        for (std::size_t i = 0; i < n; i += 97) {
+            const quat<T> want = c.t[i] == T(0) ? c.a[i] : (dot(c.a[i], c.b[i]) < T(0) ? -c.b[i] : c.b[i]);
+            if (!(out[i] == want)) ++inexact_ends;
+        }
+        CHECK(inexact_ends == 0);
+    });
 }
 
 TEST_CASE_TEMPLATE("batch::slerp: any alignment and in place (out == a, out == b)", T, ROTA_TEST_SCALARS) {
-    rng g(703);
-    // a short array, and one long enough for the SIMD path's alignment peel (n >= 4096)
-    for (const std::size_t n : {3 * block<T> + 5, std::size_t(4096) + 2 * block<T> + 3}) {
-        CAPTURE(n);
-        const slerp_case<T> c = random_pairs<T>(g, n + 3);
-        std::vector<quat<T>> reference(n);
-        batch::slerp(c.a.data(), c.b.data(), c.t.data(), reference.data(), n);
-        // every pointer shifted by 1, 2, 3 elements (4-byte steps for t): none on a 32-byte boundary
-        // in common with the others
-        for (std::size_t shift = 1; shift <= 3; ++shift) {
-            CAPTURE(shift);
-            std::vector<quat<T>> a(c.a.begin(), c.a.end()), b(c.b.begin(), c.b.end()), out(n + 3);
-            std::vector<T> t(c.t.begin(), c.t.end());
-            for (std::size_t i = n; i-- > 0;) {  // move the data up by shift
-                a[i + shift] = c.a[i];
-                b[i + (shift + 1) % 4] = c.b[i];
-                t[i + 4 - shift] = c.t[i];
+    for_each_level([&] {
+        rng g(703);
+        // a short array, and one long enough for the SIMD path's alignment peel (n >= 4096)
+        for (const std::size_t n : {3 * block<T> + 5, std::size_t(4096) + 2 * block<T> + 3}) {
+            CAPTURE(n);
+            const slerp_case<T> c = random_pairs<T>(g, n + 3);
+            std::vector<quat<T>> reference(n);
+            batch::slerp(c.a.data(), c.b.data(), c.t.data(), reference.data(), n);
+            // every pointer shifted by 1, 2, 3 elements (4-byte steps for t): none on a 32-byte boundary
+            // in common with the others
+            for (std::size_t shift = 1; shift <= 3; ++shift) {
+                CAPTURE(shift);
+                std::vector<quat<T>> a(c.a.begin(), c.a.end()), b(c.b.begin(), c.b.end()), out(n + 3);
+                std::vector<T> t(c.t.begin(), c.t.end());
+                for (std::size_t i = n; i-- > 0;) {  // move the data up by shift
+                    a[i + shift] = c.a[i];
+                    b[i + (shift + 1) % 4] = c.b[i];
+                    t[i + 4 - shift] = c.t[i];
+                }
+                batch::slerp(a.data() + shift, b.data() + (shift + 1) % 4, t.data() + 4 - shift, out.data() + 4 - shift,
+                             n);
+                std::size_t mismatches = 0;
+                for (std::size_t i = 0; i < n; ++i)
+                    if (!same(out[i + 4 - shift], reference[i])) ++mismatches;
+                CHECK(mismatches == 0);  // the same code on the same values: alignment changes nothing
             }
-            batch::slerp(a.data() + shift, b.data() + (shift + 1) % 4, t.data() + 4 - shift, out.data() + 4 - shift, n);
+            // in place: the results equal the out-of-place ones
+            std::vector<quat<T>> a = c.a, b = c.b;
+            batch::slerp(a.data(), c.b.data(), c.t.data(), a.data(), n);
+            batch::slerp(c.a.data(), b.data(), c.t.data(), b.data(), n);
             std::size_t mismatches = 0;
-            for (std::size_t i = 0; i < n; ++i)
-                if (!same(out[i + 4 - shift], reference[i])) ++mismatches;
-            CHECK(mismatches == 0);  // the same code on the same values: alignment changes nothing
+            for (std::size_t i = 0; i < n; ++i) mismatches += !same(a[i], reference[i]) + !same(b[i], reference[i]);
+            CHECK(mismatches == 0);
         }
-        // in place: the results equal the out-of-place ones
-        std::vector<quat<T>> a = c.a, b = c.b;
-        batch::slerp(a.data(), c.b.data(), c.t.data(), a.data(), n);
-        batch::slerp(c.a.data(), b.data(), c.t.data(), b.data(), n);
-        std::size_t mismatches = 0;
-        for (std::size_t i = 0; i < n; ++i) mismatches += !same(a[i], reference[i]) + !same(b[i], reference[i]);
-        CHECK(mismatches == 0);
-    }
+    });
 }
 
 TEST_CASE_TEMPLATE("batch::slerp: NaN, infinite and out-of-range lanes go the scalar way, the others are unharmed", T,
                    ROTA_TEST_SCALARS) {
-    rng g(704);
-    const std::size_t n = 4 * block<T> + 3 * simd_group<T> + 7;
-    slerp_case<T> c = random_pairs<T>(g, n);
-    const T inf = std::numeric_limits<T>::infinity();
-    c.t[n - simd_group<T> - 2] = T(1) + std::numeric_limits<T>::epsilon();  // just outside
-    c.t[1] = T(-0.5);                                                       // extrapolation on the libm path
-    c.t[2] = T(1.5);
-    c.t[3] = nan_v<T>();
-    c.t[block<T>] = inf;
-    c.t[block<T> + 1] = -inf;
-    c.a[5].y = nan_v<T>();
-    c.b[block<T> + 2].w = nan_v<T>();
-    c.a[n - 1] = {0, 0, 0, 0};  // not unit: finite in, finite out, as the scalar kernel gives
-    std::vector<quat<T>> out(n);
-    batch::slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n - 1);
-    check_slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n - 1);
-    CHECK(std::isnan(out[3].x));
-    CHECK(std::isnan(out[5].w));
-    CHECK(std::isnan(out[block<T> + 2].x));
-    batch::slerp(c.a.data() + n - 1, c.b.data() + n - 1, c.t.data() + n - 1, out.data() + n - 1, 1);
-    CHECK(is_finite(out[n - 1]));
-    // The same formula as the scalar kernel's, up to rounding (the SIMD path evaluates V by Horner's
-    // rule, the scalar one by Estrin's). With a = 0 both are wb b for the unit b: each within the
-    // kernel's estimate 18u |wb b_i| + u per component of the exact value (|wb| <= 1), so their
-    // difference has a norm below 2 (18u + 2u) = 40u.
-    quat<T> scalar;
-    CHECK(rota_test::asserts_during([&] { scalar = slerp(c.a[n - 1], c.b[n - 1], c.t[n - 1]); }) == 1);
-    CHECK(ld(length(out[n - 1] - scalar)) <= 40 * u<T>);
+    for_each_level([&] {
+        rng g(704);
+        const std::size_t n = 4 * block<T> + 3 * simd_group<T>() + 7;
+        slerp_case<T> c = random_pairs<T>(g, n);
+        const T inf = std::numeric_limits<T>::infinity();
+        c.t[n - simd_group<T>() - 2] = T(1) + std::numeric_limits<T>::epsilon();  // just outside
+        c.t[1] = T(-0.5);                                                         // extrapolation on the libm path
+        c.t[2] = T(1.5);
+        c.t[3] = nan_v<T>();
+        c.t[block<T>] = inf;
+        c.t[block<T> + 1] = -inf;
+        c.a[5].y = nan_v<T>();
+        c.b[block<T> + 2].w = nan_v<T>();
+        c.a[n - 1] = {0, 0, 0, 0};  // not unit: finite in, finite out, as the scalar kernel gives
+        std::vector<quat<T>> out(n);
+        batch::slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n - 1);
+        check_slerp(c.a.data(), c.b.data(), c.t.data(), out.data(), n - 1);
+        CHECK(std::isnan(out[3].x));
+        CHECK(std::isnan(out[5].w));
+        CHECK(std::isnan(out[block<T> + 2].x));
+        batch::slerp(c.a.data() + n - 1, c.b.data() + n - 1, c.t.data() + n - 1, out.data() + n - 1, 1);
+        CHECK(is_finite(out[n - 1]));
+        // The same formula as the scalar kernel's, up to rounding (the SIMD path evaluates V by Horner's
+        // rule, the scalar one by Estrin's). With a = 0 both are wb b for the unit b: each within the
+        // kernel's estimate 18u |wb b_i| + u per component of the exact value (|wb| <= 1), so their
+        // difference has a norm below 2 (18u + 2u) = 40u.
+        quat<T> scalar;
+        CHECK(rota_test::asserts_during([&] { scalar = slerp(c.a[n - 1], c.b[n - 1], c.t[n - 1]); }) == 1);
+        CHECK(ld(length(out[n - 1] - scalar)) <= 40 * u<T>);
+    });
 }
 
 TEST_CASE_TEMPLATE("batch::slerp with one t for every pair", T, ROTA_TEST_SCALARS) {
-    rng g(705);
-    const std::size_t n = 2 * block<T> + 1;
-    const slerp_case<T> c = random_pairs<T>(g, n);
-    for (const T t : {T(0), T(0.25), T(0.5), T(1), T(-0.5), T(2), nan_v<T>()}) {
-        CAPTURE(t);
-        std::vector<quat<T>> out(n), in_place = c.a;
-        const std::vector<T> ts(n, t);
-        batch::slerp(c.a.data(), c.b.data(), t, out.data(), n);
-        check_slerp(c.a.data(), c.b.data(), ts.data(), out.data(), n);
-        batch::slerp(in_place.data(), c.b.data(), t, in_place.data(), n);
-        std::size_t mismatches = 0;
-        for (std::size_t i = 0; i < n; ++i) mismatches += !same(in_place[i], out[i]);
-        CHECK(mismatches == 0);
-    }
+    for_each_level([&] {
+        rng g(705);
+        const std::size_t n = 2 * block<T> + 1;
+        const slerp_case<T> c = random_pairs<T>(g, n);
+        for (const T t : {T(0), T(0.25), T(0.5), T(1), T(-0.5), T(2), nan_v<T>()}) {
+            CAPTURE(t);
+            std::vector<quat<T>> out(n), in_place = c.a;
+            const std::vector<T> ts(n, t);
+            batch::slerp(c.a.data(), c.b.data(), t, out.data(), n);
+            check_slerp(c.a.data(), c.b.data(), ts.data(), out.data(), n);
+            batch::slerp(in_place.data(), c.b.data(), t, in_place.data(), n);
+            std::size_t mismatches = 0;
+            for (std::size_t i = 0; i < n; ++i) mismatches += !same(in_place[i], out[i]);
+            CHECK(mismatches == 0);
+        }
+    });
 }
 
 // ---- polar ---------------------------------------------------------------------------------------
@@ -303,7 +336,12 @@ void check_polar_lane(const mat3<T>& m, const polar_result<T>& p, polar_worst& w
     const polar_result<T> s = polar(m);
     mat3<T> x0, c0;
     T det;
-    if (!detail::batch_vectorised<T> || !detail::polar_newton_prepare(m, x0, c0, det)) {
+    // The active level decides as the batch does: with Kahan's minors where it has FMA.
+    const batch::level l = batch::active_level();
+    const bool newton = l == batch::level::avx2 || l == batch::level::avx512
+                            ? detail::polar_newton_prepare<T, true>(m, x0, c0, det)
+                            : detail::polar_newton_prepare(m, x0, c0, det);
+    if (!detail::batch_vectorised<T> || !newton) {
         // the scalar path exactly (polar_svd, as polar() does)
         w.fallback_mismatches += !same(p, s);
         return;
@@ -367,54 +405,60 @@ std::vector<mat3<T>> polar_inputs(rng& g, std::size_t n) {
 
 TEST_CASE_TEMPLATE("batch::polar equals polar within its bounds for every n around the block size", T,
                    ROTA_TEST_SCALARS) {
-    rng g(711);
-    const std::size_t k = block<T>;
-    for (const std::size_t n : {std::size_t(0), std::size_t(1), k - 1, k, k + 1, 2 * k + 3, std::size_t(500)}) {
-        CAPTURE(n);
-        const std::vector<mat3<T>> m = polar_inputs<T>(g, n);
-        std::vector<polar_result<T>> out(n);
-        batch::polar(m.data(), out.data(), n);
-        check_polar(m, out, n);
-    }
-    batch::polar(static_cast<const mat3<T>*>(nullptr), static_cast<polar_result<T>*>(nullptr), 0);
+    for_each_level([&] {
+        rng g(711);
+        const std::size_t k = block<T>;
+        for (const std::size_t n : {std::size_t(0), std::size_t(1), k - 1, k, k + 1, 2 * k + 3, std::size_t(500)}) {
+            CAPTURE(n);
+            const std::vector<mat3<T>> m = polar_inputs<T>(g, n);
+            std::vector<polar_result<T>> out(n);
+            batch::polar(m.data(), out.data(), n);
+            check_polar(m, out, n);
+        }
+        batch::polar(static_cast<const mat3<T>*>(nullptr), static_cast<polar_result<T>*>(nullptr), 0);
+    });
 }
 
 TEST_CASE_TEMPLATE("batch::polar on 3 10^4 matrices (random, kappa <= 1e3, near-rotations), any alignment", T, float,
                    double) {
-    rng g(712);
-    const std::size_t n = 30001;
-    const std::vector<mat3<T>> m = polar_inputs<T>(g, n + 1);
-    std::vector<polar_result<T>> out(n + 1);
-    batch::polar(m.data() + 1, out.data(), n);  // m + 1: 36 or 72 bytes off m's start
-    const std::vector<mat3<T>> shifted(m.begin() + 1, m.end());
-    check_polar(shifted, out, n);
-    std::vector<polar_result<T>> again(n + 1);
-    batch::polar(m.data() + 1, again.data() + 1, n);
-    std::size_t mismatches = 0;
-    for (std::size_t i = 0; i < n; ++i) mismatches += !same(again[i + 1], out[i]);
-    CHECK(mismatches == 0);
+    for_each_level([&] {
+        rng g(712);
+        const std::size_t n = 30001;
+        const std::vector<mat3<T>> m = polar_inputs<T>(g, n + 1);
+        std::vector<polar_result<T>> out(n + 1);
+        batch::polar(m.data() + 1, out.data(), n);  // m + 1: 36 or 72 bytes off m's start
+        const std::vector<mat3<T>> shifted(m.begin() + 1, m.end());
+        check_polar(shifted, out, n);
+        std::vector<polar_result<T>> again(n + 1);
+        batch::polar(m.data() + 1, again.data() + 1, n);
+        std::size_t mismatches = 0;
+        for (std::size_t i = 0; i < n; ++i) mismatches += !same(again[i + 1], out[i]);
+        CHECK(mismatches == 0);
+    });
 }
 
 TEST_CASE_TEMPLATE("batch::polar: singular, numerically singular, zero and non-finite lanes take polar's SVD path", T,
                    ROTA_TEST_SCALARS) {
-    rng g(713);
-    const std::size_t n = 3 * block<T> + 2;
-    std::vector<mat3<T>> m = polar_inputs<T>(g, n);
-    const T inf = std::numeric_limits<T>::infinity();
-    m[0] = mat3<T>::zero();
-    m[2].col[2] = m[2].col[0] * T(2);  // rank 2, exactly
-    m[3](1, 1) = nan_v<T>();
-    m[block<T>](0, 0) = nan_v<T>();  // NaN in m(0, 0), the start of the max search
-    m[block<T> + 1](2, 0) = inf;
-    m[block<T> + 2] = rotation_times_stretch<T>(g, {1, 0.5L, rota_test::eps<T> * 10});  // numerically singular
-    m[n - 1] = outer(g.vec3_in(T(-1), T(1)), g.vec3_in(T(-1), T(1)));                   // rank 1
-    std::vector<polar_result<T>> out(n);
-    batch::polar(m.data(), out.data(), n);
-    check_polar(m, out, n, false);
-    CHECK(std::isnan(out[3].rotation(0, 0)));
-    CHECK(std::isnan(out[block<T>].stretch(2, 2)));
-    CHECK(std::isnan(out[block<T> + 1].sign));
-    CHECK(out[0].sign == T(1));
+    for_each_level([&] {
+        rng g(713);
+        const std::size_t n = 3 * block<T> + 2;
+        std::vector<mat3<T>> m = polar_inputs<T>(g, n);
+        const T inf = std::numeric_limits<T>::infinity();
+        m[0] = mat3<T>::zero();
+        m[2].col[2] = m[2].col[0] * T(2);  // rank 2, exactly
+        m[3](1, 1) = nan_v<T>();
+        m[block<T>](0, 0) = nan_v<T>();  // NaN in m(0, 0), the start of the max search
+        m[block<T> + 1](2, 0) = inf;
+        m[block<T> + 2] = rotation_times_stretch<T>(g, {1, 0.5L, rota_test::eps<T> * 10});  // numerically singular
+        m[n - 1] = outer(g.vec3_in(T(-1), T(1)), g.vec3_in(T(-1), T(1)));                   // rank 1
+        std::vector<polar_result<T>> out(n);
+        batch::polar(m.data(), out.data(), n);
+        check_polar(m, out, n, false);
+        CHECK(std::isnan(out[3].rotation(0, 0)));
+        CHECK(std::isnan(out[block<T>].stretch(2, 2)));
+        CHECK(std::isnan(out[block<T> + 1].sign));
+        CHECK(out[0].sign == T(1));
+    });
 }
 
 }  // namespace

@@ -45,6 +45,24 @@
 #endif
 #endif
 
+// Out of line even where the caller is flattened: the batch kernels' scalar fallbacks, which must
+// give the scalar functions' bits and not be recompiled (with FMA contraction) inside an AVX2 or
+// AVX-512 caller.
+#if defined(__GNUC__)
+#define ROTA_NOINLINE ROTA_FUNC __attribute__((noinline))
+#else
+#define ROTA_NOINLINE ROTA_FUNC
+#endif
+
+// The same for a lambda ([&](auto x) ROTA_KERNEL_LAMBDA { ... }): clang's flatten inlines only the
+// calls written in the flattened function itself, so the batch kernels' chains are always_inline
+// all the way down.
+#if defined(__GNUC__)
+#define ROTA_KERNEL_LAMBDA __attribute__((always_inline))
+#else
+#define ROTA_KERNEL_LAMBDA
+#endif
+
 #ifndef ROTA_KERNEL
 #if defined(__GNUC__)
 #define ROTA_KERNEL ROTA_FUNC __attribute__((always_inline))

@@ -574,7 +574,7 @@ TEST_CASE_TEMPLATE("accurate 2x2 minors: Kahan's and Dekker's a d - b c to a few
     CHECK(dispatch <= 1);
     // Dekker's products assume no FP contraction, which an FMA target in GNU mode applies; rota
     // only uses them on targets without fast FMA (accurate_minor), so they are checked there.
-    if (!(detail::fast_fma_float || detail::fast_fma_double || detail::fast_fma_long_double)) {
+    if (!(detail::fast_fma<float> || detail::fast_fma<double> || detail::fast_fma<long double>)) {
         CHECK(dekker <= 1);
         CHECK(between <= 1);
     }

@@ -72,7 +72,7 @@ template <class Q>
     return mul_add(a.x, b.x, a.y * b.y) + mul_add(a.z, b.z, a.w * b.w);
 }
 template <class Q, class L>
-[[nodiscard]] ROTA_FUNC constexpr Q flip4(const Q& b, L d) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr Q flip4(const Q& b, const L& d) noexcept {
     return {flip_sign_where_negative(b.x, d), flip_sign_where_negative(b.y, d), flip_sign_where_negative(b.z, d),
             flip_sign_where_negative(b.w, d)};
 }
@@ -82,7 +82,7 @@ template <class Q>
     return mul_add(mx, mx, my * my) + mul_add(mz, mz, mw * mw);
 }
 template <class Q, class L>
-[[nodiscard]] ROTA_FUNC constexpr Q combine4(L wa, const Q& a, L wb, const Q& b) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr Q combine4(const L& wa, const Q& a, const L& wb, const Q& b) noexcept {
     return {mul_add(wa, a.x, wb * b.x), mul_add(wa, a.y, wb * b.y), mul_add(wa, a.z, wb * b.z),
             mul_add(wa, a.w, wb * b.w)};
 }

@@ -73,7 +73,7 @@ inline constexpr int polar_plain_steps = std::numeric_limits<T>::digits <= 24   
 
 // The sum of the squared elements, |m|_F^2.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr T squared_norm(const mat3<T>& m) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr T squared_norm(const mat3<T>& m) noexcept {
     return dot(m.col[0], m.col[0]) + dot(m.col[1], m.col[1]) + dot(m.col[2], m.col[2]);
 }
 
@@ -103,20 +103,23 @@ template <class T>
 
 // ---- a d - b c to a few ulps -------------------------------------------------------------------
 
+// Whether the translation unit's target has a fast FMA (FP_FAST_FMA[F|L], e.g. with
+// -march=x86-64-v3). The batch kernels compiled for AVX2 or AVX-512 (simd.hpp) have one whatever
+// this says, and pass Fma = true to the functions below: there the compiler may contract the plain
+// arithmetic of Dekker's products into FMAs, which breaks them.
+template <class T>
+inline constexpr bool fast_fma = false;
 #if defined(FP_FAST_FMAF)
-inline constexpr bool fast_fma_float = true;
-#else
-inline constexpr bool fast_fma_float = false;
+template <>
+inline constexpr bool fast_fma<float> = true;
 #endif
 #if defined(FP_FAST_FMA)
-inline constexpr bool fast_fma_double = true;
-#else
-inline constexpr bool fast_fma_double = false;
+template <>
+inline constexpr bool fast_fma<double> = true;
 #endif
 #if defined(FP_FAST_FMAL)
-inline constexpr bool fast_fma_long_double = true;
-#else
-inline constexpr bool fast_fma_long_double = false;
+template <>
+inline constexpr bool fast_fma<long double> = true;
 #endif
 
 // p + e = a * b exactly (Dekker, "A floating-point technique for extending the available
@@ -157,10 +160,9 @@ template <class T>
     two_product(b, c, p2, e2);
     return (p1 - p2) + (e1 - e2);
 }
-template <class T>
+template <class T, bool Fma = fast_fma<T>>
 [[nodiscard]] ROTA_KERNEL T accurate_minor(T a, T d, T b, T c) noexcept {
-    if constexpr ((std::is_same_v<T, float> && fast_fma_float) || (std::is_same_v<T, double> && fast_fma_double) ||
-                  (std::is_same_v<T, long double> && fast_fma_long_double)) {
+    if constexpr (Fma) {
         return minor_kahan(a, d, b, c);
     } else if constexpr (std::numeric_limits<T>::digits * 2 <= std::numeric_limits<double>::digits) {
         return static_cast<T>(static_cast<double>(a) * static_cast<double>(d) -
@@ -171,11 +173,11 @@ template <class T>
 }
 
 // cof(X) (columns c1 x c2, c2 x c0, c0 x c1) with every element accurate to a few u.
-template <class T>
+template <class T, bool Fma = fast_fma<T>>
 [[nodiscard]] ROTA_KERNEL mat3<T> accurate_cofactor(const mat3<T>& x) noexcept {
     const auto cross_acc = [](const vec3<T>& p, const vec3<T>& q) {
-        return vec3<T>{accurate_minor(p.y, q.z, p.z, q.y), accurate_minor(p.z, q.x, p.x, q.z),
-                       accurate_minor(p.x, q.y, p.y, q.x)};
+        return vec3<T>{accurate_minor<T, Fma>(p.y, q.z, p.z, q.y), accurate_minor<T, Fma>(p.z, q.x, p.x, q.z),
+                       accurate_minor<T, Fma>(p.x, q.y, p.y, q.x)};
     };
     return mat3<T>::from_cols(cross_acc(x.col[1], x.col[2]), cross_acc(x.col[2], x.col[0]),
                               cross_acc(x.col[0], x.col[1]));
@@ -230,7 +232,7 @@ struct newton_sqrt {
 // True when the Newton start is reliable (|det X| > 32 u |X|_F |cof X|_F, see the header comment);
 // false for NaN.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr bool polar_newton_applies(T det, T squared_norm_x, T squared_norm_cof) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr bool polar_newton_applies(T det, T squared_norm_x, T squared_norm_cof) noexcept {
     constexpr T k = T(16) * epsilon<T>;  // 32 u
     return det * det > (k * k) * (squared_norm_x * squared_norm_cof);
 }
@@ -277,7 +279,7 @@ template <class T>
 // Step 0: x0 = M / max|m_ij| (entries in [-1, 1], so nothing below overflows), its accurate
 // cofactor c0 and det x0 (whose sign is that of det M). Returns polar_newton_applies for x0: false
 // for singular, numerically singular, zero and non-finite M, and when 1 / max|m_ij| would overflow.
-template <class T>
+template <class T, bool Fma = fast_fma<T>>
 [[nodiscard]] ROTA_KERNEL bool polar_newton_prepare(const mat3<T>& m, mat3<T>& x0, mat3<T>& c0, T& det) noexcept {
     const T largest = max_abs_element(m);
     const bool representable = largest >= std::numeric_limits<T>::min();
@@ -288,7 +290,7 @@ template <class T>
     // from being if-converted.
     const T floor = std::numeric_limits<T>::min() + T(0) * largest;
     x0 = m * (T(1) / (largest > floor ? largest : floor));
-    c0 = accurate_cofactor(x0);
+    c0 = accurate_cofactor<T, Fma>(x0);
     det = dot(x0.col[0], c0.col[0]);
     return representable & polar_newton_applies(det, squared_norm(x0), squared_norm(c0));
 }

@@ -82,7 +82,7 @@ struct has_slerp_kernel<T, std::void_t<decltype(slerp_coefficients<T>::sinc)>> :
 
 // x^P for P a power of two, by squaring.
 template <std::size_t P, class T>
-[[nodiscard]] ROTA_FUNC constexpr T power_of_two_power(T x) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr T power_of_two_power(const T& x) noexcept {
     if constexpr (P == 1)
         return x;
     else
@@ -99,7 +99,7 @@ template <std::size_t P, class T>
 // c[B] + c[B+1] x + ... + c[B+N-1] x^(N-1) in Estrin's scheme: the two halves are independent,
 // so the dependency chain is about log2(N) multiply-adds long instead of N (Horner).
 template <std::size_t B, std::size_t N, class S, class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC constexpr T estrin(const S (&c)[M], T x) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr T estrin(const S (&c)[M], const T& x) noexcept {
     static_assert(N >= 1 && B + N <= M, "rota::detail::estrin: coefficient range out of bounds");
     if constexpr (N == 1) {
         return T(c[B]);
@@ -109,19 +109,19 @@ template <std::size_t B, std::size_t N, class S, class T, std::size_t M>
     }
 }
 template <class S, class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC constexpr T polynomial(const S (&c)[M], T x) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr T polynomial(const S (&c)[M], const T& x) noexcept {
     return estrin<0, M>(c, x);
 }
 // The same polynomial by Horner's rule: fewer operations (no powers of x), a longer chain.
 template <std::size_t B, class S, class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC constexpr T horner(const S (&c)[M], T x) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr T horner(const S (&c)[M], const T& x) noexcept {
     if constexpr (B + 1 == M)
         return T(c[B]);
     else
         return mul_add(horner<B + 1>(c, x), x, T(c[B]));
 }
 template <class S, class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC constexpr T polynomial_horner(const S (&c)[M], T x) noexcept {
+[[nodiscard]] ROTA_FUNC constexpr T polynomial_horner(const S (&c)[M], const T& x) noexcept {
     return horner<0>(c, x);
 }
 
@@ -155,7 +155,7 @@ template <class T>
 // the final combination anyway). `like` is any finite or NaN value of the lane (see
 // opaque_constant).
 template <class T>
-[[nodiscard]] ROTA_KERNEL T slerp_angle_squared(T chord2, T like) noexcept {
+[[nodiscard]] ROTA_KERNEL T slerp_angle_squared(const T& chord2, const T& like) noexcept {
     using S = typename lane_scalar<T>::type;
     const T c = min_of(chord2, opaque_constant(T(S(2)), like));
     // Estrin's short chain for single calls (scalars: latency-bound); Horner's fewer operations
@@ -168,7 +168,7 @@ template <class T>
 
 // S(z) = sin(sqrt z) / sqrt z = 1 + z P(z) on z in [0, (pi/2)^2].
 template <class T, class S, std::size_t M>
-[[nodiscard]] ROTA_KERNEL T sinc_of_sqrt(T z, const S (&sinc)[M]) noexcept {
+[[nodiscard]] ROTA_KERNEL T sinc_of_sqrt(const T& z, const S (&sinc)[M]) noexcept {
     return mul_add(z, polynomial_horner(sinc, z), T(S(1)));
 }
 
@@ -182,7 +182,7 @@ template <class T, class S, std::size_t M>
 // 1; callers that promise exact ends set it (slerp_exact_ends, or a branch). W = 0 gives the plain
 // lerp weights: no branch, no division by zero.
 template <class T>
-ROTA_KERNEL void slerp_weights(T w2, T t, T& wa, T& wb) noexcept {
+ROTA_KERNEL void slerp_weights(const T& w2, const T& t, T& wa, T& wb) noexcept {
     using S = typename lane_scalar<T>::type;
     using k = slerp_coefficients<S>;
     const T one = T(S(1));
@@ -193,7 +193,7 @@ ROTA_KERNEL void slerp_weights(T w2, T t, T& wa, T& wb) noexcept {
 }
 // wa = 1 exactly at t = 0 and wb = 1 exactly at t = 1, without a branch (for loops over lanes).
 template <class T>
-ROTA_KERNEL void slerp_exact_ends(T t, T& wa, T& wb) noexcept {
+ROTA_KERNEL void slerp_exact_ends(const T& t, T& wa, T& wb) noexcept {
     using S = typename lane_scalar<T>::type;
     wa = snap_where(t == T(S(0)), T(S(1)), wa);
     wb = snap_where(t == T(S(1)), T(S(1)), wb);
@@ -206,7 +206,7 @@ ROTA_KERNEL void slerp_exact_ends(T t, T& wa, T& wb) noexcept {
 // results, scalar or SIMD, runs these same steps: slerp(), batch::slerp's portable blocks and its
 // SIMD passes (which call the steps one by one, to overlap many registers).
 template <bool ExactEnds, class Q, class L>
-[[nodiscard]] ROTA_KERNEL Q slerp_lanes(const Q& a, const Q& b, L d, L t) noexcept {
+[[nodiscard]] ROTA_KERNEL Q slerp_lanes(const Q& a, const Q& b, const L& d, const L& t) noexcept {
     const Q near = flip4(b, d);
     L wa, wb;
     slerp_weights(slerp_angle_squared(chord4(a, near), d), t, wa, wb);

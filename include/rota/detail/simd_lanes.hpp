@@ -1,0 +1,373 @@
+// SPDX-License-Identifier: MIT
+// rota/detail/simd_lanes.hpp: vlanes<T, N>, N lanes of T in one vector register of the compilers'
+// vector extensions (g++ >= 12, clang++), with the lane operations of lanes.hpp, so that the very
+// kernels written for scalars run on N elements at once; and the loads and stores batch.hpp's
+// register paths need (quaternions transposed into one register per component, t in the same
+// lane order, records of floats transposed into rows). No intrinsics: the same code becomes SSE2,
+// AVX2, AVX-512 or NEON instructions depending on the target the function it is inlined into is
+// compiled for (batch.hpp's entry points carry the target attributes; see simd.hpp). Included only
+// through simd.hpp.
+#pragma once
+
+#include "simd.hpp"  // declares what this header defines; includes it only where it applies
+
+#if ROTA_SIMD_VECTORS
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+#include <utility>
+
+#include "../config.hpp"
+#include "../core/quat.hpp"
+#include "lanes.hpp"
+
+// Passing 32- and 64-byte vectors between functions that are always inlined changes no ABI; g++
+// warns anyway (-Wpsabi) when the translation unit itself does not target AVX, and reports it where
+// the templates are instantiated, at the end of the translation unit: so the warning stays off for
+// the rest of a translation unit that includes batch.hpp (it concerns nothing else).
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace rota::detail {
+
+template <class T, std::size_t N>
+struct vector_register {
+    typedef T type __attribute__((vector_size(N * sizeof(T))));
+};
+
+// A comparison's lanes, kept as the pair compared and evaluated only inside the select that uses
+// it (snap_where). g++ lowers a mask that is stored, combined or passed on as a value of its own
+// in the helpers' baseline code, before they are inlined into the AVX-512 functions: one
+// comparison per lane. Every comparison below therefore sits directly in a select (a ? b : c).
+template <class T, std::size_t N>
+struct vequal;
+template <class T, std::size_t N>
+struct vlanes {
+    using register_type = typename vector_register<T, N>::type;
+    static constexpr std::size_t count = N;
+    register_type v;
+    vlanes() = default;
+    ROTA_KERNEL vlanes(T s) noexcept : v(register_type{} + s) {}  // NOLINT: scalars broadcast, as in the kernels
+    ROTA_KERNEL explicit vlanes(const register_type& x) noexcept : v(x) {}
+};
+
+template <class T, std::size_t N>
+struct lane_scalar<vlanes<T, N>> {
+    using type = T;
+};
+
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> operator+(const vlanes<T, N>& a, const vlanes<T, N>& b) noexcept {
+    return vlanes<T, N>(a.v + b.v);
+}
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> operator-(const vlanes<T, N>& a, const vlanes<T, N>& b) noexcept {
+    return vlanes<T, N>(a.v - b.v);
+}
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> operator-(const vlanes<T, N>& a) noexcept {
+    return vlanes<T, N>(-a.v);
+}
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> operator*(const vlanes<T, N>& a, const vlanes<T, N>& b) noexcept {
+    return vlanes<T, N>(a.v * b.v);
+}
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> operator/(const vlanes<T, N>& a, const vlanes<T, N>& b) noexcept {
+    return vlanes<T, N>(a.v / b.v);
+}
+template <class T, std::size_t N>
+struct vequal {
+    const vlanes<T, N>& a;
+    const vlanes<T, N>& b;
+};
+template <class T, std::size_t N>
+ROTA_KERNEL vequal<T, N> operator==(const vlanes<T, N>& a, const vlanes<T, N>& b) noexcept {
+    return {a, b};
+}
+// The lane helpers of lanes.hpp. No folding to guard against in explicit vector code
+// (opaque_constant); a < b ? a : b keeps the scalar form's NaN rule (the second argument wins).
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> opaque_constant(const vlanes<T, N>& c, const vlanes<T, N>&) noexcept {
+    return c;
+}
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> min_of(const vlanes<T, N>& a, const vlanes<T, N>& b) noexcept {
+    return vlanes<T, N>(a.v < b.v ? a.v : b.v);
+}
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> mul_add(const vlanes<T, N>& a, const vlanes<T, N>& b, const vlanes<T, N>& c) noexcept {
+    return vlanes<T, N>(a.v * b.v + c.v);
+}
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> snap_where(const vequal<T, N>& replace, const vlanes<T, N>& value, const vlanes<T, N>& x) noexcept {
+    return vlanes<T, N>(replace.a.v == replace.b.v ? value.v : x.v);
+}
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> flip_sign_where_negative(const vlanes<T, N>& x, const vlanes<T, N>& d) noexcept {
+    return vlanes<T, N>(d.v < T(0) ? -x.v : x.v);
+}
+// Nonzero if a lane has !(0 <= t <= 1) (t outside [0, 1] or NaN): t clamped to [0, 1] differs
+// from t (NaN differs from everything) in those lanes, flagged 1, summed over the lanes by
+// rotations of N/2, N/4, ... 1 lanes, and lane 0 read. (Selects only: see vequal.)
+template <std::size_t Shift, class V, std::size_t... I>
+ROTA_KERNEL V rotate_lanes(const V& v, std::index_sequence<I...>) noexcept {
+    return __builtin_shufflevector(v, v, ((I + Shift) % sizeof...(I))...);
+}
+template <std::size_t Shift, std::size_t N, class V>
+ROTA_KERNEL V sum_fold(const V& v) noexcept {
+    if constexpr (Shift == 0)
+        return v;
+    else
+        return sum_fold<Shift / 2, N>(v + rotate_lanes<Shift>(v, std::make_index_sequence<N>{}));
+}
+template <class T, std::size_t N>
+ROTA_KERNEL unsigned lanes_outside_unit_interval(const vlanes<T, N>& t) noexcept {
+    using R = typename vlanes<T, N>::register_type;
+    const R zero = R{}, one = R{} + T(1);
+    R clamped = t.v < zero ? zero : t.v;
+    clamped = clamped > one ? one : clamped;
+    const R flags = clamped != t.v ? one : zero;
+    return sum_fold<N / 2, N>(flags)[0] != T(0) ? 1u : 0u;
+}
+
+// ---- loads and stores ---------------------------------------------------------------------------
+
+template <class T, std::size_t N>
+[[nodiscard]] ROTA_KERNEL vlanes<T, N> load_unaligned(const T* p) noexcept {
+    vlanes<T, N> r;
+    std::memcpy(&r.v, p, sizeof r.v);
+    return r;
+}
+template <class T, std::size_t N>
+ROTA_KERNEL void store_unaligned(T* p, const vlanes<T, N>& x) noexcept {
+    std::memcpy(p, &x.v, sizeof x.v);
+}
+
+// Quaternions <-> one register per component. N quaternions x y z w (4 N values, four registers)
+// go through two stages of interleaves within 128-bit lanes (the unpack instructions of SSE, AVX,
+// AVX-512; NEON's zips), which leave the lanes in the order
+//   lane i holds quaternion (i % 4) (N / 4) + i / 4
+// (0 2 4 6 1 3 5 7 for 8 floats): every lane is independent, so t is loaded in the same order
+// (load_in_lane_order) and store_quats undoes it. Floats: N = 4, 8, 16; doubles: N = 2 (one
+// unpack stage, lanes in order), 4, 8.
+template <std::size_t N>
+struct quat_shuffles {
+    static_assert(N % 4 == 0, "rota::detail::quat_shuffles: a multiple of 4 lanes");
+    // The element of the source for result lane i, as __builtin_shufflevector's index (b's
+    // elements follow a's).
+    // unpack (float): per 128-bit lane k, (a, b) elements lo: 0 0 1 1, hi: 2 2 3 3 of that lane.
+    static constexpr std::size_t unpack_float(bool hi, std::size_t i) {
+        return (i / 4) * 4 + (hi ? 2 : 0) + (i % 4) / 2 + (i % 2) * N;
+    }
+    // unpack of pairs (float) / of single doubles (double): per 128-bit lane, a's pair then b's.
+    static constexpr std::size_t unpack_pairs(bool hi, std::size_t i) {
+        return (i / 4) * 4 + (hi ? 2 : 0) + (i % 2) + ((i % 4) / 2) * N;
+    }
+    static constexpr std::size_t unpack_double(bool hi, std::size_t i) {
+        return (i / 2) * 2 + (hi ? 1 : 0) + (i % 2) * N;
+    }
+    // 128-bit halves within 256-bit groups (double): lo: a's low half then b's; hi: the high halves.
+    static constexpr std::size_t halves(bool hi, std::size_t i) {
+        return (i / 4) * 4 + (hi ? 2 : 0) + (i % 2) + ((i % 4) / 2) * N;
+    }
+    static constexpr std::size_t lane_order(std::size_t i) { return (i % 4) * (N / 4) + i / 4; }
+};
+
+template <class T, std::size_t N, class F, std::size_t... I>
+ROTA_KERNEL vlanes<T, N> shuffle(const vlanes<T, N>& a, const vlanes<T, N>& b, std::index_sequence<I...>) noexcept {
+    return vlanes<T, N>(__builtin_shufflevector(a.v, b.v, F::index(I)...));
+}
+template <class S, bool Hi, std::size_t N>
+struct unpack_float_of {
+    static constexpr std::size_t index(std::size_t i) { return S::unpack_float(Hi, i); }
+};
+template <class S, bool Hi, std::size_t N>
+struct unpack_pairs_of {
+    static constexpr std::size_t index(std::size_t i) { return S::unpack_pairs(Hi, i); }
+};
+template <class S, bool Hi, std::size_t N>
+struct unpack_double_of {
+    static constexpr std::size_t index(std::size_t i) { return S::unpack_double(Hi, i); }
+};
+template <class S, bool Hi, std::size_t N>
+struct halves_of {
+    static constexpr std::size_t index(std::size_t i) { return S::halves(Hi, i); }
+};
+template <class S, std::size_t N>
+struct lane_order_of {
+    static constexpr std::size_t index(std::size_t i) { return S::lane_order(i); }
+};
+
+// Two doubles per register (SSE2, NEON): q0 = (x y | z w), q1 likewise, to x = (q0.x q1.x), ...
+template <std::size_t Hi>
+struct unpack2_of {
+    static constexpr std::size_t index(std::size_t i) { return Hi + i * 2; }
+};
+
+template <class T, std::size_t N>
+ROTA_KERNEL lanes4<vlanes<T, N>> load_quats(const quat<T>* q) noexcept {
+    using S = quat_shuffles<N < 4 ? 4 : N>;
+    using I = std::make_index_sequence<N>;
+    const T* p = &q->x;
+    const vlanes<T, N> r0 = load_unaligned<T, N>(p), r1 = load_unaligned<T, N>(p + N);
+    const vlanes<T, N> r2 = load_unaligned<T, N>(p + 2 * N), r3 = load_unaligned<T, N>(p + 3 * N);
+    if constexpr (N == 2) {  // r0 = q0.xy, r1 = q0.zw, r2 = q1.xy, r3 = q1.zw
+        return {shuffle<T, N, unpack2_of<0>>(r0, r2, I{}), shuffle<T, N, unpack2_of<1>>(r0, r2, I{}),
+                shuffle<T, N, unpack2_of<0>>(r1, r3, I{}), shuffle<T, N, unpack2_of<1>>(r1, r3, I{})};
+    } else if constexpr (std::is_same_v<T, float>) {
+        const auto t0 = shuffle<T, N, unpack_float_of<S, false, N>>(r0, r1, I{});
+        const auto t1 = shuffle<T, N, unpack_float_of<S, true, N>>(r0, r1, I{});
+        const auto t2 = shuffle<T, N, unpack_float_of<S, false, N>>(r2, r3, I{});
+        const auto t3 = shuffle<T, N, unpack_float_of<S, true, N>>(r2, r3, I{});
+        return {shuffle<T, N, unpack_pairs_of<S, false, N>>(t0, t2, I{}),
+                shuffle<T, N, unpack_pairs_of<S, true, N>>(t0, t2, I{}),
+                shuffle<T, N, unpack_pairs_of<S, false, N>>(t1, t3, I{}),
+                shuffle<T, N, unpack_pairs_of<S, true, N>>(t1, t3, I{})};
+    } else {
+        // Per 256-bit group: (x z) and (y w) pairs of two quaternions, then the 128-bit halves.
+        const auto xz01 = shuffle<T, N, unpack_double_of<S, false, N>>(r0, r1, I{});
+        const auto yw01 = shuffle<T, N, unpack_double_of<S, true, N>>(r0, r1, I{});
+        const auto xz23 = shuffle<T, N, unpack_double_of<S, false, N>>(r2, r3, I{});
+        const auto yw23 = shuffle<T, N, unpack_double_of<S, true, N>>(r2, r3, I{});
+        return {shuffle<T, N, halves_of<S, false, N>>(xz01, xz23, I{}),
+                shuffle<T, N, halves_of<S, false, N>>(yw01, yw23, I{}),
+                shuffle<T, N, halves_of<S, true, N>>(xz01, xz23, I{}),
+                shuffle<T, N, halves_of<S, true, N>>(yw01, yw23, I{})};
+    }
+}
+template <class T, std::size_t N>
+ROTA_KERNEL void store_quats(quat<T>* q, const lanes4<vlanes<T, N>>& c) noexcept {
+    using S = quat_shuffles<N < 4 ? 4 : N>;
+    using I = std::make_index_sequence<N>;
+    T* p = &q->x;
+    vlanes<T, N> r0, r1, r2, r3;
+    if constexpr (N == 2) {
+        r0 = shuffle<T, N, unpack2_of<0>>(c.x, c.y, I{}), r1 = shuffle<T, N, unpack2_of<0>>(c.z, c.w, I{});
+        r2 = shuffle<T, N, unpack2_of<1>>(c.x, c.y, I{}), r3 = shuffle<T, N, unpack2_of<1>>(c.z, c.w, I{});
+    } else if constexpr (std::is_same_v<T, float>) {
+        const auto xy0 = shuffle<T, N, unpack_float_of<S, false, N>>(c.x, c.y, I{});
+        const auto xy1 = shuffle<T, N, unpack_float_of<S, true, N>>(c.x, c.y, I{});
+        const auto zw0 = shuffle<T, N, unpack_float_of<S, false, N>>(c.z, c.w, I{});
+        const auto zw1 = shuffle<T, N, unpack_float_of<S, true, N>>(c.z, c.w, I{});
+        r0 = shuffle<T, N, unpack_pairs_of<S, false, N>>(xy0, zw0, I{});
+        r1 = shuffle<T, N, unpack_pairs_of<S, true, N>>(xy0, zw0, I{});
+        r2 = shuffle<T, N, unpack_pairs_of<S, false, N>>(xy1, zw1, I{});
+        r3 = shuffle<T, N, unpack_pairs_of<S, true, N>>(xy1, zw1, I{});
+    } else {
+        const auto xz01 = shuffle<T, N, halves_of<S, false, N>>(c.x, c.z, I{});
+        const auto xz23 = shuffle<T, N, halves_of<S, true, N>>(c.x, c.z, I{});
+        const auto yw01 = shuffle<T, N, halves_of<S, false, N>>(c.y, c.w, I{});
+        const auto yw23 = shuffle<T, N, halves_of<S, true, N>>(c.y, c.w, I{});
+        r0 = shuffle<T, N, unpack_double_of<S, false, N>>(xz01, yw01, I{});
+        r1 = shuffle<T, N, unpack_double_of<S, true, N>>(xz01, yw01, I{});
+        r2 = shuffle<T, N, unpack_double_of<S, false, N>>(xz23, yw23, I{});
+        r3 = shuffle<T, N, unpack_double_of<S, true, N>>(xz23, yw23, I{});
+    }
+    store_unaligned(p, r0);
+    store_unaligned(p + N, r1);
+    store_unaligned(p + 2 * N, r2);
+    store_unaligned(p + 3 * N, r3);
+}
+// N consecutive values (one per quaternion) in load_quats' lane order.
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> load_in_lane_order(const T* p) noexcept {
+    const vlanes<T, N> r = load_unaligned<T, N>(p);
+    if constexpr (N == 2)
+        return r;  // in order
+    else
+        return shuffle<T, N, lane_order_of<quat_shuffles<N>, N>>(r, r, std::make_index_sequence<N>{});
+}
+
+// ---- records of floats <-> rows (batch_polar.hpp) ---------------------------------------------------
+
+// 128-bit halves of 8 floats: lo: a's low half then b's; hi: the high halves.
+struct halves8_lo {
+    static constexpr std::size_t index(std::size_t i) { return (i % 4) + (i / 4) * 8; }
+};
+struct halves8_hi {
+    static constexpr std::size_t index(std::size_t i) { return (i % 4) + 4 + (i / 4) * 8; }
+};
+
+// The 8 x 8 transpose of r[0..8) in place (r[i] lane j <-> r[j] lane i): interleaves, then pairs,
+// then 128-bit halves (the unpack / shuffle / permute2f128 sequence of AVX).
+ROTA_KERNEL void transpose8(vlanes<float, 8> (&r)[8]) noexcept {
+    using S = quat_shuffles<8>;
+    using I = std::make_index_sequence<8>;
+    vlanes<float, 8> t[8], u[8];
+    ROTA_UNROLL for (int i = 0; i < 8; i += 2) {
+        t[i] = shuffle<float, 8, unpack_float_of<S, false, 8>>(r[i], r[i + 1], I{});
+        t[i + 1] = shuffle<float, 8, unpack_float_of<S, true, 8>>(r[i], r[i + 1], I{});
+    }
+    ROTA_UNROLL for (int i = 0; i < 8; i += 4) {
+        u[i] = shuffle<float, 8, unpack_pairs_of<S, false, 8>>(t[i], t[i + 2], I{});
+        u[i + 1] = shuffle<float, 8, unpack_pairs_of<S, true, 8>>(t[i], t[i + 2], I{});
+        u[i + 2] = shuffle<float, 8, unpack_pairs_of<S, false, 8>>(t[i + 1], t[i + 3], I{});
+        u[i + 3] = shuffle<float, 8, unpack_pairs_of<S, true, 8>>(t[i + 1], t[i + 3], I{});
+    }
+    ROTA_UNROLL for (int i = 0; i < 4; ++i) {
+        r[i] = shuffle<float, 8, halves8_lo>(u[i], u[i + 4], I{});
+        r[i + 4] = shuffle<float, 8, halves8_hi>(u[i], u[i + 4], I{});
+    }
+}
+
+// Records of `Fields` floats (9 for a mat3, 19 for a polar_result), 8 of them from `records`, to
+// one 8-lane row per field (rows[k][j] = field k of record j), and back, 8 fields at a time by
+// transposes. Never touches memory outside the 8 records (the last fields go through a buffer).
+template <std::size_t Fields>
+ROTA_KERNEL void load_records(const float* records, float* const (&rows)[Fields]) noexcept {
+    ROTA_UNROLL for (std::size_t k0 = 0; k0 < Fields; k0 += 8) {
+        vlanes<float, 8> r[8];
+        ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) {
+            if (k0 + 8 <= Fields) {
+                r[j] = load_unaligned<float, 8>(records + j * Fields + k0);
+            } else {
+                float part[8] = {};
+                std::memcpy(part, records + j * Fields + k0, (Fields - k0) * sizeof(float));
+                r[j] = load_unaligned<float, 8>(part);
+            }
+        }
+        transpose8(r);
+        ROTA_UNROLL for (std::size_t k = 0; k < 8; ++k) {
+            if (k0 + k < Fields) store_unaligned(rows[k0 + k], r[k]);
+        }
+    }
+}
+template <std::size_t Fields>
+ROTA_KERNEL void store_records(const float* const (&rows)[Fields], float* records) noexcept {
+    ROTA_UNROLL for (std::size_t k0 = 0; k0 < Fields; k0 += 8) {
+        vlanes<float, 8> r[8];
+        ROTA_UNROLL for (std::size_t k = 0; k < 8; ++k) r[k] =
+            k0 + k < Fields ? load_unaligned<float, 8>(rows[k0 + k]) : vlanes<float, 8>(0.0f);
+        transpose8(r);
+        ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) {
+            if (k0 + 8 <= Fields) {
+                store_unaligned(records + j * Fields + k0, r[j]);
+            } else {
+                float part[8];
+                store_unaligned(part, r[j]);
+                std::memcpy(records + j * Fields + k0, part, (Fields - k0) * sizeof(float));
+            }
+        }
+    }
+}
+
+// ---- the register path's interface (batch_slerp.hpp) --------------------------------------------
+
+// The registers of N lanes of T that batch.hpp's register paths run on, and their loads and stores.
+template <class T, std::size_t N>
+struct vector_path {
+    using type = vlanes<T, N>;
+    static constexpr std::size_t lanes = N;
+    static ROTA_KERNEL lanes4<type> load_quats(const quat<T>* q) noexcept { return detail::load_quats<T, N>(q); }
+    static ROTA_KERNEL void store_quats(quat<T>* q, const lanes4<type>& r) noexcept { detail::store_quats(q, r); }
+    static ROTA_KERNEL type load_lanes(const T* p) noexcept { return load_in_lane_order<T, N>(p); }
+    static ROTA_KERNEL void store_aligned(T* p, const type& x) noexcept { store_unaligned(p, x); }
+    static ROTA_KERNEL type load_aligned(const T* p) noexcept { return load_unaligned<T, N>(p); }
+    static ROTA_KERNEL unsigned outside_unit_interval(const type& t) noexcept { return lanes_outside_unit_interval(t); }
+};
+
+}  // namespace rota::detail
+
+#endif  // ROTA_SIMD_VECTORS
