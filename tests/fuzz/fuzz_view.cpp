@@ -78,7 +78,7 @@ struct target {
         if (rota::is_finite(q) && radius > T(0) && std::isfinite(radius)) {
             require(finite(tb) && tb.z >= T(0), "trackball_point: not finite (or z < 0) for finite input");
             require(finite(ab), "arcball_point: not finite for finite input");
-            const long double len = rota::length(rota::cast<long double>(ab)), rr = radius;
+            const long double len = rota::length(rota::cast<long double>(ab)), rr = static_cast<long double>(radius);
             require(
                 std::fabs(len - rr) <= 16 * e * rr + 4 * static_cast<long double>(std::numeric_limits<T>::denorm_min()),
                 "arcball_point: not on the sphere");

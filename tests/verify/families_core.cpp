@@ -288,9 +288,15 @@ void run_mat(context& c) {
         }
         if (rota::determinant(m) == T(0)) c.nan_result(x, "inverse(mat3)", in);
         // Exact ones: transpose, trace's sums, cofactor / adjugate agree with each other, outer.
-        c.check(rota::transpose(rota::transpose(m)) == m &&
-                    (!rota::is_finite(rota::cofactor(m)) || rota::adjugate(m) == rota::transpose(rota::cofactor(m))),
-                "transpose / adjugate", in);
+        c.check(rota::transpose(rota::transpose(m)) == m, "transpose", in);
+        // adjugate = transpose(cofactor): the same cross products (to their rounding, 2 gamma_2 |M|^2:
+        // FMA contraction may round the two differently)
+        const R mx2 = rota_ref::max_abs(mr) * rota_ref::max_abs(mr);
+        if (rota::is_finite(rota::cofactor(m)) && mx2 > R(0))
+            c.error("adjugate / cofactor", "u max|M|^2",
+                    rota_ref::max_abs(ref(rota::adjugate(m)) - rota_ref::transpose(ref(rota::cofactor(m)))) /
+                        (mx2 * R(u<T>)),
+                    8.0L, in);
         c.check(rota::row(m, 1).z == m(1, 2) && rota::linear_part(rota::to_mat4(m)) == m, "row / linear_part", in);
         // is_rotation: true for rota's rotations, false for anything visibly scaled or sheared.
         const rota::mat3<T> rot = rota::to_mat3(random_unit_quat<T>(g));

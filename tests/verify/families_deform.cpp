@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // tests/verify/families_deform.cpp: rota/deform (global.hpp, local.hpp, deformer.hpp) and
 // rota/interact/drag.hpp against the reference deformers (rota_ref's deform.hpp: Barr 1984) and,
-// for the falloffs rota_ref lacks, against the lecture's formulas evaluated here in R. Parameters:
+// for the falloffs rota_ref lacks, against their formulas (docs/lecture.md, local.hpp) in R. Parameters:
 // zero, tiny, normal, huge and infinite rates and sizes; points near and far.
 #include "harness.hpp"
 
@@ -183,7 +183,7 @@ const registrar profiles{"deform.profiles", "ramp, rate_from_total, total_from_r
 
 // ---- local.hpp ------------------------------------------------------------------------------------------
 
-// The falloffs in R, from their formulas (local.hpp's table; the lecture's Gaussian).
+// The falloffs in R, from their formulas (local.hpp's table; the Gaussian of docs/lecture.md).
 struct weight_r {
     R w;
     rota_ref::v3<R> grad;

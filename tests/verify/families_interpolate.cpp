@@ -137,7 +137,10 @@ void run_slerp(context& c) {
         // Horner's rule; the same per-component bound).
         rota::quat<T> out;
         rota::batch::slerp(&a, &b, &t, &out, 1);
-        const R bangle = rotation_angle_between(out, exact);
+        // (where q1 . q2 is at rounding level the batch kernel's own dot product picks the side)
+        const R bangle = ambiguous ? rota_ref::min(rotation_angle_between(out, rota_ref::slerp_no_flip(ar, br, R(t))),
+                                                   rotation_angle_between(out, rota_ref::slerp_no_flip(ar, -br, R(t))))
+                                   : rotation_angle_between(out, exact);
         if (t >= T(0) && t <= T(1)) c.error("batch::slerp", "rad (t in [0, 1])", bangle, R(55) * R(u<T>), in);
 
         // slerp_fast: t clamped; the header's 5e-7 (float) / 2e-15 (double) per component.
@@ -262,8 +265,14 @@ void run_rigid(context& c) {
         const T t = random_t<T>(g, i);
         const rota::rigid_pose<T> r = rota::interpolate_rigid(p1, q1, p2, q2, t);
         const auto in = [&] { return call("rota::interpolate_rigid", p1, q1, p2, q2, t); };
-        c.check(r.orientation == rota::slerp(q1, q2, t) && r.position == rota::lerp(p1, p2, t),
-                "interpolate_rigid is not (lerp, slerp)", in);
+        // (lerp, slerp), to their rounding: with FMA contraction the same expression inlined twice
+        // need not round the same way (lerp's gamma_3 (|1 - t| |p1| + |t| |p2|), slerp's 55 u rad).
+        const R lscale = rota_ref::abs(R(1) - R(t)) * max_abs(ref(p1)) + rota_ref::abs(R(t)) * max_abs(ref(p2));
+        c.error("interpolate_rigid (position)", "u (|1-t| |p1| + |t| |p2|)",
+                max_diff(ref(r.position), ref(p1) + R(t) * (ref(p2) - ref(p1))) / lscale / u<T>, 3.5L, in);
+        if (t >= T(0) && t <= T(1))
+            c.error("interpolate_rigid (orientation)", "u (rad vs slerp)",
+                    rotation_angle_between(r.orientation, ref(rota::slerp(q1, q2, t))) / u<T>, 110.0L, in);
         // interpolate_affine: exact ends; a rotation and a scale interpolate as slerp and lerp (TRS
         // inputs without shear give trs(lerp t, slerp q, lerp s)): to_mat3's 8 u plus slerp's error,
         // times the scale: 32 u (|s| + |t|).

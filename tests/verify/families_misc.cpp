@@ -93,8 +93,12 @@ void run_misc(context& c) {
         const auto prof = rota::make_profile([rate](T s) { return rate * s; }, [rate](T) { return rate; });
         const rota::twist<T, decltype(prof)> tw{prof};
         const rota::twist<T> tl{{T(0), rate}};
-        c.check(tw.apply(a) == tl.apply(a) && tw.jacobian(a) == tl.jacobian(a), "make_profile twist != linear twist",
-                in);
+        // (the same deformer to its rounding: under FMA contraction not bit for bit: 8 u of the sizes)
+        c.error("make_profile (twist)", "u (|p| + |rate p|)",
+                (max_diff(ref(tw.apply(a)), ref(tl.apply(a))) +
+                 rota_ref::max_abs(ref(tw.jacobian(a)) - ref(tl.jacobian(a)))) /
+                    (rota_ref::norm(ref(a)) * (R(1) + rota_ref::abs(R(rate))) + R(1)) / u<T>,
+                8.0L, in);
         const rota::bend<T> bd{rate * T(0.2)};
         const rota::mat3<T> ji = rota::inverse(bd).jacobian(bd.apply(a * T(0.5)));
         c.error(
@@ -114,7 +118,10 @@ void run_misc(context& c) {
         c.check(std::fabs(fly.pitch) <= fly.pitch_limit, "fly_camera::turn: pitch beyond its limit", in);
         const rota::vec3<T> before = fly.position;
         fly.move(b);
-        c.check(fly.position == before + fly.orientation() * b, "fly_camera::move", in);
+        c.error("fly_camera::move", "u (|p| + |b|)",
+                max_diff(ref(fly.position), ref(before) + rota_ref::mul(ref(fly.orientation()), ref(b))) /
+                    (rota_ref::norm(ref(before)) + rota_ref::norm(ref(b)) + R(1e-30)) / u<T>,
+                16.0L, in);
         // batch::slerp with one t = the per-pair t.
         const rota::quat<T> as[3] = {q, q2, -q}, bs[3] = {q2, q, q2};
         const T ts[3] = {t, t, t};

@@ -289,7 +289,7 @@ const registrar rotation_between{
 // ---- so3.hpp ------------------------------------------------------------------------------------------------
 
 // J_r(theta) = I - (1 - cos phi) / phi^2 [theta]x + (phi - sin phi) / phi^3 [theta]x^2 and its inverse
-// I + 1/2 [theta]x + (1 / phi^2 - (1 + cos phi) / (2 phi sin phi)) [theta]x^2 (Sola, Deray and
+// I + 1/2 [theta]x + (1 / phi^2 - cot(phi / 2) / (2 phi)) [theta]x^2 (Sola, Deray and
 // Atchuthan, "A micro Lie theory for state estimation in robotics", 2018, eqs. 143-146), in R, with
 // the Taylor series below phi = 1e-3 (terms to phi^8: the dropped ones are below R's eps).
 rota_ref::m3<R> right_jacobian_r(const rota_ref::v3<R>& theta, bool inverse) {
@@ -303,8 +303,9 @@ rota_ref::m3<R> right_jacobian_r(const rota_ref::v3<R>& theta, bool inverse) {
                           : (phi - rota_ref::sin(phi)) / (p2 * phi);
         return rota_ref::identity3<R>() - a * x + b * x2;
     }
+    // ((1 + cos phi) / sin phi = cot(phi / 2): no 0 / 0 near phi = pi)
     b = phi < R(1e-3) ? R(1) / 12 + p2 / 720 + p2 * p2 / 30240 + p2 * p2 * p2 / 1209600
-                      : R(1) / p2 - (R(1) + rota_ref::cos(phi)) / (R(2) * phi * rota_ref::sin(phi));
+                      : R(1) / p2 - rota_ref::cos(phi / 2) / (R(2) * phi * rota_ref::sin(phi / 2));
     return rota_ref::identity3<R>() + R(0.5) * x + b * x2;
 }
 
@@ -317,9 +318,14 @@ void run_so3(context& c) {
         const auto in = [&] { return call("rota::right_jacobian", theta); };
         const rota_ref::v3<R> tr = ref(theta);
         // hat and vee: exact.
-        c.check(rota::vee(rota::hat(theta)) == theta &&
-                    rota::hat(theta) * theta == rota::vec3<T>{} * T(0) + rota::cross(theta, theta),
-                "vee(hat(v)) != v", in);
+        c.check(rota::vee(rota::hat(theta)) == theta, "vee(hat(v)) != v", in);
+        // hat(v) u = v x u to the products' rounding (gamma_2 |v| |u|; not bit for bit under FMA
+        // contraction)
+        const rota::vec3<T> w = random_unit_vector<T>(g);
+        c.error(
+            "hat", "u |v| |u| (hat(v) u - v x u)",
+            max_diff(ref(rota::hat(theta) * w), rota_ref::cross(tr, ref(w))) / (rota_ref::norm(tr) + R(1e-300)) / u<T>,
+            4.0L, in);
         // J_r, J_l and their inverses: the coefficients' rounding (relative u, the series' truncation
         // below 1e-20) on terms of size phi and phi^2, and the matrix products: 16 u of the largest
         // element. |J^-1| grows like 1 / (2 pi - phi), so the rounding of phi = |theta| (1.5 u) is

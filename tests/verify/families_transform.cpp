@@ -258,8 +258,11 @@ void run_affine(context& c) {
                 [&] { return call("rota::barycenter of 5 points from", pts[0]); });
         rota::vec3<T> moved[5];
         rota::transform_points(ra, pts, moved, 5);
-        c.check(moved[3] == rota::transform_point(ra, pts[3]), "transform_points differs from transform_point",
-                [&] { return call("rota::transform_points", ra, pts[3]); });
+        // (the same expression in a loop: to its rounding, gamma_4 (|M| |p| + |t|))
+        c.error("transform_points", "u (|p| + |t|)",
+                max_diff(ref(moved[3]), ref(rota::transform_point(ra, pts[3]))) /
+                    (rota_ref::norm(ref(pts[3])) + rota_ref::norm(ref(rota::translation_part(ra))) + R(1e-300)) / u<T>,
+                8.0L, [&] { return call("rota::transform_points", ra, pts[3]); });
     });
 }
 const registrar affine{"transform.affine",

@@ -41,7 +41,7 @@ bool all_nan(const V& v) {
 TEST_CASE("#1 nlerp keeps the sign of t below 0: nlerp(I, Rz(1), -1) = normalize(2 I - Rz(1))") {
     const quatd q1{}, q2 = rotation_z(1.0);
     const quatd n = nlerp(q1, q2, -1.0);
-    CHECK(close(angle(n), 2 * std::atan2(std::sin(0.5L), 2 - std::cos(0.5L)), 1e-14L));
+    CHECK(close(ld(angle(n)), 2 * std::atan2(std::sin(0.5L), 2 - std::cos(0.5L)), 1e-14L));
     CHECK(n.z < 0);  // -0.81 rad about z, not +0.33 rad
     CHECK(approx_equal(n, normalize(2.0 * q1 - q2), 4 * std::numeric_limits<double>::epsilon()));
     // Keys on opposite sides: t < 0 flips q2, not t.
@@ -142,8 +142,8 @@ TEST_CASE("#9 decompose_affine: subnormal w and overflowing M / w") {
     REQUIRE(parts.valid);
     CHECK(is_finite(parts.scale));
     CHECK(is_finite(parts.translation));
-    CHECK(close(parts.scale.x, 1e-310L / 1e-320L, 1e-3L));
-    CHECK(close(parts.translation.x, 1e-310L / 1e-320L, 1e-3L));
+    CHECK(close(ld(parts.scale.x), 1e-310L / 1e-320L, 1e-3L));
+    CHECK(close(ld(parts.translation.x), 1e-310L / 1e-320L, 1e-3L));
     // A unit linear part over a subnormal w overflows: refused, all NaN.
     mat4d big = mat4d::identity();
     big(3, 3) = 1e-320;
@@ -171,7 +171,7 @@ TEST_CASE_TEMPLATE("#10 local deformers with a tiny or huge sigma: weight 1 at t
     }
     // The linear falloff's gradient at a tiny offset has size 1 / sigma (it was 0: d^2 underflowed).
     const local_translate<T> lin{{}, vec3<T>{tiny, 0, 0}, tiny * 4, falloff::linear};
-    CHECK(close(lin.jacobian(vec3<T>{tiny, 0, 0})(0, 0), 0.75L, 1e-6L));
+    CHECK(close(ld(lin.jacobian(vec3<T>{tiny, 0, 0})(0, 0)), 0.75L, 1e-6L));
     // clamp_fold_free of a huge translation keeps its direction (|t| overflowed to inf: t became 0).
     const T big = std::numeric_limits<T>::max() / 2;
     const local_translate<T> c = clamp_fold_free(local_translate<T>{{}, vec3<T>{big, big, 0}, T(1)});
@@ -266,7 +266,7 @@ TEST_CASE(
     const double before = std::nextafter(times[5], 0.0);
     const vec3d v0 = s.angular_velocity(before), v1 = s.angular_velocity(times[5]);
     // (It was 1.0e-11 off, 1557 u of |omega| = 59: the cubic's terms of size |w| D = 450 cancelled.)
-    CHECK(length(v0 - v1) <= 200 * u<double> * length(v1));
+    CHECK(ld(length(v0 - v1)) <= 200 * u<double> * ld(length(v1)));
 }
 
 // ---- found by the fuzz targets (tests/fuzz) ---------------------------------------------------------------

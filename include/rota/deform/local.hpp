@@ -185,6 +185,7 @@ struct local_rotate {
         const vec3<T> v = p - center;
         const vec3<T> a = normalize(axis);
         const T phi = angle * weight(p);
+        if (phi == T(0)) return p;  // outside the support (or angle 0): exactly p, even where |v| overflows
         const T sh = std::sin(phi / 2);
         const vec3<T> av = cross(a, v);
         // (R - I) v = sin(phi) a x v + (1 - cos phi) a x (a x v)   (Rodrigues)
