@@ -5,7 +5,7 @@
 set(ROTA_BENCH_FLAGS "-O2 -march=x86-64-v3" CACHE STRING "Compiler flags for the benchmarks")
 separate_arguments(rota_bench_flags UNIX_COMMAND "${ROTA_BENCH_FLAGS}")
 
-add_executable(rota_bench bench_core.cpp bench_memory.cpp bench_slerp.cpp bench_polar.cpp)
+add_executable(rota_bench bench_core.cpp bench_memory.cpp bench_slerp.cpp bench_polar.cpp bench_batch.cpp)
 target_link_libraries(rota_bench PRIVATE rota::rota rota_warnings glm::glm Eigen3::Eigen benchmark::benchmark_main)
 target_compile_options(rota_bench PRIVATE ${rota_bench_flags})
 

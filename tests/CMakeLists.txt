@@ -72,9 +72,11 @@ rota_add_test(interop/glm_wxyz LIBS glm::glm)
 rota_add_test(interop/glm_ctor_init LIBS glm::glm)
 rota_add_test(interop/eigen LIBS Eigen3::Eigen)
 rota_add_test(batch)
+rota_add_test(batch_ops)
 # The batch kernels are checked as users run them: optimised (at -O0 their vector code is ~50x
 # slower, and every level runs the whole file).
 target_compile_options(test_batch PRIVATE -O2)
+target_compile_options(test_batch_ops PRIVATE -O2)
 # test_batch runs every level the machine supports through the run-time dispatch from a baseline
 # build; build it a second time for AVX2 + FMA as a translation unit (the level then compiled in,
 # FP_FAST_FMA set) when this machine can run it.

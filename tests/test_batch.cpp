@@ -11,11 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "support/batch_levels.hpp"
 #include "support/test.hpp"
 
 using namespace rota;
 using rota_test::frobenius_ld;
 using rota_test::ld;
+using rota_test::for_each_level;
+using rota_test::level_width;
 using rota_test::rng;
 using L = long double;
 
@@ -27,46 +30,18 @@ constexpr L u = rota_test::unit_roundoff<T>;
 template <class T>
 constexpr std::size_t block = detail::batch_vectorised<T> ? detail::batch_lanes<T> : 8;
 
-// The register width of the active level and its largest group of registers (1 and block at the
-// portable level), whose edges the sizes below straddle.
-template <class T>
-std::size_t level_width() {
-    switch (batch::active_level()) {
-        case batch::level::avx512:
-            return detail::register_width<batch::level::avx512, T>;
-        case batch::level::avx2:
-            return detail::register_width<batch::level::avx2, T>;
-        case batch::level::sse2:
-        case batch::level::neon:
-            return detail::register_width<batch::level::sse2, T>;
-        default:
-            return 0;
-    }
-}
-// 1 where the level runs T on the portable loops.
+// The slerp register path's width (1 where the level runs T on the portable loops) and its largest
+// group of registers (block at the portable level), whose edges the sizes below straddle.
 template <class T>
 std::size_t simd_width() {
-    return level_width<T>() >= 4 ? level_width<T>() : 1;
+    return level_width<T>() >= 2 ? level_width<T>() : 1;
 }
 template <class T>
 std::size_t simd_group() {
     const std::size_t w = simd_width<T>();
-    return w >= 4 ? w * detail::batch_simd_registers : block<T>;
+    return w >= 2 ? w * detail::batch_simd_registers : block<T>;
 }
 
-// Runs f at every level this CPU supports (batch::force_level), naming the level in failures.
-template <class F>
-void for_each_level(F f) {
-    for (const batch::level l :
-         {batch::level::portable, batch::level::sse2, batch::level::neon, batch::level::avx2, batch::level::avx512}) {
-        batch::force_level(l);
-        if (batch::active_level() != l) continue;  // not supported here (lowered): done at a lower level
-        const std::string level = batch::level_name(l);
-        CAPTURE(level);
-        f();
-    }
-    batch::reset_level();
-}
 
 #ifdef ROTA_TEST_EXPECT_AVX2
 static_assert(ROTA_SIMD_AVX2 == 1, "this build of the tests must be compiled for AVX2 (-mavx2 -mfma)");

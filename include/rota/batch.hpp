@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: MIT
-// rota/batch.hpp: slerp and polar decomposition over arrays, the same results as the scalar
-// functions (interpolate.hpp, polar.hpp) at a fraction of their cost per element.
+// rota/batch.hpp: rota's per-element functions over arrays, the same results as the scalar
+// functions at a fraction of their cost per element.
 //
-//   batch::slerp(a, b, t, out, n)    out[i] = slerp(a[i], b[i], t[i]) for i < n
-//   batch::slerp(a, b, t, out, n)    the same with one t for every pair (t a scalar)
-//   batch::polar(m, out, n)          out[i] = polar(m[i]) for i < n
+//   batch::slerp(a, b, t, out, n)              out[i] = slerp(a[i], b[i], t[i]) for i < n
+//   batch::slerp(a, b, t, out, n)              the same with one t for every pair (t a scalar)
+//   batch::polar(m, out, n)                    out[i] = polar(m[i])
+//   batch::rotate(q, v, out, n)                out[i] = rotate(q[i], v[i]), or rotate(q, v[i])
+//   batch::transform_points(m, p, out, n)      out[i] = transform_point(m, p[i])
+//   batch::transform_normals(m, nrm, out, n)   out[i] = transform_normal(m, nrm[i])
+//   batch::to_mat3(q, out, n)                  out[i] = to_mat3(q[i])
+//   batch::to_quat(angles, order, out, n)      out[i] = to_quat(angles[i], order)
 //
 // Conventions: those of the scalar functions (quaternions {x, y, z, w}, column-major mat3,
 // M = sign * rotation * stretch); the lecture sections are theirs ("Interpolation of Quaternion -
@@ -54,9 +59,11 @@
 #include "config.hpp"
 #include "core/mat.hpp"
 #include "core/quat.hpp"
+#include "detail/batch_ops.hpp"
 #include "detail/batch_polar.hpp"
 #include "detail/batch_slerp.hpp"
 #include "interpolate/rotation.hpp"
+#include "transform/affine.hpp"
 #include "transform/polar.hpp"
 
 namespace rota {
@@ -67,8 +74,8 @@ namespace batch {
 
 // The instruction sets the batch functions have kernels for, in increasing order (docs/bench.md).
 //   portable  plain loops, vectorised by the compiler for the translation unit's own target
-//   sse2      4 floats per register (every x86-64); doubles run the portable loops
-//   neon      4 floats per register (aarch64); doubles run the portable loops
+//   sse2      4 floats or 2 doubles per register (every x86-64)
+//   neon      4 floats or 2 doubles per register (aarch64)
 //   avx2      8 floats or 4 doubles, with FMA (x86-64-v3)
 //   avx512    16 floats or 8 doubles (AVX-512 F, DQ, VL, BW: x86-64-v4)
 using level = detail::batch_level;
@@ -80,15 +87,16 @@ using level = detail::batch_level;
     return detail::cpu_level();
 }
 // The level the batch functions run at now: supported_level(), lowered by the environment variable
-// ROTA_BATCH_LEVEL (portable, sse2, neon, avx2 or avx512; read at the first call) or by force_level.
+// ROTA_BATCH_LEVEL (portable, sse2, neon, avx2 or avx512, read at the first call, lowered as by
+// force_level) or by force_level.
 [[nodiscard]] inline level active_level() noexcept {
     return detail::active_batch_level();
 }
-// Runs the batch functions at `l` (at most supported_level(): a higher request is lowered), for
-// tests and benchmarks of each level on one machine. Thread-safe; affects every thread.
+// Runs the batch functions at `l`, for tests and benchmarks of each level on one machine: at the
+// best level at most `l` that this machine has (a level above supported_level() is lowered; neon
+// on x86-64 runs sse2, sse2 or avx2 on ARM run the level below). Thread-safe; affects every thread.
 inline void force_level(level l) noexcept {
-    const level best = supported_level();
-    detail::forced_batch_level().store(static_cast<int>(l < best ? l : best), std::memory_order_relaxed);
+    detail::forced_batch_level().store(static_cast<int>(detail::usable_batch_level(l)), std::memory_order_relaxed);
 }
 // Back to the default (ROTA_BATCH_LEVEL or supported_level()).
 inline void reset_level() noexcept {
@@ -134,6 +142,65 @@ ROTA_FUNC void polar(const mat3<T>* m, polar_result<T>* out, std::size_t n) noex
     } else {
         for (std::size_t i = 0; i < n; ++i) out[i] = rota::polar(m[i]);
     }
+}
+
+// ---- element-wise transforms and conversions ------------------------------------------------------
+// Each is the scalar function element by element, to within its error bound (detail/batch_ops.hpp:
+// one register per field at the active level, the scalar function where the fast form does not
+// hold); NaN in gives NaN out. In place: out may be the input array (exactly the same pointer).
+
+// out[i] = rotate(q[i], v[i]) for i < n (quat.hpp's v + 2w (s x v) + 2 s x (s x v)); q[i] should
+// be unit (not checked: another q gives that formula evaluated on it, as rotate with assertions off).
+template <class T>
+ROTA_FUNC void rotate(const quat<T>* q, const vec3<T>* v, vec3<T>* out, std::size_t n) noexcept {
+    detail::batch_ops_run(detail::batch_rotate_each<T>{}, detail::values<T>(q), detail::values<T>(v),
+                          detail::values<T>(out), static_cast<T*>(nullptr), n);
+}
+
+// out[i] = rotate(q, v[i]) for i < n: one quaternion for every vector, through its matrix (the
+// same polynomial in q: to_mat3_unit(q) v, to within rotate's bound).
+template <class T>
+ROTA_FUNC void rotate(const quat<T>& q, const vec3<T>* v, vec3<T>* out, std::size_t n) noexcept {
+    const auto op = detail::make_batch_matrix_times<T, false>(detail::scaled_rotation_matrix(q, T(2)), vec3<T>{});
+    detail::batch_ops_run(op, detail::values<T>(v), static_cast<const T*>(nullptr), detail::values<T>(out),
+                          static_cast<T*>(nullptr), n);
+}
+
+// out[i] = transform_point(m, p[i]) for i < n: m (p, 1) without the last row (mat.hpp).
+template <class T>
+ROTA_FUNC void transform_points(const mat4<T>& m, const vec3<T>* p, vec3<T>* out, std::size_t n) noexcept {
+    const auto op = detail::make_batch_matrix_times<T, true>(linear_part(m), translation_part(m));
+    detail::batch_ops_run(op, detail::values<T>(p), static_cast<const T*>(nullptr), detail::values<T>(out),
+                          static_cast<T*>(nullptr), n);
+}
+
+// out[i] = transform_normal(m, normal[i]) for i < n: normalize(cof(L) n) with L m's linear part
+// (affine.hpp: the normals of the surface m maps, unit, flipped with the orientation when
+// det L < 0; a zero normal, or one that L collapses, gives the zero vector).
+template <class T>
+ROTA_FUNC void transform_normals(const mat4<T>& m, const vec3<T>* normal, vec3<T>* out, std::size_t n) noexcept {
+    const detail::batch_normal_transform<T> op{
+        detail::make_batch_matrix_times<T, false>(cofactor(linear_part(m)), vec3<T>{})};
+    detail::batch_ops_run(op, detail::values<T>(normal), static_cast<const T*>(nullptr), detail::values<T>(out),
+                          static_cast<T*>(nullptr), n);
+}
+
+// out[i] = to_mat3(q[i]) for i < n (matrix.hpp: any non-zero q gives the rotation of q / |q|, zero
+// the identity). out must not overlap q.
+template <class T>
+ROTA_FUNC void to_mat3(const quat<T>* q, mat3<T>* out, std::size_t n) noexcept {
+    detail::batch_ops_run(detail::batch_quat_to_mat3<T>{}, detail::values<T>(q), static_cast<const T*>(nullptr),
+                          detail::values(out), static_cast<T*>(nullptr), n);
+}
+
+// out[i] = to_quat(angles[i], order) for i < n (euler.hpp: any of the 24 orders, the product of
+// the three elementary quaternions as it comes; a non-finite angle gives NaN). out must not
+// overlap angles.
+template <class T>
+ROTA_FUNC void to_quat(const vec3<T>* angles, euler_order order, quat<T>* out, std::size_t n) noexcept {
+    const detail::batch_euler_to_quat<T> op{detail::euler_frame_of(order), order};
+    detail::batch_ops_run(op, detail::values<T>(angles), static_cast<const T*>(nullptr), detail::values<T>(out),
+                          static_cast<T*>(nullptr), n);
 }
 
 }  // namespace batch

@@ -34,6 +34,12 @@ struct packed4;
 // kernels can name them in branches that only those builds take.
 template <class T, std::size_t N>
 struct vector_path;
+template <class T, std::size_t N>
+struct vlanes;
+template <std::size_t K, class T, std::size_t N>
+void load_fields(const T* records, vlanes<T, N>* fields) noexcept;
+template <std::size_t K, class T, std::size_t N>
+void store_fields(const vlanes<T, N>* fields, T* records) noexcept;
 template <std::size_t Fields>
 void load_records(const float* records, float* const (&rows)[Fields]) noexcept;
 template <std::size_t Fields>
@@ -95,6 +101,31 @@ inline batch_level cpu_level() noexcept {
 #endif
 }
 
+// Whether this build has kernels for `level` on this architecture (x86-64: portable, sse2, avx2,
+// avx512; aarch64: portable, neon), and the best such level that is at most `wanted` and that the
+// CPU supports: what a request for `wanted` runs at (neon on x86-64 runs sse2, avx2 on ARM neon).
+inline bool batch_level_built(batch_level level) noexcept {
+    switch (level) {
+        case batch_level::portable:
+            return true;
+        case batch_level::sse2:
+            return ROTA_SIMD_SSE2 != 0;
+        case batch_level::neon:
+            return ROTA_SIMD_NEON != 0;
+        case batch_level::avx2:
+            return ROTA_SIMD_DISPATCH || ROTA_SIMD_AVX2;
+        case batch_level::avx512:
+            return ROTA_SIMD_DISPATCH || ROTA_SIMD_AVX512;
+    }
+    return false;
+}
+inline batch_level usable_batch_level(batch_level wanted) noexcept {
+    const int best = static_cast<int>(cpu_level());
+    for (int l = static_cast<int>(wanted) < best ? static_cast<int>(wanted) : best; l > 0; --l)
+        if (batch_level_built(static_cast<batch_level>(l))) return static_cast<batch_level>(l);
+    return batch_level::portable;
+}
+
 // The level named `name` ("portable", "sse2", "neon", "avx2", "avx512"), or -1.
 inline int batch_level_from_name(const char* name) noexcept {
     const char* const names[] = {"portable", "sse2", "neon", "avx2", "avx512"};
@@ -119,7 +150,7 @@ inline batch_level default_batch_level() noexcept {
         const batch_level best = cpu_level();
         const char* env = std::getenv("ROTA_BATCH_LEVEL");
         const int wanted = env ? batch_level_from_name(env) : -1;
-        return wanted >= 0 && wanted < static_cast<int>(best) ? static_cast<batch_level>(wanted) : best;
+        return wanted >= 0 ? usable_batch_level(static_cast<batch_level>(wanted)) : best;
     }();
     return level;
 }

@@ -48,9 +48,20 @@ struct vlanes {
     static constexpr std::size_t count = N;
     register_type v;
     vlanes() = default;
-    ROTA_KERNEL vlanes(T s) noexcept : v(register_type{} + s) {}  // NOLINT: scalars broadcast, as in the kernels
+    // Scalars broadcast, as in the kernels. s - 0 is s for every s (-0 included) and compiles to one
+    // broadcast; 0 + s is an addition (+0 + -0 = +0), and a braced list of N copies went through
+    // the stack.
+    ROTA_KERNEL vlanes(T s) noexcept : v(register_type{} + s) {}  // NOLINT: implicit, as for scalars
     ROTA_KERNEL explicit vlanes(const register_type& x) noexcept : v(x) {}
 };
+
+// A run-time scalar in every lane: s - 0 is s for every s (-0 included) and compiles to one
+// broadcast (the constructor's 0 + s is an addition first; kept there: the slerp kernel's
+// constants measured 2x slower with s - 0, for reasons of g++'s own).
+template <class V, class T, std::size_t N = V::count>
+ROTA_KERNEL V splat(T s) noexcept {
+    return V(s - typename V::register_type{});
+}
 
 template <class T, std::size_t N>
 struct lane_scalar<vlanes<T, N>> {
@@ -108,9 +119,27 @@ template <class T, std::size_t N>
 ROTA_KERNEL vlanes<T, N> flip_sign_where_negative(const vlanes<T, N>& x, const vlanes<T, N>& d) noexcept {
     return vlanes<T, N>(d.v < T(0) ? -x.v : x.v);
 }
-// Nonzero if a lane has !(0 <= t <= 1) (t outside [0, 1] or NaN): t clamped to [0, 1] differs
-// from t (NaN differs from everything) in those lanes, flagged 1, summed over the lanes by
-// rotations of N/2, N/4, ... 1 lanes, and lane 0 read. (Selects only: see vequal.)
+// lane_math.hpp's bit helpers on registers: the lanes' bits as unsigned integers of their width,
+// and a select on one of those bits (the comparison inside the select: see vequal).
+template <class T>
+using lane_bits_of = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+template <class T, std::size_t N>
+using bits_register = typename vector_register<lane_bits_of<T>, N>::type;
+template <class T, std::size_t N>
+ROTA_KERNEL bits_register<T, N> rounded_bits(const vlanes<T, N>& y) noexcept {
+    bits_register<T, N> bits;
+    std::memcpy(&bits, &y.v, sizeof bits);
+    return bits;
+}
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> select_bit(const bits_register<T, N>& bits, unsigned bit, const vlanes<T, N>& a,
+                                    const vlanes<T, N>& b) noexcept {
+    return vlanes<T, N>((bits & static_cast<lane_bits_of<T>>(bit)) != 0 ? a.v : b.v);
+}
+
+// Nonzero if a lane has !(lo <= x <= hi) (outside, or NaN): x clamped to [lo, hi] differs from x
+// (NaN differs from everything) in those lanes, flagged 1, summed over the lanes by rotations of
+// N/2, N/4, ... 1 lanes, and lane 0 read. (Selects only: see vequal.)
 template <std::size_t Shift, class V, std::size_t... I>
 ROTA_KERNEL V rotate_lanes(const V& v, std::index_sequence<I...>) noexcept {
     return __builtin_shufflevector(v, v, ((I + Shift) % sizeof...(I))...);
@@ -123,13 +152,39 @@ ROTA_KERNEL V sum_fold(const V& v) noexcept {
         return sum_fold<Shift / 2, N>(v + rotate_lanes<Shift>(v, std::make_index_sequence<N>{}));
 }
 template <class T, std::size_t N>
+ROTA_KERNEL unsigned lanes_outside(const vlanes<T, N>& x, T lo, T hi) noexcept {
+    using R = typename vlanes<T, N>::register_type;
+    const R low = lo - R{}, high = hi - R{}, zero = R{}, one = T(1) - R{};
+    R clamped = x.v < low ? low : x.v;
+    clamped = clamped > high ? high : clamped;
+    const R flags = clamped != x.v ? one : zero;
+    return sum_fold<N / 2, N>(flags)[0] != T(0) ? 1u : 0u;
+}
+template <class T, std::size_t N>
 ROTA_KERNEL unsigned lanes_outside_unit_interval(const vlanes<T, N>& t) noexcept {
     using R = typename vlanes<T, N>::register_type;
-    const R zero = R{}, one = R{} + T(1);
+    const R zero = R{}, one = T(1) - R{};
     R clamped = t.v < zero ? zero : t.v;
     clamped = clamped > one ? one : clamped;
     const R flags = clamped != t.v ? one : zero;
     return sum_fold<N / 2, N>(flags)[0] != T(0) ? 1u : 0u;
+}
+
+// 1 / sqrt(x) for x > 0 (normal, finite), to ~3 u: the bit-pattern seed and Newton steps of
+// polar_newton.hpp's newton_sqrt (compilers vectorise no std::sqrt: it may set errno).
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> reciprocal_sqrt(const vlanes<T, N>& x) noexcept {
+    using B = bits_register<T, N>;
+    using R = typename vlanes<T, N>::register_type;
+    constexpr lane_bits_of<T> magic = sizeof(T) == 4 ? lane_bits_of<T>(0x5f375a86u) : lane_bits_of<T>(0x5fe6eb50c7b537a9ull);
+    B bits;
+    std::memcpy(&bits, &x.v, sizeof bits);
+    bits = magic - (bits >> 1);
+    R y;
+    std::memcpy(&y, &bits, sizeof y);
+    const R half_x = x.v * T(0.5);
+    ROTA_UNROLL for (int i = 0; i < (sizeof(T) == 4 ? 3 : 4); ++i) y = y * (T(1.5) - half_x * y * y);
+    return vlanes<T, N>(y);
 }
 
 // ---- loads and stores ---------------------------------------------------------------------------
@@ -278,6 +333,149 @@ ROTA_KERNEL vlanes<T, N> load_in_lane_order(const T* p) noexcept {
         return r;  // in order
     else
         return shuffle<T, N, lane_order_of<quat_shuffles<N>, N>>(r, r, std::make_index_sequence<N>{});
+}
+
+// ---- records of K values <-> K registers (batch_ops.hpp) --------------------------------------------
+
+// N records of K values each (K N consecutive values) to one register per field (field j, lane i =
+// value i K + j), and back. Shuffles that cross 128-bit lanes cost three times the others (and
+// their index vectors a load each), so the records go in groups of G = 16 bytes / sizeof(T) (4
+// floats, 2 doubles), one group per 128-bit lane: register c takes chunk c (16 bytes) of every
+// group, one load and N / G - 1 inserts; then within every 128-bit lane a chain of two-input
+// shuffles brings field j's values together (the same pattern in every lane: unpack, shufps and
+// blend instructions, no index vectors), one shuffle per chunk after the first. store_fields does
+// the reverse. Lane l of a 128-bit lane, field j: value l K + j of the group, in chunk (l K + j) / G.
+template <std::size_t K, std::size_t N, std::size_t G, std::size_t J, std::size_t C>
+struct field_gather {
+    static constexpr std::size_t index(std::size_t i) {
+        const std::size_t base = i - i % G, e = (i % G) * K + J;
+        return e / G == C ? N + base + e % G : i;
+    }
+};
+template <std::size_t K, std::size_t N, std::size_t G, std::size_t J>
+struct field_first {  // the first chunk's lanes
+    static constexpr std::size_t index(std::size_t i) { return i - i % G + ((i % G) * K + J) % G; }
+};
+template <class T, std::size_t N, std::size_t K, std::size_t J, std::size_t... C>
+ROTA_KERNEL vlanes<T, N> gather_field(const vlanes<T, N>* chunks, std::index_sequence<C...>) noexcept {
+    using I = std::make_index_sequence<N>;
+    constexpr std::size_t g = 16 / sizeof(T), first = J / g, last = ((g - 1) * K + J) / g;
+    vlanes<T, N> acc = shuffle<T, N, field_first<K, N, g, J>>(chunks[first], chunks[first], I{});
+    ((C > first && C <= last ? (void)(acc = shuffle<T, N, field_gather<K, N, g, J, C>>(acc, chunks[C], I{})) : (void)0),
+     ...);
+    return acc;
+}
+// Two registers of M lanes side by side, and the halves of one (the 128-bit inserts and extracts;
+// memcpy into part of a register went through the stack).
+template <std::size_t... I, class T, std::size_t M>
+ROTA_KERNEL vlanes<T, 2 * M> concat(const vlanes<T, M>& lo, const vlanes<T, M>& hi, std::index_sequence<I...>) noexcept {
+    return vlanes<T, 2 * M>(__builtin_shufflevector(lo.v, hi.v, I...));
+}
+template <std::size_t Offset, class T, std::size_t N, std::size_t... I>
+ROTA_KERNEL vlanes<T, N / 2> half(const vlanes<T, N>& r, std::index_sequence<I...>) noexcept {
+    return vlanes<T, N / 2>(__builtin_shufflevector(r.v, r.v, (Offset + I)...));
+}
+// Chunk c (16 bytes) of groups [first, first + N / G) into one register.
+template <class T, std::size_t N, std::size_t K>
+ROTA_KERNEL vlanes<T, N> load_chunks(const T* records, std::size_t c, std::size_t first = 0) noexcept {
+    constexpr std::size_t g = 16 / sizeof(T);
+    if constexpr (N == g) {
+        return load_unaligned<T, N>(records + first * g * K + c * g);
+    } else {
+        return concat(load_chunks<T, N / 2, K>(records, c, first), load_chunks<T, N / 2, K>(records, c, first + N / 2 / g),
+                      std::make_index_sequence<N>{});
+    }
+}
+// Four floats per record (quaternions): the 4 x 4 transpose within every 128-bit lane, two stages of
+// unpacks (the chain above would take 16 shuffles for what this does in 8). Its own inverse.
+template <std::size_t Stage, bool Hi>
+struct in_lane_unpack {
+    static constexpr std::size_t index4(std::size_t l, std::size_t n) {
+        // stage 0: unpcklps / unpckhps (a0 b0 a1 b1 | a2 b2 a3 b3); stage 1: the 64-bit halves
+        return Stage == 0 ? (Hi ? 2 : 0) + l / 2 + (l % 2) * n : (Hi ? 2 : 0) + l % 2 + (l / 2) * n;
+    }
+};
+template <std::size_t N, std::size_t Stage, bool Hi>
+struct in_lane_unpack_of {
+    static constexpr std::size_t index(std::size_t i) {
+        const std::size_t base = i - i % 4, k = in_lane_unpack<Stage, Hi>::index4(i % 4, N);
+        return k >= N ? N + base + (k - N) : base + k;
+    }
+};
+template <std::size_t N>
+ROTA_KERNEL void transpose4_in_lanes(vlanes<float, N>* r) noexcept {
+    using I = std::make_index_sequence<N>;
+    const vlanes<float, N> t0 = shuffle<float, N, in_lane_unpack_of<N, 0, false>>(r[0], r[1], I{});
+    const vlanes<float, N> t1 = shuffle<float, N, in_lane_unpack_of<N, 0, true>>(r[0], r[1], I{});
+    const vlanes<float, N> t2 = shuffle<float, N, in_lane_unpack_of<N, 0, false>>(r[2], r[3], I{});
+    const vlanes<float, N> t3 = shuffle<float, N, in_lane_unpack_of<N, 0, true>>(r[2], r[3], I{});
+    r[0] = shuffle<float, N, in_lane_unpack_of<N, 1, false>>(t0, t2, I{});
+    r[1] = shuffle<float, N, in_lane_unpack_of<N, 1, true>>(t0, t2, I{});
+    r[2] = shuffle<float, N, in_lane_unpack_of<N, 1, false>>(t1, t3, I{});
+    r[3] = shuffle<float, N, in_lane_unpack_of<N, 1, true>>(t1, t3, I{});
+}
+
+template <std::size_t K, class T, std::size_t N, std::size_t... J>
+ROTA_KERNEL void load_fields(const T* records, vlanes<T, N>* fields, std::index_sequence<J...>) noexcept {
+    vlanes<T, N> chunks[K];
+    ROTA_UNROLL for (std::size_t c = 0; c < K; ++c) chunks[c] = load_chunks<T, N, K>(records, c);
+    if constexpr (K == 4 && std::is_same_v<T, float>) {
+        transpose4_in_lanes(chunks);
+        ROTA_UNROLL for (std::size_t j = 0; j < 4; ++j) fields[j] = chunks[j];
+    } else {
+        ((fields[J] = gather_field<T, N, K, J>(chunks, std::make_index_sequence<K>{})), ...);
+    }
+}
+template <std::size_t K, class T, std::size_t N>
+ROTA_KERNEL void load_fields(const T* records, vlanes<T, N>* fields) noexcept {
+    if constexpr (K == 1)
+        fields[0] = load_unaligned<T, N>(records);
+    else
+        load_fields<K>(records, fields, std::make_index_sequence<K>{});
+}
+// Chunk c of every group: lane l of a 128-bit lane holds value c G + l of its group, which is
+// field (c G + l) % K of record (c G + l) / K.
+template <std::size_t K, std::size_t N, std::size_t G, std::size_t C, std::size_t F>
+struct chunk_from_field {
+    static constexpr std::size_t index(std::size_t i) {
+        const std::size_t base = i - i % G, e = C * G + i % G;
+        return e % K == F ? N + base + e / K : i;
+    }
+};
+template <class T, std::size_t N, std::size_t K, std::size_t C, std::size_t... F>
+ROTA_KERNEL vlanes<T, N> scatter_chunk(const vlanes<T, N>* fields, std::index_sequence<F...>) noexcept {
+    using I = std::make_index_sequence<N>;
+    constexpr std::size_t g = 16 / sizeof(T);
+    vlanes<T, N> acc = fields[(C * g) % K];
+    ((acc = shuffle<T, N, chunk_from_field<K, N, g, C, F>>(acc, fields[F], I{})), ...);
+    return acc;
+}
+template <class T, std::size_t N, std::size_t K>
+ROTA_KERNEL void store_chunks(T* records, std::size_t c, const vlanes<T, N>& r, std::size_t first = 0) noexcept {
+    constexpr std::size_t g = 16 / sizeof(T);
+    if constexpr (N == g) {
+        store_unaligned(records + first * g * K + c * g, r);
+    } else {
+        store_chunks<T, N / 2, K>(records, c, half<0>(r, std::make_index_sequence<N / 2>{}), first);
+        store_chunks<T, N / 2, K>(records, c, half<N / 2>(r, std::make_index_sequence<N / 2>{}), first + N / 2 / g);
+    }
+}
+template <std::size_t K, class T, std::size_t N, std::size_t... C>
+ROTA_KERNEL void store_fields(const vlanes<T, N>* fields, T* records, std::index_sequence<C...>) noexcept {
+    if constexpr (K == 4 && std::is_same_v<T, float>) {
+        vlanes<T, N> chunks[4] = {fields[0], fields[1], fields[2], fields[3]};
+        transpose4_in_lanes(chunks);
+        ROTA_UNROLL for (std::size_t c = 0; c < 4; ++c) store_chunks<T, N, K>(records, c, chunks[c]);
+    } else {
+        (store_chunks<T, N, K>(records, C, scatter_chunk<T, N, K, C>(fields, std::make_index_sequence<K>{})), ...);
+    }
+}
+template <std::size_t K, class T, std::size_t N>
+ROTA_KERNEL void store_fields(const vlanes<T, N>* fields, T* records) noexcept {
+    if constexpr (K == 1)
+        store_unaligned(records, fields[0]);
+    else
+        store_fields<K>(fields, records, std::make_index_sequence<K>{});
 }
 
 // ---- records of floats <-> rows (batch_polar.hpp) ---------------------------------------------------

@@ -122,6 +122,21 @@ template <class T>
     return rotation_about(to_mat3(q), p0);
 }
 
+// The normal, after the affine transform m, of a surface whose normal was n: normalize(cof(L) n)
+// with L = linear_part(m) (cof L = det(L) L^-T, columns l1 x l2, l2 x l0, l0 x l1: the transpose
+// of the inverse without the division, so it holds for a singular L of rank 2 too, and it flips
+// with the orientation where det L < 0, as the surface's winding does). A zero n, or one that L
+// collapses, gives the zero vector; NaN gives NaN. (GLM users write normalize(transpose(inverse(
+// mat3(m))) * n), which differs by the sign of det L and fails for singular L.)
+template <class T>
+[[nodiscard]] ROTA_FUNC vec3<T> transform_normal(const mat3<T>& linear, const vec3<T>& n) noexcept {
+    return normalize(cofactor(linear) * n);
+}
+template <class T>
+[[nodiscard]] ROTA_FUNC vec3<T> transform_normal(const mat4<T>& m, const vec3<T>& n) noexcept {
+    return transform_normal(linear_part(m), n);
+}
+
 // The barycenter (1/n) sum p_i of n points; n = 0 gives the zero vector. Summed relative to the
 // first point, so a cloud far from the origin keeps the precision of its spread, not of its offset.
 template <class T>
