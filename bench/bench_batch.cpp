@@ -10,6 +10,9 @@
 //   to_mat3         batch::to_mat3(q)               glm: mat3_cast(q)             eigen: toRotationMatrix()
 //   to_quat_euler   batch::to_quat(angles, zyx)     glm: quat(vec3 angles) (its own x-y-z order)
 //                                                   eigen: AngleAxis z * y * x
+//   deform_mesh     batch::deform(twist, then bend) of points and normals, 1 Mi vertices (2^20, out
+//                   of cache), against rota's scalar deformer loop (GLM and Eigen have no
+//                   deformers); bytes: points and normals read and written.
 // Accuracy beside each speed: the max error (absolute, per component) against the same operation in
 // long double (rota's scalar functions), over the first 2^16 outputs. The benchmark context names
 // the batch level the dispatch took (rota_batch_level).
@@ -42,8 +45,8 @@ constexpr std::size_t accuracy_sample = std::size_t(1) << 16;
 template <class T>
 struct inputs {
     std::vector<rota::quat<T>> q;
-    std::vector<rota::vec3<T>> v;       // vectors, points, unit normals, angles in [-pi, pi]
-    rota::mat4<T> m;                    // a trs with non-uniform scale
+    std::vector<rota::vec3<T>> v;  // vectors, points, unit normals, angles in [-pi, pi]
+    rota::mat4<T> m;               // a trs with non-uniform scale
 };
 
 template <class T>
@@ -165,7 +168,8 @@ void register_batch() {
             const inputs<T>& d = data<T>(n);
             std::vector<EQ> q;
             std::vector<EV> v, out(n);
-            for (std::size_t i = 0; i < n; ++i) q.push_back(rota::to_eigen(d.q[i])), v.push_back(rota::to_eigen(d.v[i]));
+            for (std::size_t i = 0; i < n; ++i)
+                q.push_back(rota::to_eigen(d.q[i])), v.push_back(rota::to_eigen(d.v[i]));
             for (auto _ : st) {
                 for (std::size_t i = 0; i < n; ++i) out[i] = q[i] * v[i];
                 benchmark::DoNotOptimize(out.data());
@@ -297,8 +301,9 @@ void register_batch() {
                 benchmark::DoNotOptimize(out.data());
                 benchmark::ClobberMemory();
             }
-            finish<T>(st, n, bytes_of<Q>(1) + bytes_of<rota::mat3<T>>(1), out,
-                      [](const rota::mat3<T>& m) { return m; }, ref_mat3);
+            finish<T>(
+                st, n, bytes_of<Q>(1) + bytes_of<rota::mat3<T>>(1), out, [](const rota::mat3<T>& m) { return m; },
+                ref_mat3);
         });
         add(bench_name("to_mat3", s, n, "glm"), [=](benchmark::State& st) {
             const inputs<T>& d = data<T>(n);
@@ -310,8 +315,9 @@ void register_batch() {
                 benchmark::DoNotOptimize(out.data());
                 benchmark::ClobberMemory();
             }
-            finish<T>(st, n, bytes_of<Q>(1) + bytes_of<rota::mat3<T>>(1), out,
-                      [](const glm::mat<3, 3, T>& m) { return rota::from_glm(m); }, ref_mat3);
+            finish<T>(
+                st, n, bytes_of<Q>(1) + bytes_of<rota::mat3<T>>(1), out,
+                [](const glm::mat<3, 3, T>& m) { return rota::from_glm(m); }, ref_mat3);
         });
         add(bench_name("to_mat3", s, n, "eigen"), [=](benchmark::State& st) {
             const inputs<T>& d = data<T>(n);
@@ -323,8 +329,9 @@ void register_batch() {
                 benchmark::DoNotOptimize(out.data());
                 benchmark::ClobberMemory();
             }
-            finish<T>(st, n, bytes_of<Q>(1) + bytes_of<rota::mat3<T>>(1), out,
-                      [](const Eigen::Matrix<T, 3, 3>& m) { return rota::from_eigen(m); }, ref_mat3);
+            finish<T>(
+                st, n, bytes_of<Q>(1) + bytes_of<rota::mat3<T>>(1), out,
+                [](const Eigen::Matrix<T, 3, 3>& m) { return rota::from_eigen(m); }, ref_mat3);
         });
         // ---- to_quat of Euler angles (each library its own convention: the cost is the same)
         const auto ref_euler = [n](std::size_t i) {
@@ -355,7 +362,8 @@ void register_batch() {
             const auto ref_glm = [n](std::size_t i) {
                 return rota::to_quat(rota::cast<L>(data<T>(n).v[i]), rota::euler_order::extrinsic_xyz);
             };
-            finish<T>(st, n, bytes_of<V>(1) + bytes_of<Q>(1), out, [](const GQ& q) { return rota::from_glm(q); }, ref_glm);
+            finish<T>(
+                st, n, bytes_of<V>(1) + bytes_of<Q>(1), out, [](const GQ& q) { return rota::from_glm(q); }, ref_glm);
         });
         add(bench_name("to_quat_euler", s, n, "eigen"), [=](benchmark::State& st) {
             const inputs<T>& d = data<T>(n);
@@ -369,16 +377,73 @@ void register_batch() {
                 benchmark::DoNotOptimize(out.data());
                 benchmark::ClobberMemory();
             }
-            finish<T>(st, n, bytes_of<V>(1) + bytes_of<Q>(1), out, [](const EQ& q) { return rota::from_eigen(q); },
-                      ref_euler);
+            finish<T>(
+                st, n, bytes_of<V>(1) + bytes_of<Q>(1), out, [](const EQ& q) { return rota::from_eigen(q); },
+                ref_euler);
         });
     }
+}
+
+// Twist then bend, points and normals, in place as a mesh would be (restored from a copy outside
+// the timing: the same input every iteration).
+template <class T>
+void register_deform() {
+    using V = rota::vec3<T>;
+    const char* s = rota_bench::scalar_name<T>();
+    constexpr std::size_t n = std::size_t(1) << 20;
+    const auto deformer = rota::then(rota::twist<T>{{T(0), T(0.8)}, rota::deform_axis::z},
+                                     rota::bend<T>{T(0.3), rota::deform_axis::z, rota::deform_axis::x});
+    const auto ref = [n, deformer](std::size_t i) {
+        const auto dl = rota::then(rota::twist<L>{{L(0), L(T(0.8))}, rota::deform_axis::z},
+                                   rota::bend<L>{L(T(0.3)), rota::deform_axis::z, rota::deform_axis::x});
+        (void)deformer;
+        return dl.apply(rota::cast<L>(data<T>(n).v[i]));
+    };
+    const auto run = [=](benchmark::State& st, bool batch) {
+        const inputs<T>& d = data<T>(n);
+        std::vector<V> normals(n);
+        for (std::size_t i = 0; i < n; ++i)
+            normals[i] = rota::normalize(d.q[i].x == T(0) ? V{0, 0, 1} : rota::vector_part(d.q[i]));
+        std::vector<V> points = d.v, out_n = normals;
+        for (auto _ : st) {
+            if (batch) {
+                rota::batch::deform(deformer, points.data(), normals.data(), points.data(), out_n.data(), n);
+            } else {
+                for (std::size_t i = 0; i < n; ++i) {
+                    const V p = points[i];
+                    out_n[i] = rota::deform_normal(deformer, p, normals[i]);
+                    points[i] = deformer.apply(p);
+                }
+            }
+            benchmark::DoNotOptimize(points.data());
+            benchmark::ClobberMemory();
+            st.PauseTiming();
+            points = d.v;
+            st.ResumeTiming();
+        }
+        std::vector<V> once = d.v, once_n = normals;
+        rota::batch::deform(deformer, once.data(), normals.data(), once.data(), once_n.data(), n);
+        if (!batch)
+            for (std::size_t i = 0; i < n; ++i) once[i] = deformer.apply(d.v[i]);
+        finish<T>(
+            st, n, 4 * bytes_of<V>(1), once, [](const V& v) { return v; }, ref);
+        st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(n) * 4 *
+                             bytes_of<V>(1));
+    };
+    rota_bench::add(rota_bench::bench_name("deform_mesh", s, n, "rota_batch"), [=](benchmark::State& st) {
+        run(st, true);
+    })->Unit(benchmark::kMillisecond);
+    rota_bench::add(rota_bench::bench_name("deform_mesh", s, n, "rota_scalar"), [=](benchmark::State& st) {
+        run(st, false);
+    })->Unit(benchmark::kMillisecond);
 }
 
 const bool registered = [] {
     benchmark::AddCustomContext("rota_batch_level", rota::batch::level_name(rota::batch::active_level()));
     register_batch<float>();
     register_batch<double>();
+    register_deform<float>();
+    register_deform<double>();
     return true;
 }();
 

@@ -79,8 +79,7 @@ std::vector<vec3<T>> random_vectors(rng& g, std::size_t n, T scale) {
 
 // ---- the sine and cosine -----------------------------------------------------------------------
 
-TEST_CASE_TEMPLATE("detail::sincos_lanes: within 2 u (absolute) of sin and cos up to sincos_limit", T, float,
-                   double) {
+TEST_CASE_TEMPLATE("detail::sincos_lanes: within 2 u (absolute) of sin and cos up to sincos_limit", T, float, double) {
     // Reduction: r is off by < 5e-11 (float) / 1e-25 (double); the series' remainder < u/50; Horner
     // on |r| <= pi/4 rounds to < 1.5 u of 1 (the leading r or 1 is exact, each further term is
     // < 1/6 of the one before): <= 2 u absolute.
@@ -180,8 +179,8 @@ TEST_CASE_TEMPLATE("batch::rotate: NaN and infinite elements give NaN where rota
 
 // transform_point: three products and three sums per component: |error| <= 4 u (|L| |p| + |t|)
 // (|L| the largest absolute row sum, |p| the largest component).
-TEST_CASE_TEMPLATE("batch::transform_points: transform_point within 4 u (|L| |p| + |t|), any n, unaligned, in place",
-                   T, float, double, long double) {
+TEST_CASE_TEMPLATE("batch::transform_points: transform_point within 4 u (|L| |p| + |t|), any n, unaligned, in place", T,
+                   float, double, long double) {
     for_each_level([&] {
         rng g(804);
         mat4<T> m = g.mat4_in(T(-3), T(3));
@@ -202,7 +201,8 @@ TEST_CASE_TEMPLATE("batch::transform_points: transform_point within 4 u (|L| |p|
             for (std::size_t i = 0; i < n; ++i) {
                 const vec3<L> pl = cast<L>(p[i]);
                 const L size = std::fmax(std::fabs(pl.x), std::fmax(std::fabs(pl.y), std::fabs(pl.z)));
-                worst = std::fmax(worst, rota_test::max_error(out[i], transform_point(ml, pl)) / (4 * u<T> * (row_sum * size + t)));
+                worst = std::fmax(
+                    worst, rota_test::max_error(out[i], transform_point(ml, pl)) / (4 * u<T> * (row_sum * size + t)));
             }
             CHECK(worst <= 1);
             std::vector<vec3<T>> in_place = p;
@@ -217,8 +217,8 @@ TEST_CASE_TEMPLATE("batch::transform_points: transform_point within 4 u (|L| |p|
 // transform_normal: c = C n with C = cof(L) rounded to 2 u |C| per element and the product to
 // 4 u |C| |n|, then the reciprocal square root to 3 u (simd_lanes.hpp) or the division (scalar):
 // |out - exact| <= 8 u |C|_F |n| / |C n| + 4 u. Unit to 4 u.
-TEST_CASE_TEMPLATE("batch::transform_normals: transform_normal to 8 u |C| |n| / |C n| + 4 u, unit, det < 0, singular", T,
-                   float, double, long double) {
+TEST_CASE_TEMPLATE("batch::transform_normals: transform_normal to 8 u |C| |n| / |C n| + 4 u, unit, det < 0, singular",
+                   T, float, double, long double) {
     for_each_level([&] {
         rng g(805);
         for (const int kind : {0, 1, 2}) {  // random, mirrored, singular of rank 2
@@ -328,7 +328,8 @@ TEST_CASE_TEMPLATE("batch::to_quat(angles, order): to_quat within 10 u for all 2
         for (int o = 0; o < 24; ++o) {
             const euler_order order = static_cast<euler_order>(o);
             CAPTURE(o);
-            for (const std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(5), std::size_t(17), std::size_t(100)}) {
+            for (const std::size_t n :
+                 {std::size_t(0), std::size_t(1), std::size_t(5), std::size_t(17), std::size_t(100)}) {
                 std::vector<vec3<T>> a = random_vectors<T>(g, n, T(7));
                 shifted<vec3<T>> as(a);
                 std::vector<quat<T>> out(n);
@@ -361,5 +362,134 @@ TEST_CASE_TEMPLATE("batch::to_quat(angles, order): to_quat within 10 u for all 2
         CHECK(mismatches == 0);
         CHECK(rota_test::all_nan(out[6]));
         CHECK(rota_test::all_nan(out[8]));
+    });
+}
+
+// ---- deformers -----------------------------------------------------------------------------------------
+
+namespace {
+
+// The deformers of the batch kernels and a few that take the element-by-element path, each with a
+// bounded region of space to sample.
+template <class T>
+struct deformer_cases {
+    twist<T> tw{{T(0.2), T(0.7)}, deform_axis::z, {T(0.1), T(-0.2), T(0.3)}, T(-1.5), T(2)};
+    twist<T> tw_x{{T(0), T(-1.3)}, deform_axis::x};
+    taper<T> tp{{T(1), T(0.3)}, deform_axis::y, {}, T(-2), T(1)};
+    bend<T> bd{T(0.6), deform_axis::z, deform_axis::x, {T(0.2), T(0), T(-0.1)}, T(-1), T(1.5)};
+    bend<T> bd_y{T(-0.4), deform_axis::y, deform_axis::z};
+};
+
+// p' within 16 u (|p - origin| + |origin| + |p|) of the long double deformer (the sine and cosine
+// to 2 u, each coordinate a sum of a few products of them with coordinates); n' within
+// 16 u |cof J| |n| / |cof J n| + 8 u (as transform_normals, with J's own rounding).
+template <class D, class DL, class T>
+void check_deformer(const D& d, const DL& dl, rng& g, T extent) {
+    for (const std::size_t n : sizes) {
+        CAPTURE(n);
+        const std::vector<vec3<T>> p = random_vectors<T>(g, n, extent);
+        std::vector<vec3<T>> nrm(n);
+        for (auto& x : nrm) x = g.unit_vec3<T>();
+        shifted<vec3<T>> ps(p), ns(nrm);
+        std::vector<vec3<T>> out_p(n), out_n(n), only_p(n), only_n(n);
+        batch::deform(d, ps.data(), ns.data(), out_p.data(), out_n.data(), n);
+        batch::deform(d, ps.data(), only_p.data(), n);
+        batch::deform_normals(d, ps.data(), ns.data(), only_n.data(), n);
+        L worst_p = 0, worst_n = 0;
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const vec3<L> pl = cast<L>(p[i]);
+            const L scale = ld(length(p[i])) + L(2) * ld(extent);
+            worst_p = std::fmax(worst_p, rota_test::max_error(out_p[i], dl.apply(pl)) / (16 * u<T> * scale));
+            const mat3<L> c = cofactor(dl.jacobian(pl));
+            const vec3<L> m = c * cast<L>(nrm[i]);
+            const L bound = 16 * u<T> * rota_test::frobenius_ld(c) / length(m) + 8 * u<T>;
+            if (length(m) > L(1e-3) * rota_test::frobenius_ld(c))
+                worst_n = std::fmax(worst_n, rota_test::max_error(out_n[i], m / length(m)) / bound);
+            // the three entry points: the same values up to FMA contraction (which g++ decides per
+            // instantiation), within twice the bounds
+            differ +=
+                !like_scalar(only_p[i], out_p[i], 32 * u<T> * scale) + !like_scalar(only_n[i], out_n[i], 2 * bound);
+        }
+        CHECK(worst_p <= 1);
+        CHECK(worst_n <= 1);
+        CHECK(differ == 0);
+        // in place
+        std::vector<vec3<T>> ip = p, in = nrm;
+        batch::deform(d, ip.data(), in.data(), ip.data(), in.data(), n);
+        std::size_t differ_in_place = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            differ_in_place += !same_bits(ip[i], out_p[i]) + !same_bits(in[i], out_n[i]);
+        CHECK(differ_in_place == 0);
+    }
+}
+
+template <class D>
+auto to_long_double(const twist<D>& d) {
+    return twist<L>{{L(d.angle.at_origin), L(d.angle.slope)}, d.axis, cast<L>(d.origin), L(d.lo), L(d.hi)};
+}
+template <class D>
+auto to_long_double(const taper<D>& d) {
+    return taper<L>{{L(d.scale.at_origin), L(d.scale.slope)}, d.axis, cast<L>(d.origin), L(d.lo), L(d.hi)};
+}
+template <class D>
+auto to_long_double(const bend<D>& d) {
+    return bend<L>{L(d.rate), d.axis, d.toward, cast<L>(d.origin), L(d.lo), L(d.hi)};
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("batch::deform and deform_normals: twist, taper, bend within their bounds, any n, in place", T,
+                   float, double, long double) {
+    for_each_level([&] {
+        rng g(808);
+        const deformer_cases<T> c;
+        check_deformer(c.tw, to_long_double(c.tw), g, T(3));
+        check_deformer(c.tw_x, to_long_double(c.tw_x), g, T(2));
+        check_deformer(c.tp, to_long_double(c.tp), g, T(3));
+        check_deformer(c.bd, to_long_double(c.bd), g, T(2));
+        check_deformer(c.bd_y, to_long_double(c.bd_y), g, T(2));
+        // a composition (twist then bend) against the composed long double deformer
+        check_deformer(then(c.tw, c.bd), then(to_long_double(c.tw), to_long_double(c.bd)), g, T(1.5));
+    });
+}
+
+TEST_CASE_TEMPLATE(
+    "batch::deform: NaN, infinite and huge coordinates, NaN parameters, other deformers: the scalar deformer", T, float,
+    double) {
+    for_each_level([&] {
+        rng g(809);
+        const deformer_cases<T> c;
+        const std::size_t n = 41;
+        std::vector<vec3<T>> p = random_vectors<T>(g, n, T(2)), nrm(n);
+        for (auto& x : nrm) x = g.unit_vec3<T>();
+        p[3].x = nan_value<T>();
+        p[8].z = std::numeric_limits<T>::infinity();
+        p[17].z = T(1e30);  // the twist's angle beyond the sine's range (bounded by hi: it is not)
+        nrm[25] = {};
+        const auto check_against_scalar = [&](const auto& d, const char* name) {
+            CAPTURE(name);
+            std::vector<vec3<T>> out_p(n), out_n(n);
+            batch::deform(d, p.data(), nrm.data(), out_p.data(), out_n.data(), n);
+            std::size_t mismatches = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const vec3<T> sp = d.apply(p[i]), sn = deform_normal(d, p[i], nrm[i]);
+                const T scale = T(16) * T(u<T>) * (T(1) + std::fmax(T(1), std::fabs(p[i].z)));
+                mismatches += !like_scalar(out_p[i], sp, scale) + !like_scalar(out_n[i], sn, 64 * u<T>);
+            }
+            CHECK(mismatches == 0);
+        };
+        check_against_scalar(c.tw, "twist");
+        check_against_scalar(twist<T>{{T(0), T(3000)}}, "twist beyond the sine's range");
+        check_against_scalar(c.tp, "taper");
+        check_against_scalar(c.bd, "bend");
+        check_against_scalar(twist<T>{{T(0), T(1)}, deform_axis::z, {}, nan_value<T>(), T(1)}, "NaN bound");
+        check_against_scalar(bend<T>{nan_value<T>()}, "NaN rate");
+        check_against_scalar(taper<T>{{T(0), T(0)}}, "taper to scale 0 (collapsed normals)");
+        // deformers without a register kernel: element by element
+        const auto wave = make_profile([](T s) { return std::sin(s); }, [](T s) { return std::cos(s); });
+        check_against_scalar(twist<T, decltype(wave)>{wave}, "function profile");
+        check_against_scalar(affine_deformer<T>{trs(vec3<T>{1, 2, 3}, g.unit_quat<T>(), vec3<T>{2, -1, 1})}, "affine");
+        check_against_scalar(local_translate<T>{{}, vec3<T>{T(0.5), T(0), T(0)}, T(1)}, "local");
     });
 }

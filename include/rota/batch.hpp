@@ -10,6 +10,9 @@
 //   batch::transform_normals(m, nrm, out, n)   out[i] = transform_normal(m, nrm[i])
 //   batch::to_mat3(q, out, n)                  out[i] = to_mat3(q[i])
 //   batch::to_quat(angles, order, out, n)      out[i] = to_quat(angles[i], order)
+//   batch::deform(d, p, nrm, out_p, out_nrm, n)  out_p[i] = d.apply(p[i]), out_nrm[i] = deform_normal(d, p[i], nrm[i])
+//   batch::deform(d, p, out_p, n)              points only
+//   batch::deform_normals(d, p, nrm, out, n)   out[i] = deform_normal(d, p[i], nrm[i]) (points unchanged)
 //
 // Conventions: those of the scalar functions (quaternions {x, y, z, w}, column-major mat3,
 // M = sign * rotation * stretch); the lecture sections are theirs ("Interpolation of Quaternion -
@@ -59,6 +62,7 @@
 #include "config.hpp"
 #include "core/mat.hpp"
 #include "core/quat.hpp"
+#include "detail/batch_deform.hpp"
 #include "detail/batch_ops.hpp"
 #include "detail/batch_polar.hpp"
 #include "detail/batch_slerp.hpp"
@@ -201,6 +205,40 @@ ROTA_FUNC void to_quat(const vec3<T>* angles, euler_order order, quat<T>* out, s
     const detail::batch_euler_to_quat<T> op{detail::euler_frame_of(order), order};
     detail::batch_ops_run(op, detail::values<T>(angles), static_cast<const T*>(nullptr), detail::values<T>(out),
                           static_cast<T*>(nullptr), n);
+}
+
+// ---- deformers ------------------------------------------------------------------------------------
+// Barr's twist and taper (linear profiles) and bend run register kernels (detail/batch_deform.hpp:
+// the deformer's formulas with the vectorised sine and cosine, to within a few u of its scalar
+// apply and deform_normal); any other deformer (function profiles, local deformers, affine) its own
+// apply and jacobian element by element; a composition (then, chain) part by part, each part its
+// own way. NaN in gives NaN out, as the scalar deformer documents.
+
+// out_points[i] = d.apply(points[i]) and out_normals[i] = deform_normal(d, points[i], normals[i])
+// (Barr's normalize(cof(J) n)) for i < n. In place: out_points may be points, out_normals normals.
+template <class D, class T>
+ROTA_FUNC void deform(const D& d, const vec3<T>* points, const vec3<T>* normals, vec3<T>* out_points,
+                      vec3<T>* out_normals, std::size_t n) noexcept {
+    static_assert(std::is_same_v<typename D::value_type, T>, "rota::batch::deform: the deformer's scalar type");
+    detail::batch_deform_run(d, detail::values<T>(points), detail::values<T>(normals), detail::values<T>(out_points),
+                             detail::values<T>(out_normals), n);
+}
+// Points only.
+template <class D, class T>
+ROTA_FUNC void deform(const D& d, const vec3<T>* points, vec3<T>* out_points, std::size_t n) noexcept {
+    static_assert(std::is_same_v<typename D::value_type, T>, "rota::batch::deform: the deformer's scalar type");
+    detail::batch_deform_run(d, detail::values<T>(points), static_cast<const T*>(nullptr),
+                             detail::values<T>(out_points), static_cast<T*>(nullptr), n);
+}
+// out[i] = deform_normal(d, points[i], normals[i]) for i < n: the normals of a surface at points
+// that do not move here (face normals at face centroids, corner normals at their vertices). In
+// place: out may be normals.
+template <class D, class T>
+ROTA_FUNC void deform_normals(const D& d, const vec3<T>* points, const vec3<T>* normals, vec3<T>* out,
+                              std::size_t n) noexcept {
+    static_assert(std::is_same_v<typename D::value_type, T>, "rota::batch::deform_normals: the deformer's scalar type");
+    detail::batch_deform_run(d, detail::values<T>(points), detail::values<T>(normals), static_cast<T*>(nullptr),
+                             detail::values<T>(out), n);
 }
 
 }  // namespace batch

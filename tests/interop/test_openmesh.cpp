@@ -6,6 +6,7 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <cmath>
+#include <limits>
 #include <rota/interop/openmesh.hpp>
 #include <string>
 #include <vector>
@@ -30,6 +31,16 @@ using poly_d = OpenMesh::PolyMesh_ArrayKernelT<double_traits>;
 
 template <class Mesh>
 using scalar_of = typename Mesh::Point::value_type;
+
+// deform() runs batch::deform, whose twist and bend use the vectorised sine and cosine: within a few
+// u of double of the scalar apply / deform_normal (64 u with the chain's scale of 2 is ample), then
+// rounded to S (half an ulp of S, which a double difference may move by one ulp).
+template <class S>
+bool close_to(S value, double exact) {
+    const double tol = 2.0 * double(std::numeric_limits<S>::epsilon()) * std::fabs(exact) +
+                       64.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(exact));
+    return std::fabs(double(value) - exact) <= tol;
+}
 
 template <class Mesh>
 vec3<long double> point_ld(const Mesh& m, typename Mesh::VertexHandle v) {
@@ -115,13 +126,13 @@ TEST_CASE_TEMPLATE("deform moves points by apply and normals by cof(J), on every
         const vec3<double> p = detail::openmesh_to<double>(rest.point(v));
         const auto pj = apply_with_jacobian(d, p);
         const auto q = m.point(v);
-        CHECK(q[0] == static_cast<S>(pj.point.x));
-        CHECK(q[1] == static_cast<S>(pj.point.y));
-        CHECK(q[2] == static_cast<S>(pj.point.z));
+        CHECK(close_to<S>(q[0], pj.point.x));
+        CHECK(close_to<S>(q[1], pj.point.y));
+        CHECK(close_to<S>(q[2], pj.point.z));
         const vec3<double> n = deform_normal(pj.jacobian, detail::openmesh_to<double>(rest.normal(v)));
-        CHECK(m.normal(v)[0] == static_cast<S>(n.x));
-        CHECK(m.normal(v)[1] == static_cast<S>(n.y));
-        CHECK(m.normal(v)[2] == static_cast<S>(n.z));
+        CHECK(close_to<S>(m.normal(v)[0], n.x));
+        CHECK(close_to<S>(m.normal(v)[1], n.y));
+        CHECK(close_to<S>(m.normal(v)[2], n.z));
     }
     for (auto f : rest.faces()) {
         vec3<double> c{};
@@ -131,8 +142,8 @@ TEST_CASE_TEMPLATE("deform moves points by apply and normals by cof(J), on every
             count += 1;
         }
         const vec3<double> n = deform_normal(d.jacobian(c / count), detail::openmesh_to<double>(rest.normal(f)));
-        CHECK(m.normal(f)[0] == static_cast<S>(n.x));
-        CHECK(m.normal(f)[2] == static_cast<S>(n.z));
+        CHECK(close_to<S>(m.normal(f)[0], n.x));
+        CHECK(close_to<S>(m.normal(f)[2], n.z));
     }
     // deformed() gives the same on a copy and leaves its argument alone; deform_from writes into a mesh
     // with the same connectivity from the rest shape every time.
@@ -162,12 +173,13 @@ TEST_CASE("halfedge normals use J at their target vertex; meshes without normals
     for (auto h : rest.halfedges()) {
         const vec3<double> expected =
             deform_normal(tw.jacobian(from_openmesh(rest.point(h.to()))), from_openmesh(rest.normal(h)));
-        CHECK(from_openmesh(m.normal(h)) == expected);
+        CHECK(approx_equal(from_openmesh(m.normal(h)), expected, 64 * std::numeric_limits<double>::epsilon()));
     }
     tri_f bare;
     const auto v0 = bare.add_vertex(tri_f::Point(1, 2, 3));
     deform(bare, twist<float>{{0, 1}});
-    CHECK(from_openmesh(bare.point(v0)) == twist<float>{{0, 1}}.apply({1, 2, 3}));
+    CHECK(approx_equal(from_openmesh(bare.point(v0)), twist<float>{{0, 1}}.apply({1, 2, 3}),
+                       32 * std::numeric_limits<float>::epsilon()));
     // An empty mesh: nothing to do; its barycenter is the origin.
     tri_d empty;
     deform(empty, tw);

@@ -21,11 +21,11 @@ set(allowed_interpolate config core rotation transform interpolate)
 set(allowed_view config core rotation transform interpolate view)
 set(allowed_deform config core rotation transform interpolate deform)  # deform does not see view
 set(allowed_interact config core rotation transform interpolate view deform interact)
-set(allowed_batch config core rotation transform interpolate)
+set(allowed_batch config core rotation transform interpolate deform)
 set(allowed_io config core)
 set(allowed_interop_glm config core)
 set(allowed_interop_eigen config core)
-set(allowed_interop_openmesh config core rotation transform interpolate deform)
+set(allowed_interop_openmesh config core rotation transform interpolate deform batch)
 set(allowed_rota config core rotation transform interpolate view deform interact)
 
 function(layer_of rel out)

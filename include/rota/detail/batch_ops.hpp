@@ -98,11 +98,11 @@ ROTA_FUNC T* values(R* r) noexcept {
 }
 template <class T>
 ROTA_FUNC const T* values(const mat3<T>* m) noexcept {
-    return &m->col[0].x;
+    return m == nullptr ? nullptr : &m->col[0].x;
 }
 template <class T>
 ROTA_FUNC T* values(mat3<T>* m) noexcept {
-    return &m->col[0].x;
+    return m == nullptr ? nullptr : &m->col[0].x;
 }
 
 // ---- the operations -------------------------------------------------------------------------------
@@ -162,8 +162,8 @@ struct batch_matrix_times {
 };
 template <class T, bool Translate>
 ROTA_FUNC batch_matrix_times<T, Translate> make_batch_matrix_times(const mat3<T>& m, const vec3<T>& t) noexcept {
-    return {{m.col[0].x, m.col[0].y, m.col[0].z, m.col[1].x, m.col[1].y, m.col[1].z, m.col[2].x, m.col[2].y,
-             m.col[2].z, t.x, t.y, t.z}};
+    return {{m.col[0].x, m.col[0].y, m.col[0].z, m.col[1].x, m.col[1].y, m.col[1].z, m.col[2].x, m.col[2].y, m.col[2].z,
+             t.x, t.y, t.z}};
 }
 
 // normalize(C n) for one matrix C (the cofactor of transform_normals' linear part).
@@ -197,7 +197,8 @@ struct batch_normal_transform {
         return {c.template prepare<V>()};
     }
     ROTA_NOINLINE void scalar(const T* n, const T*, T* r, T*) const noexcept {
-        const mat3<T> cm = mat3<T>::from_cols({c.m[0], c.m[1], c.m[2]}, {c.m[3], c.m[4], c.m[5]}, {c.m[6], c.m[7], c.m[8]});
+        const mat3<T> cm =
+            mat3<T>::from_cols({c.m[0], c.m[1], c.m[2]}, {c.m[3], c.m[4], c.m[5]}, {c.m[6], c.m[7], c.m[8]});
         const vec3<T> out = normalize(cm * vec3<T>{n[0], n[1], n[2]});
         r[0] = out.x, r[1] = out.y, r[2] = out.z;
     }

@@ -112,8 +112,14 @@ ROTA_KERNEL vlanes<T, N> mul_add(const vlanes<T, N>& a, const vlanes<T, N>& b, c
     return vlanes<T, N>(a.v * b.v + c.v);
 }
 template <class T, std::size_t N>
-ROTA_KERNEL vlanes<T, N> snap_where(const vequal<T, N>& replace, const vlanes<T, N>& value, const vlanes<T, N>& x) noexcept {
+ROTA_KERNEL vlanes<T, N> snap_where(const vequal<T, N>& replace, const vlanes<T, N>& value,
+                                    const vlanes<T, N>& x) noexcept {
     return vlanes<T, N>(replace.a.v == replace.b.v ? value.v : x.v);
+}
+template <class T, std::size_t N>
+ROTA_KERNEL vlanes<T, N> select_less(const vlanes<T, N>& x, const vlanes<T, N>& y, const vlanes<T, N>& a,
+                                     const vlanes<T, N>& b) noexcept {
+    return vlanes<T, N>(x.v < y.v ? a.v : b.v);
 }
 template <class T, std::size_t N>
 ROTA_KERNEL vlanes<T, N> flip_sign_where_negative(const vlanes<T, N>& x, const vlanes<T, N>& d) noexcept {
@@ -176,7 +182,8 @@ template <class T, std::size_t N>
 ROTA_KERNEL vlanes<T, N> reciprocal_sqrt(const vlanes<T, N>& x) noexcept {
     using B = bits_register<T, N>;
     using R = typename vlanes<T, N>::register_type;
-    constexpr lane_bits_of<T> magic = sizeof(T) == 4 ? lane_bits_of<T>(0x5f375a86u) : lane_bits_of<T>(0x5fe6eb50c7b537a9ull);
+    constexpr lane_bits_of<T> magic =
+        sizeof(T) == 4 ? lane_bits_of<T>(0x5f375a86u) : lane_bits_of<T>(0x5fe6eb50c7b537a9ull);
     B bits;
     std::memcpy(&bits, &x.v, sizeof bits);
     bits = magic - (bits >> 1);
@@ -263,7 +270,7 @@ struct unpack2_of {
 
 template <class T, std::size_t N>
 ROTA_KERNEL lanes4<vlanes<T, N>> load_quats(const quat<T>* q) noexcept {
-    using S = quat_shuffles<N < 4 ? 4 : N>;
+    using S = quat_shuffles<(N < 4 ? 4 : N)>;
     using I = std::make_index_sequence<N>;
     const T* p = &q->x;
     const vlanes<T, N> r0 = load_unaligned<T, N>(p), r1 = load_unaligned<T, N>(p + N);
@@ -294,7 +301,7 @@ ROTA_KERNEL lanes4<vlanes<T, N>> load_quats(const quat<T>* q) noexcept {
 }
 template <class T, std::size_t N>
 ROTA_KERNEL void store_quats(quat<T>* q, const lanes4<vlanes<T, N>>& c) noexcept {
-    using S = quat_shuffles<N < 4 ? 4 : N>;
+    using S = quat_shuffles<(N < 4 ? 4 : N)>;
     using I = std::make_index_sequence<N>;
     T* p = &q->x;
     vlanes<T, N> r0, r1, r2, r3;
@@ -368,7 +375,8 @@ ROTA_KERNEL vlanes<T, N> gather_field(const vlanes<T, N>* chunks, std::index_seq
 // Two registers of M lanes side by side, and the halves of one (the 128-bit inserts and extracts;
 // memcpy into part of a register went through the stack).
 template <std::size_t... I, class T, std::size_t M>
-ROTA_KERNEL vlanes<T, 2 * M> concat(const vlanes<T, M>& lo, const vlanes<T, M>& hi, std::index_sequence<I...>) noexcept {
+ROTA_KERNEL vlanes<T, 2 * M> concat(const vlanes<T, M>& lo, const vlanes<T, M>& hi,
+                                    std::index_sequence<I...>) noexcept {
     return vlanes<T, 2 * M>(__builtin_shufflevector(lo.v, hi.v, I...));
 }
 template <std::size_t Offset, class T, std::size_t N, std::size_t... I>
@@ -382,8 +390,8 @@ ROTA_KERNEL vlanes<T, N> load_chunks(const T* records, std::size_t c, std::size_
     if constexpr (N == g) {
         return load_unaligned<T, N>(records + first * g * K + c * g);
     } else {
-        return concat(load_chunks<T, N / 2, K>(records, c, first), load_chunks<T, N / 2, K>(records, c, first + N / 2 / g),
-                      std::make_index_sequence<N>{});
+        return concat(load_chunks<T, N / 2, K>(records, c, first),
+                      load_chunks<T, N / 2, K>(records, c, first + N / 2 / g), std::make_index_sequence<N>{});
     }
 }
 // Four floats per record (quaternions): the 4 x 4 transpose within every 128-bit lane, two stages of

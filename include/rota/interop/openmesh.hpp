@@ -7,9 +7,10 @@
 // double, any traits): the deformer's scalar type and the mesh's may differ (coordinates are
 // converted one by one, by name: no memcpy, no pointer casts).
 //
-// Normals follow the deformation by Barr's rule n' = cof(J) n (rota/deform.hpp; the lecture's
-// "Shape Deformation" slides), not by recomputing them from the faces, so a mesh keeps its own
-// normals (smoothing groups, hard edges, normals read from a file):
+// Normals follow the deformation by Barr's rule n' = cof(J) n (rota/deform/deformer.hpp;
+// docs/lecture.md, "Shape deformation"), not by recomputing them from the faces, so a mesh keeps its
+// own normals (smoothing groups, hard edges, normals read from a file). The points and normals are
+// copied into arrays and deformed by rota/batch.hpp (vectorised for twist, taper and bend):
 //   - vertex normals use J at the vertex;
 //   - halfedge (per-corner) normals use J at the halfedge's target vertex;
 //   - face normals use J at the face's centroid (the mean of its vertices, before the deformation).
@@ -27,6 +28,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "../batch.hpp"
 #include "../core/mat.hpp"
 #include "../core/quat.hpp"
 #include "../core/vec.hpp"
@@ -60,51 +62,58 @@ template <class V, class T>
 }
 
 // Deforms the points and normals of `source` into `target` (the same object, or a mesh with the same
-// connectivity). Everything is read before anything is written.
+// connectivity). Everything is read before anything is written. The arrays go through
+// batch::deform and batch::deform_normals (rota/batch.hpp: register kernels for twist, taper and
+// bend, the deformer's own functions for the others).
 template <class Mesh, class D>
 void deform_mesh(const Mesh& source, Mesh& target, const D& d) {
     using T = typename D::value_type;
     using Point = typename Mesh::Point;
     using Normal = typename Mesh::Normal;
-    std::vector<deformed_point<T>> moved(source.n_vertices());
-    for (auto v : source.vertices())
-        moved[static_cast<std::size_t>(v.idx())] = apply_with_jacobian(d, openmesh_to<T>(source.point(v)));
+    const std::size_t nv = source.n_vertices();
+    std::vector<vec3<T>> points(nv);
+    for (auto v : source.vertices()) points[static_cast<std::size_t>(v.idx())] = openmesh_to<T>(source.point(v));
 
     if (source.has_face_normals() && target.has_face_normals()) {
-        std::vector<Normal> normals(source.n_faces());
+        std::vector<vec3<T>> centroids(source.n_faces()), normals(source.n_faces());
         for (auto f : source.faces()) {
             vec3<T> sum{};
             T count = 0;
             for (auto v : f.vertices()) {
-                sum += openmesh_to<T>(source.point(v));
+                sum += points[static_cast<std::size_t>(v.idx())];
                 count += T(1);
             }
-            const vec3<T> centroid = count > T(0) ? sum / count : sum;
-            normals[static_cast<std::size_t>(f.idx())] =
-                openmesh_from<Normal>(deform_normal(d.jacobian(centroid), openmesh_to<T>(source.normal(f))));
+            const std::size_t i = static_cast<std::size_t>(f.idx());
+            centroids[i] = count > T(0) ? sum / count : sum;
+            normals[i] = openmesh_to<T>(source.normal(f));
         }
-        for (auto f : target.faces()) target.set_normal(f, normals[static_cast<std::size_t>(f.idx())]);
+        batch::deform_normals(d, centroids.data(), normals.data(), normals.data(), normals.size());
+        for (auto f : target.faces())
+            target.set_normal(f, openmesh_from<Normal>(normals[static_cast<std::size_t>(f.idx())]));
     }
     if (source.has_halfedge_normals() && target.has_halfedge_normals()) {
-        std::vector<Normal> normals(source.n_halfedges());
+        std::vector<vec3<T>> at(source.n_halfedges()), normals(source.n_halfedges());
         for (auto h : source.halfedges()) {
-            const mat3<T>& j = moved[static_cast<std::size_t>(h.to().idx())].jacobian;
-            normals[static_cast<std::size_t>(h.idx())] =
-                openmesh_from<Normal>(deform_normal(j, openmesh_to<T>(source.normal(h))));
+            const std::size_t i = static_cast<std::size_t>(h.idx());
+            at[i] = points[static_cast<std::size_t>(h.to().idx())];
+            normals[i] = openmesh_to<T>(source.normal(h));
         }
-        for (auto h : target.halfedges()) target.set_normal(h, normals[static_cast<std::size_t>(h.idx())]);
+        batch::deform_normals(d, at.data(), normals.data(), normals.data(), normals.size());
+        for (auto h : target.halfedges())
+            target.set_normal(h, openmesh_from<Normal>(normals[static_cast<std::size_t>(h.idx())]));
     }
     const bool vertex_normals = source.has_vertex_normals() && target.has_vertex_normals();
-    std::vector<Normal> normals(vertex_normals ? source.n_vertices() : 0);
-    if (vertex_normals)
-        for (auto v : source.vertices()) {
-            const std::size_t i = static_cast<std::size_t>(v.idx());
-            normals[i] = openmesh_from<Normal>(deform_normal(moved[i].jacobian, openmesh_to<T>(source.normal(v))));
-        }
+    std::vector<vec3<T>> normals(vertex_normals ? nv : 0);
+    if (vertex_normals) {
+        for (auto v : source.vertices()) normals[static_cast<std::size_t>(v.idx())] = openmesh_to<T>(source.normal(v));
+        batch::deform(d, points.data(), normals.data(), points.data(), normals.data(), nv);
+    } else {
+        batch::deform(d, points.data(), points.data(), nv);
+    }
     for (auto v : target.vertices()) {
         const std::size_t i = static_cast<std::size_t>(v.idx());
-        target.set_point(v, openmesh_from<Point>(moved[i].point));
-        if (vertex_normals) target.set_normal(v, normals[i]);
+        target.set_point(v, openmesh_from<Point>(points[i]));
+        if (vertex_normals) target.set_normal(v, openmesh_from<Normal>(normals[i]));
     }
 }
 
