@@ -2,7 +2,14 @@
 // rota/config.hpp: the only header of rota that defines macros.
 //
 //   ROTA_FUNC     placed on every function: `inline` plus, under CUDA or HIP, `__host__ __device__`.
-//                 Define it yourself before including rota to add other annotations.
+//                 Define it yourself before including rota to add other annotations. The few
+//                 functions without it are host-only under CUDA (docs/cuda.md lists them).
+//   ROTA_CONSTANT before the constants of class type that device code reads (the coordinate-system
+//                 presets): `inline constexpr`, under nvcc `__device__ constexpr`.
+//   ROTA_EXEC_CHECK_DISABLE  before the templates that call a type of the caller's (a random bit
+//                 generator, a profile's callables, a deformer): nvcc's execution-space check is
+//                 then made where the template is used, so a host-only std::mt19937 or lambda
+//                 works from host code in a .cu file and is still refused in device code.
 //   ROTA_KERNEL   ROTA_FUNC plus always_inline (g++, clang++), on the per-element kernels in
 //                 rota/detail that batch.hpp runs per SIMD lane: a call left in a loop (GCC's -O2
 //                 size limits keep large functions out of line) stops the loop from vectorising.
@@ -34,7 +41,11 @@
 //                 A failed check calls ROTA_ASSERT_HANDLER(expression, message, file, line) when you
 //                 define it (it may log and return: the function then goes on with its documented
 //                 fallback result), otherwise rota prints the message to stderr and aborts.
-//                 The handler must not throw: rota's functions are noexcept.
+//                 The handler must not throw: rota's functions are noexcept. In device code (the
+//                 CUDA or HIP device pass) a failed check prints the same line with the device's
+//                 printf and traps: the kernel stops and the host's next synchronising call returns
+//                 an error (CUDA: cudaErrorLaunchFailure). ROTA_ASSERT_HANDLER, a host function, is
+//                 not called there.
 #pragma once
 
 #ifndef ROTA_FUNC
@@ -43,6 +54,23 @@
 #else
 #define ROTA_FUNC inline
 #endif
+#endif
+
+// Namespace-scope constants of class type (transform/basis.hpp's presets). Device code cannot read
+// an ordinary constexpr object through a reference; nvcc lets both passes read a __device__ constexpr
+// one (which has internal linkage: one copy per translation unit).
+#if defined(__CUDACC__) && !defined(__clang__)
+#define ROTA_CONSTANT __device__ constexpr
+#else
+#define ROTA_CONSTANT inline constexpr
+#endif
+
+// nvcc checks the execution space of every call in a __host__ __device__ template where the template
+// is instantiated, also for host-only uses; this pragma moves the check to device code that uses it.
+#if defined(__CUDACC__) && !defined(__clang__)
+#define ROTA_EXEC_CHECK_DISABLE _Pragma("nv_exec_check_disable")
+#else
+#define ROTA_EXEC_CHECK_DISABLE
 #endif
 
 // Out of line even where the caller is flattened: the batch kernels' scalar fallbacks, which must
@@ -76,6 +104,16 @@
 #else
 #define ROTA_DEVICE_PASS 0
 #endif
+
+// The widest floating-point type of this compilation pass: long double, except in device code, where
+// nvcc and hipcc treat long double as double (and warn where it is spelled).
+namespace rota::detail {
+#if ROTA_DEVICE_PASS
+using widest_float = double;
+#else
+using widest_float = long double;
+#endif
+}  // namespace rota::detail
 
 // The compilers' vector extensions with __builtin_shufflevector (g++ >= 12, clang++), host code only
 // (nvcc's front end is kept out of them in both of its passes).
@@ -164,7 +202,23 @@
 #endif
 
 #if ROTA_ASSERTS_ENABLED
-#ifdef ROTA_ASSERT_HANDLER
+#if ROTA_DEVICE_PASS
+// Device code: the message through the device printf (declared by the CUDA and HIP runtimes' own
+// headers, which nvcc and hipcc include first), then a trap that ends the kernel.
+namespace rota::detail {
+__device__ inline void device_assert_failed(const char* expression, const char* message, const char* file,
+                                            int line) noexcept {
+    printf("%s:%d: %s (failed: %s)\n", file, line, message, expression);
+#if defined(__CUDA_ARCH__)
+    __trap();
+#else
+    __builtin_trap();
+#endif
+}
+}  // namespace rota::detail
+#define ROTA_ASSERT(condition, message) \
+    ((condition) ? void(0) : ::rota::detail::device_assert_failed(#condition, message, __FILE__, __LINE__))
+#elif defined(ROTA_ASSERT_HANDLER)
 #define ROTA_ASSERT(condition, message) \
     ((condition) ? void(0) : ROTA_ASSERT_HANDLER(#condition, message, __FILE__, __LINE__))
 #else

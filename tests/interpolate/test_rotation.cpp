@@ -45,8 +45,8 @@ constexpr double test_coefficients[5] = {1, 2, 3, 4, 5};
 }
 // Estrin's scheme is exact on small integers: 1 + 2x + 3x^2 + 4x^3 + 5x^4 at x = 2 is 129.
 static_assert(detail::polynomial(test_coefficients, 2.0) == 129.0);
-static_assert(detail::polynomial(detail::slerp_coefficients<double>::sinc, 0.0) ==
-              detail::slerp_coefficients<double>::sinc[0]);
+static_assert(detail::polynomial(detail::slerp_coefficients<double>::sinc().c, 0.0) ==
+              detail::slerp_coefficients<double>::sinc().c[0]);
 
 // ---- lerp: the lecture's counter-examples -----------------------------------------------------------
 

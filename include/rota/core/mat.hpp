@@ -29,18 +29,22 @@ struct mat3 {
     vec3<T> col[3]{{T(1), T(0), T(0)}, {T(0), T(1), T(0)}, {T(0), T(0), T(1)}};
 
     // Element in row r, column c (both < 3).
-    [[nodiscard]] constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return col[c][r]; }
-    [[nodiscard]] constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept { return col[c][r]; }
+    [[nodiscard]] ROTA_FUNC constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return col[c][r]; }
+    [[nodiscard]] ROTA_FUNC constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
+        return col[c][r];
+    }
 
-    [[nodiscard]] static constexpr mat3 identity() noexcept { return {}; }
-    [[nodiscard]] static constexpr mat3 zero() noexcept { return diagonal({}); }
-    [[nodiscard]] static constexpr mat3 diagonal(const vec3<T>& d) noexcept {
+    [[nodiscard]] static ROTA_FUNC constexpr mat3 identity() noexcept { return {}; }
+    [[nodiscard]] static ROTA_FUNC constexpr mat3 zero() noexcept { return diagonal({}); }
+    [[nodiscard]] static ROTA_FUNC constexpr mat3 diagonal(const vec3<T>& d) noexcept {
         return {{{d.x, T(0), T(0)}, {T(0), d.y, T(0)}, {T(0), T(0), d.z}}};
     }
-    [[nodiscard]] static constexpr mat3 from_cols(const vec3<T>& c0, const vec3<T>& c1, const vec3<T>& c2) noexcept {
+    [[nodiscard]] static ROTA_FUNC constexpr mat3 from_cols(const vec3<T>& c0, const vec3<T>& c1,
+                                                            const vec3<T>& c2) noexcept {
         return {{c0, c1, c2}};
     }
-    [[nodiscard]] static constexpr mat3 from_rows(const vec3<T>& r0, const vec3<T>& r1, const vec3<T>& r2) noexcept {
+    [[nodiscard]] static ROTA_FUNC constexpr mat3 from_rows(const vec3<T>& r0, const vec3<T>& r1,
+                                                            const vec3<T>& r2) noexcept {
         return {{{r0.x, r1.x, r2.x}, {r0.y, r1.y, r2.y}, {r0.z, r1.z, r2.z}}};
     }
 };
@@ -55,20 +59,22 @@ struct mat4 {
     vec4<T> col[4]{
         {T(1), T(0), T(0), T(0)}, {T(0), T(1), T(0), T(0)}, {T(0), T(0), T(1), T(0)}, {T(0), T(0), T(0), T(1)}};
 
-    [[nodiscard]] constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return col[c][r]; }
-    [[nodiscard]] constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept { return col[c][r]; }
+    [[nodiscard]] ROTA_FUNC constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return col[c][r]; }
+    [[nodiscard]] ROTA_FUNC constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
+        return col[c][r];
+    }
 
-    [[nodiscard]] static constexpr mat4 identity() noexcept { return {}; }
-    [[nodiscard]] static constexpr mat4 zero() noexcept { return diagonal({}); }
-    [[nodiscard]] static constexpr mat4 diagonal(const vec4<T>& d) noexcept {
+    [[nodiscard]] static ROTA_FUNC constexpr mat4 identity() noexcept { return {}; }
+    [[nodiscard]] static ROTA_FUNC constexpr mat4 zero() noexcept { return diagonal({}); }
+    [[nodiscard]] static ROTA_FUNC constexpr mat4 diagonal(const vec4<T>& d) noexcept {
         return {{{d.x, T(0), T(0), T(0)}, {T(0), d.y, T(0), T(0)}, {T(0), T(0), d.z, T(0)}, {T(0), T(0), T(0), d.w}}};
     }
-    [[nodiscard]] static constexpr mat4 from_cols(const vec4<T>& c0, const vec4<T>& c1, const vec4<T>& c2,
-                                                  const vec4<T>& c3) noexcept {
+    [[nodiscard]] static ROTA_FUNC constexpr mat4 from_cols(const vec4<T>& c0, const vec4<T>& c1, const vec4<T>& c2,
+                                                            const vec4<T>& c3) noexcept {
         return {{c0, c1, c2, c3}};
     }
-    [[nodiscard]] static constexpr mat4 from_rows(const vec4<T>& r0, const vec4<T>& r1, const vec4<T>& r2,
-                                                  const vec4<T>& r3) noexcept {
+    [[nodiscard]] static ROTA_FUNC constexpr mat4 from_rows(const vec4<T>& r0, const vec4<T>& r1, const vec4<T>& r2,
+                                                            const vec4<T>& r3) noexcept {
         return {
             {{r0.x, r1.x, r2.x, r3.x}, {r0.y, r1.y, r2.y, r3.y}, {r0.z, r1.z, r2.z, r3.z}, {r0.w, r1.w, r2.w, r3.w}}};
     }

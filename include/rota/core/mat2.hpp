@@ -30,14 +30,20 @@ struct mat2 {
     vec2<T> col[2]{{T(1), T(0)}, {T(0), T(1)}};
 
     // Element in row r, column c (both < 2).
-    [[nodiscard]] constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return col[c][r]; }
-    [[nodiscard]] constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept { return col[c][r]; }
+    [[nodiscard]] ROTA_FUNC constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return col[c][r]; }
+    [[nodiscard]] ROTA_FUNC constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
+        return col[c][r];
+    }
 
-    [[nodiscard]] static constexpr mat2 identity() noexcept { return {}; }
-    [[nodiscard]] static constexpr mat2 zero() noexcept { return diagonal({}); }
-    [[nodiscard]] static constexpr mat2 diagonal(const vec2<T>& d) noexcept { return {{{d.x, T(0)}, {T(0), d.y}}}; }
-    [[nodiscard]] static constexpr mat2 from_cols(const vec2<T>& c0, const vec2<T>& c1) noexcept { return {{c0, c1}}; }
-    [[nodiscard]] static constexpr mat2 from_rows(const vec2<T>& r0, const vec2<T>& r1) noexcept {
+    [[nodiscard]] static ROTA_FUNC constexpr mat2 identity() noexcept { return {}; }
+    [[nodiscard]] static ROTA_FUNC constexpr mat2 zero() noexcept { return diagonal({}); }
+    [[nodiscard]] static ROTA_FUNC constexpr mat2 diagonal(const vec2<T>& d) noexcept {
+        return {{{d.x, T(0)}, {T(0), d.y}}};
+    }
+    [[nodiscard]] static ROTA_FUNC constexpr mat2 from_cols(const vec2<T>& c0, const vec2<T>& c1) noexcept {
+        return {{c0, c1}};
+    }
+    [[nodiscard]] static ROTA_FUNC constexpr mat2 from_rows(const vec2<T>& r0, const vec2<T>& r1) noexcept {
         return {{{r0.x, r1.x}, {r0.y, r1.y}}};
     }
 };

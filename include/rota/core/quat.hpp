@@ -31,11 +31,15 @@ struct quat {
 
     T x{0}, y{0}, z{0}, w{1};
 
-    [[nodiscard]] static constexpr quat identity() noexcept { return {}; }
+    [[nodiscard]] static ROTA_FUNC constexpr quat identity() noexcept { return {}; }
     // For code written against GLM's or Eigen's (w, x, y, z) constructors.
-    [[nodiscard]] static constexpr quat from_wxyz(T w_, T x_, T y_, T z_) noexcept { return {x_, y_, z_, w_}; }
+    [[nodiscard]] static ROTA_FUNC constexpr quat from_wxyz(T w_, T x_, T y_, T z_) noexcept {
+        return {x_, y_, z_, w_};
+    }
     // The lecture's vector form q = (s, w).
-    [[nodiscard]] static constexpr quat from_parts(const vec3<T>& s, T w_) noexcept { return {s.x, s.y, s.z, w_}; }
+    [[nodiscard]] static ROTA_FUNC constexpr quat from_parts(const vec3<T>& s, T w_) noexcept {
+        return {s.x, s.y, s.z, w_};
+    }
 };
 
 using quatf = quat<float>;
@@ -86,7 +90,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> inverse(const quat<T>& q) noexcept {
     const T n2 = dot(q, q);
-    if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) return conjugate(q) / n2;
+    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return conjugate(q) / n2;
     // Zero, |q|^2 out of range, or non-finite: q^-1 = conj(u) / |q| with u = q / |q| found robustly.
     const quat<T> unit = normalize(q);
     if (unit == detail::zero<quat<T>>()) return unit;
@@ -167,9 +171,9 @@ namespace detail {
 template <class T>
 [[nodiscard]] ROTA_FUNC T log_norm(const quat<T>& q) noexcept {
     const T n2 = dot(q, q);
-    if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) return T(0.5) * std::log(n2);
+    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return T(0.5) * std::log(n2);
     const T largest = max_abs_component(q, indices<quat<T>>{});
-    if (largest == T(0)) return -std::numeric_limits<T>::infinity();
+    if (largest == T(0)) return -detail::infinity<T>;
     const quat<T> scaled = q / largest;
     return std::log(largest) + T(0.5) * std::log(dot(scaled, scaled));
 }
@@ -244,7 +248,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> log(const quat<T>& q) noexcept {
     if (!is_finite(q)) return detail::all_nan<quat<T>>();
-    if (q == quat<T>{0, 0, 0, 0}) return {T(0), T(0), T(0), -std::numeric_limits<T>::infinity()};
+    if (q == quat<T>{0, 0, 0, 0}) return {T(0), T(0), T(0), -detail::infinity<T>};
     return quat<T>::from_parts(detail::log_unit_vector(normalize(q)), detail::log_norm(q));
 }
 

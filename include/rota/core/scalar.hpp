@@ -85,6 +85,15 @@ inline constexpr T sqrt_epsilon = std::numeric_limits<T>::digits <= 24   ? T(3.4
 template <class T>
 inline constexpr T nan = std::numeric_limits<T>::quiet_NaN();
 
+// numeric_limits<T>'s infinity(), max() and min() as constants: device code (CUDA, HIP) reads a
+// constant but cannot call those constexpr host functions (docs/cuda.md).
+template <class T>
+inline constexpr T infinity = std::numeric_limits<T>::infinity();
+template <class T>
+inline constexpr T max_finite = std::numeric_limits<T>::max();
+template <class T>
+inline constexpr T min_normal = std::numeric_limits<T>::min();
+
 // A parameter type that does not take part in template argument deduction, so that
 // f(vec2f{...}, 0.8) takes the 0.8 as a float.
 template <class T>

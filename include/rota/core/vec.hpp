@@ -28,11 +28,11 @@ struct vec2 {
     T x{0}, y{0};
 
     // Component by index: 0 -> x, 1 -> y (i must be < 2; checked by ROTA_ASSERT).
-    [[nodiscard]] constexpr T& operator[](std::size_t i) noexcept {
+    [[nodiscard]] ROTA_FUNC constexpr T& operator[](std::size_t i) noexcept {
         ROTA_ASSERT(i < 2, "rota::vec2::operator[]: index out of range");
         return i == 0 ? x : y;
     }
-    [[nodiscard]] constexpr const T& operator[](std::size_t i) const noexcept {
+    [[nodiscard]] ROTA_FUNC constexpr const T& operator[](std::size_t i) const noexcept {
         ROTA_ASSERT(i < 2, "rota::vec2::operator[]: index out of range");
         return i == 0 ? x : y;
     }
@@ -46,11 +46,11 @@ struct vec3 {
 
     T x{0}, y{0}, z{0};
 
-    [[nodiscard]] constexpr T& operator[](std::size_t i) noexcept {
+    [[nodiscard]] ROTA_FUNC constexpr T& operator[](std::size_t i) noexcept {
         ROTA_ASSERT(i < 3, "rota::vec3::operator[]: index out of range");
         return i == 0 ? x : (i == 1 ? y : z);
     }
-    [[nodiscard]] constexpr const T& operator[](std::size_t i) const noexcept {
+    [[nodiscard]] ROTA_FUNC constexpr const T& operator[](std::size_t i) const noexcept {
         ROTA_ASSERT(i < 3, "rota::vec3::operator[]: index out of range");
         return i == 0 ? x : (i == 1 ? y : z);
     }
@@ -64,11 +64,11 @@ struct vec4 {
 
     T x{0}, y{0}, z{0}, w{0};
 
-    [[nodiscard]] constexpr T& operator[](std::size_t i) noexcept {
+    [[nodiscard]] ROTA_FUNC constexpr T& operator[](std::size_t i) noexcept {
         ROTA_ASSERT(i < 4, "rota::vec4::operator[]: index out of range");
         return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
     }
-    [[nodiscard]] constexpr const T& operator[](std::size_t i) const noexcept {
+    [[nodiscard]] ROTA_FUNC constexpr const T& operator[](std::size_t i) const noexcept {
         ROTA_ASSERT(i < 4, "rota::vec4::operator[]: index out of range");
         return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
     }
@@ -337,10 +337,10 @@ template <class V>
 [[nodiscard]] ROTA_FUNC typename V::value_type length_robust(const V& a) noexcept {
     using T = typename V::value_type;
     const T n2 = dot(a, a);
-    if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) return std::sqrt(n2);
+    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return std::sqrt(n2);
     if (is_nan(n2)) return n2;
     const T largest = max_abs_component(a, indices<V>{});
-    if (largest == T(0) || largest > std::numeric_limits<T>::max()) return largest;
+    if (largest == T(0) || largest > detail::max_finite<T>) return largest;
     const V scaled = a / largest;
     return largest * std::sqrt(dot(scaled, scaled));
 }
@@ -372,12 +372,12 @@ template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC V normalize(const V& a) noexcept {
     using T = typename V::value_type;
     const T n2 = dot(a, a);
-    if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) return a / std::sqrt(n2);
+    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return a / std::sqrt(n2);
     // The rare cases: zero, squares that underflow or overflow, and non-finite input.
     if (detail::is_nan(n2)) return detail::all_nan<V>();
     const T largest = detail::max_abs_component(a, detail::indices<V>{});
     if (largest == T(0)) return detail::zero<V>();
-    if (largest > std::numeric_limits<T>::max()) return detail::all_nan<V>();
+    if (largest > detail::max_finite<T>) return detail::all_nan<V>();
     const V scaled = a / largest;  // the largest component is now +-1: its square neither under- nor overflows
     return scaled / std::sqrt(dot(scaled, scaled));
 }

@@ -32,6 +32,7 @@ template <class T>
 }
 
 // The same for a deformer d at the undeformed point p with normal n.
+ROTA_EXEC_CHECK_DISABLE
 template <class D, class T>
 [[nodiscard]] ROTA_FUNC vec3<T> deform_normal(const D& d, const vec3<T>& p, const vec3<T>& n) noexcept {
     return deform_normal(d.jacobian(p), n);
@@ -60,9 +61,11 @@ struct composed {
     First first;
     Second second;
 
+    ROTA_EXEC_CHECK_DISABLE
     [[nodiscard]] ROTA_FUNC constexpr vec3<value_type> apply(const vec3<value_type>& p) const noexcept {
         return second.apply(first.apply(p));
     }
+    ROTA_EXEC_CHECK_DISABLE
     [[nodiscard]] ROTA_FUNC constexpr mat3<value_type> jacobian(const vec3<value_type>& p) const noexcept {
         return second.jacobian(first.apply(p)) * first.jacobian(p);
     }
@@ -84,11 +87,13 @@ template <class A, class B, class... Rest>
 }
 
 // The point and the Jacobian together (a chain evaluates each intermediate point once).
+ROTA_EXEC_CHECK_DISABLE
 template <class D>
 [[nodiscard]] ROTA_FUNC deformed_point<typename D::value_type> apply_with_jacobian(
     const D& d, const vec3<typename D::value_type>& p) noexcept {
     return {d.apply(p), d.jacobian(p)};
 }
+ROTA_EXEC_CHECK_DISABLE
 template <class First, class Second>
 [[nodiscard]] ROTA_FUNC deformed_point<typename First::value_type> apply_with_jacobian(
     const composed<First, Second>& d, const vec3<typename First::value_type>& p) noexcept {

@@ -71,10 +71,12 @@ struct function_profile {
     Value f;
     Derivative df;
 
+    ROTA_EXEC_CHECK_DISABLE
     template <class T>
     [[nodiscard]] ROTA_FUNC constexpr T operator()(T s) const noexcept {
         return static_cast<T>(f(s));
     }
+    ROTA_EXEC_CHECK_DISABLE
     template <class T>
     [[nodiscard]] ROTA_FUNC constexpr T derivative(T s) const noexcept {
         return static_cast<T>(df(s));
@@ -195,8 +197,8 @@ struct twist {
     Profile angle = Profile{T(0), T(0)};  // radians, as a function of s; linear: {0, rate}
     deform_axis axis = deform_axis::z;
     vec3<T> origin{};
-    T lo = -std::numeric_limits<T>::infinity();
-    T hi = std::numeric_limits<T>::infinity();
+    T lo = -detail::infinity<T>;
+    T hi = detail::infinity<T>;
 
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
         const auto frame = detail::cross_section_frame<T>(axis);
@@ -232,8 +234,8 @@ struct taper {
     Profile scale = Profile{T(1), T(0)};  // a factor, as a function of s; linear: {1, rate}
     deform_axis axis = deform_axis::z;
     vec3<T> origin{};
-    T lo = -std::numeric_limits<T>::infinity();
-    T hi = std::numeric_limits<T>::infinity();
+    T lo = -detail::infinity<T>;
+    T hi = detail::infinity<T>;
 
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
         const auto frame = detail::cross_section_frame<T>(axis);
@@ -274,8 +276,8 @@ struct bend {
     deform_axis axis = deform_axis::z;
     deform_axis toward = deform_axis::x;
     vec3<T> origin{};
-    T lo = -std::numeric_limits<T>::infinity();
-    T hi = std::numeric_limits<T>::infinity();
+    T lo = -detail::infinity<T>;
+    T hi = detail::infinity<T>;
 
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
         const auto frame = detail::bend_frame<T>(axis, toward);
@@ -307,7 +309,7 @@ struct bend {
 // z_b = 1 / rate, and the material beyond folds.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T bend_radius(const bend<T>& b) noexcept {
-    return b.rate == T(0) ? std::numeric_limits<T>::infinity() : T(1) / b.rate;
+    return b.rate == T(0) ? detail::infinity<T> : T(1) / b.rate;
 }
 
 // The inverse of a bend (geometry-formulas.md 1.3, in a form without 1/rate): with a = rate Y,

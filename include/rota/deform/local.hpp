@@ -52,7 +52,7 @@ template <class T>
     if (sigma <= T(0)) return {T(0), {}};
     const vec3<T> q = v / sigma;  // components overflow to infinity only far outside any falloff
     const T d2 = dot(v, v), s2 = sigma * sigma;
-    constexpr T lo = std::numeric_limits<T>::min(), hi = std::numeric_limits<T>::max();
+    constexpr T lo = detail::min_normal<T>, hi = detail::max_finite<T>;
     const bool normal = s2 >= lo && s2 <= hi && (d2 == T(0) || (d2 >= lo && d2 <= hi));
     const T x2 = normal ? d2 / s2 : dot(q, q);  // +inf far outside, which every shape maps to weight 0
     switch (shape) {
@@ -134,7 +134,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC T fold_free_limit(falloff shape, T sigma) noexcept {
     if (detail::is_nan(sigma)) return sigma;
-    if (sigma <= T(0) || shape == falloff::constant) return std::numeric_limits<T>::infinity();
+    if (sigma <= T(0) || shape == falloff::constant) return detail::infinity<T>;
     switch (shape) {
         case falloff::smooth:
             return sigma * (T(25) * std::sqrt(T(5)) / T(96));

@@ -282,13 +282,13 @@ template <class T>
 template <class T, bool Fma = fast_fma<T>>
 [[nodiscard]] ROTA_KERNEL bool polar_newton_prepare(const mat3<T>& m, mat3<T>& x0, mat3<T>& c0, T& det) noexcept {
     const T largest = max_abs_element(m);
-    const bool representable = largest >= std::numeric_limits<T>::min();
+    const bool representable = largest >= detail::min_normal<T>;
     // 1 / largest, or 1 / min (finite) when that would overflow (the result is then discarded).
     // The floor is written min + 0 * largest, not as a constant, and there is no bool-to-float
     // conversion: either lets compilers turn the division into a branch (or keeps them from
     // vectorising it), and a division that may trap under a branch stops loops over this kernel
     // from being if-converted.
-    const T floor = std::numeric_limits<T>::min() + T(0) * largest;
+    const T floor = detail::min_normal<T> + T(0) * largest;
     x0 = m * (T(1) / (largest > floor ? largest : floor));
     c0 = accurate_cofactor<T, Fma>(x0);
     det = dot(x0.col[0], c0.col[0]);

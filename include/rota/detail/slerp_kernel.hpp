@@ -34,49 +34,67 @@
 
 namespace rota::detail {
 
-// Minimax coefficients: angle[i] for V(y) = sum angle[i] y^i (y in [0, 1]) and sinc[i] for
+// A polynomial's coefficients, c[0] first.
+template <class S, std::size_t M>
+struct coefficient_table {
+    S c[M];
+};
+
+// Minimax coefficients: angle()[i] for V(y) = sum angle[i] y^i (y in [0, 1]) and sinc()[i] for
 // S(z) = 1 + z sum sinc[i] z^i (z in [0, pi^2/4]); *_fast are the shorter fits of slerp_fast.
+// Functions that return the tables, not static data members: device code (CUDA, HIP) cannot read a
+// class's static arrays. The kernels keep each table in a static constexpr local (one copy in
+// read-only data on the host; constants folded into the instructions on the device).
 template <class T>
 struct slerp_coefficients;
 
 template <>
 struct slerp_coefficients<float> {
-    static constexpr float angle[8] = {9.999999595e-01f,  1.666716353e-01f, 4.434507407e-02f,
-                                       1.503428104e-02f,  2.360772809e-03f, 7.115996258e-03f,
-                                       -4.391842196e-03f, 2.564623365e-03f};  // 4.1e-8
-    static constexpr float sinc[4] = {-1.66666596e-01f, 8.33306625e-03f, -1.98096029e-04f,
-                                      2.60578064e-06f};     // relative error 6.1e-9
-    static constexpr const float (&angle_fast)[8] = angle;  // the same fit
-    static constexpr const float (&sinc_fast)[4] = sinc;
+    [[nodiscard]] static ROTA_FUNC constexpr coefficient_table<float, 8> angle() noexcept {
+        return {{9.999999595e-01f, 1.666716353e-01f, 4.434507407e-02f, 1.503428104e-02f, 2.360772809e-03f,
+                 7.115996258e-03f, -4.391842196e-03f, 2.564623365e-03f}};  // 4.1e-8
+    }
+    [[nodiscard]] static ROTA_FUNC constexpr coefficient_table<float, 4> sinc() noexcept {
+        return {{-1.66666596e-01f, 8.33306625e-03f, -1.98096029e-04f, 2.60578064e-06f}};  // relative error 6.1e-9
+    }
+    [[nodiscard]] static ROTA_FUNC constexpr coefficient_table<float, 8> angle_fast() noexcept {
+        return angle();  // the same fit
+    }
+    [[nodiscard]] static ROTA_FUNC constexpr coefficient_table<float, 4> sinc_fast() noexcept { return sinc(); }
 };
 
 template <>
 struct slerp_coefficients<double> {
-    static constexpr double angle[19] = {
-        1.00000000000000000e+00, 1.66666666666634933e-01,  4.44444444481741849e-02, 1.42857141120077379e-02,
-        5.07936934565573952e-03, 1.92393815108313064e-03,  7.61775077302492766e-04, 3.06427199318438340e-04,
-        1.51973647614778905e-04, -2.65649302124230822e-05, 2.54947323149038124e-04, -4.84437158451149225e-04,
-        8.12686405527186556e-04, -9.96618391136966245e-04, 9.21163488320490289e-04, -6.13539750600010066e-04,
-        2.81476239434417077e-04, -7.95815528208411834e-05, 1.07098151685378061e-05};  // 4.5e-17
-    static constexpr double angle_fast[17] = {
-        1.00000000000000178e+00, 1.66666666665655133e-01,  4.44444445393567464e-02, 1.42857107665962102e-02,
-        5.07943360454216758e-03, 1.92319462089748797e-03,  7.67393198891847764e-04, 2.77318516584742461e-04,
-        2.58333708093272895e-04, -3.03616111297953426e-04, 7.64620005337539798e-04, -1.11618029999596452e-03,
-        1.25556607054521925e-03, -9.86361444693808521e-04, 5.29999664876787922e-04, -1.72935398449877974e-04,
-        2.69620292262734539e-05};  // 1.8e-15
-    static constexpr double sinc[8] = {-1.6666666666666666e-01, 8.3333333333331944e-03,  -1.9841269841209218e-04,
-                                       2.7557319211137292e-06,  -2.5052106872803497e-08, 1.6058939705952918e-10,
-                                       -7.6429914906461443e-13, 2.7211749756226088e-15};  // relative error 2.8e-19
-    static constexpr double sinc_fast[7] = {-1.6666666666666186e-01, 8.3333333332855416e-03,  -1.9841269825056259e-04,
-                                            2.7557316600552772e-06,  -2.5051880273868903e-08, 1.6048095405076221e-10,
-                                            -7.3733445338817894e-13};  // relative error 1.5e-16
+    [[nodiscard]] static ROTA_FUNC constexpr coefficient_table<double, 19> angle() noexcept {
+        return {{1.00000000000000000e+00, 1.66666666666634933e-01, 4.44444444481741849e-02, 1.42857141120077379e-02,
+                 5.07936934565573952e-03, 1.92393815108313064e-03, 7.61775077302492766e-04, 3.06427199318438340e-04,
+                 1.51973647614778905e-04, -2.65649302124230822e-05, 2.54947323149038124e-04, -4.84437158451149225e-04,
+                 8.12686405527186556e-04, -9.96618391136966245e-04, 9.21163488320490289e-04, -6.13539750600010066e-04,
+                 2.81476239434417077e-04, -7.95815528208411834e-05, 1.07098151685378061e-05}};  // 4.5e-17
+    }
+    [[nodiscard]] static ROTA_FUNC constexpr coefficient_table<double, 17> angle_fast() noexcept {
+        return {{1.00000000000000178e+00, 1.66666666665655133e-01, 4.44444445393567464e-02, 1.42857107665962102e-02,
+                 5.07943360454216758e-03, 1.92319462089748797e-03, 7.67393198891847764e-04, 2.77318516584742461e-04,
+                 2.58333708093272895e-04, -3.03616111297953426e-04, 7.64620005337539798e-04, -1.11618029999596452e-03,
+                 1.25556607054521925e-03, -9.86361444693808521e-04, 5.29999664876787922e-04, -1.72935398449877974e-04,
+                 2.69620292262734539e-05}};  // 1.8e-15
+    }
+    [[nodiscard]] static ROTA_FUNC constexpr coefficient_table<double, 8> sinc() noexcept {
+        return {{-1.6666666666666666e-01, 8.3333333333331944e-03, -1.9841269841209218e-04, 2.7557319211137292e-06,
+                 -2.5052106872803497e-08, 1.6058939705952918e-10, -7.6429914906461443e-13,
+                 2.7211749756226088e-15}};  // relative error 2.8e-19
+    }
+    [[nodiscard]] static ROTA_FUNC constexpr coefficient_table<double, 7> sinc_fast() noexcept {
+        return {{-1.6666666666666186e-01, 8.3333333332855416e-03, -1.9841269825056259e-04, 2.7557316600552772e-06,
+                 -2.5051880273868903e-08, 1.6048095405076221e-10, -7.3733445338817894e-13}};  // relative error 1.5e-16
+    }
 };
 
 // float and double have polynomial kernels; other types (long double) use the libm path.
 template <class T, class = void>
 struct has_slerp_kernel : std::false_type {};
 template <class T>
-struct has_slerp_kernel<T, std::void_t<decltype(slerp_coefficients<T>::sinc)>> : std::true_type {};
+struct has_slerp_kernel<T, std::void_t<decltype(slerp_coefficients<T>::sinc())>> : std::true_type {};
 
 // ---- polynomials --------------------------------------------------------------------------------
 
@@ -127,16 +145,17 @@ template <class S, class T, std::size_t M>
 
 // c[i] 2^-i: the coefficients of p(x / 2) as a polynomial in x (exact: powers of two).
 template <class S, std::size_t M>
-struct halved_argument {
-    S c[M];
-    constexpr explicit halved_argument(const S (&p)[M]) noexcept : c{} {
-        S scale = 1;
-        for (std::size_t i = 0; i < M; ++i, scale *= S(0.5)) c[i] = p[i] * scale;
-    }
-};
+[[nodiscard]] ROTA_FUNC constexpr coefficient_table<S, M> halved_argument(const coefficient_table<S, M>& p) noexcept {
+    coefficient_table<S, M> h{};
+    S scale = 1;
+    for (std::size_t i = 0; i < M; ++i, scale *= S(0.5)) h.c[i] = p.c[i] * scale;
+    return h;
+}
 // V(chord2 / 2) as a polynomial in chord2 (the kernels then need no multiplication by 1/2).
 template <class S>
-inline constexpr halved_argument angle_of_chord{slerp_coefficients<S>::angle};
+[[nodiscard]] ROTA_FUNC constexpr auto angle_of_chord() noexcept {
+    return halved_argument(slerp_coefficients<S>::angle());
+}
 
 // t clamped to [0, 1] without a branch the compiler could specialise (see opaque_constant);
 // NaN and infinite t give NaN.
@@ -157,13 +176,14 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_KERNEL T slerp_angle_squared(const T& chord2, const T& like) noexcept {
     using S = typename lane_scalar<T>::type;
+    static constexpr auto angle = angle_of_chord<S>();
     const T c = min_of(chord2, opaque_constant(T(S(2)), like));
     // Estrin's short chain for single calls (scalars: latency-bound); Horner's fewer operations
     // for SIMD registers, which batch.hpp keeps many of in flight (throughput-bound: 7% faster).
     if constexpr (std::is_same_v<T, S>)
-        return c * polynomial(angle_of_chord<S>.c, c);
+        return c * polynomial(angle.c, c);
     else
-        return c * polynomial_horner(angle_of_chord<S>.c, c);
+        return c * polynomial_horner(angle.c, c);
 }
 
 // S(z) = sin(sqrt z) / sqrt z = 1 + z P(z) on z in [0, (pi/2)^2].
@@ -184,12 +204,12 @@ template <class T, class S, std::size_t M>
 template <class T>
 ROTA_KERNEL void slerp_weights(const T& w2, const T& t, T& wa, T& wb) noexcept {
     using S = typename lane_scalar<T>::type;
-    using k = slerp_coefficients<S>;
+    static constexpr auto sinc = slerp_coefficients<S>::sinc();
     const T one = T(S(1));
     const T s = one - t;
-    const T inv = one / sinc_of_sqrt(w2, k::sinc);  // S(W^2) >= 2/pi: never zero
-    wa = s * sinc_of_sqrt(s * s * w2, k::sinc) * inv;
-    wb = t * sinc_of_sqrt(t * t * w2, k::sinc) * inv;
+    const T inv = one / sinc_of_sqrt(w2, sinc.c);  // S(W^2) >= 2/pi: never zero
+    wa = s * sinc_of_sqrt(s * s * w2, sinc.c) * inv;
+    wb = t * sinc_of_sqrt(t * t * w2, sinc.c) * inv;
 }
 // wa = 1 exactly at t = 0 and wb = 1 exactly at t = 1, without a branch (for loops over lanes).
 template <class T>
@@ -242,8 +262,9 @@ template <class T>
 // unit inputs.
 template <class T>
 [[nodiscard]] ROTA_FUNC T slerp_angle_squared_fast(T c) noexcept {
+    static constexpr auto angle = slerp_coefficients<T>::angle_fast();
     const T y = T(1) - c;
-    return (y + y) * polynomial(slerp_coefficients<T>::angle_fast, y);
+    return (y + y) * polynomial(angle.c, y);
 }
 
 // slerp_fast's weights: the same formula with 1 - |a . b| in place of the chord (which does not
@@ -252,13 +273,13 @@ template <class T>
 // a few ulps off).
 template <class T>
 ROTA_KERNEL void slerp_fast_weights(T d, T t, T& wa, T& wb) noexcept {
-    using k = slerp_coefficients<T>;
+    static constexpr auto sinc = slerp_coefficients<T>::sinc_fast();
     // |a . b| <= 1 (it exceeds 1 only for non-unit inputs), so that 1 - c is in [0, 1].
     const T w2 = slerp_angle_squared_fast(min_of(std::fabs(d), opaque_constant(T(1), d)));
     const T s = T(1) - t;
-    const T inv = T(1) / sinc_of_sqrt(w2, k::sinc_fast);
-    wa = s * sinc_of_sqrt(s * s * w2, k::sinc_fast) * inv;
-    wb = std::copysign(t, d) * sinc_of_sqrt(t * t * w2, k::sinc_fast) * inv;
+    const T inv = T(1) / sinc_of_sqrt(w2, sinc.c);
+    wa = s * sinc_of_sqrt(s * s * w2, sinc.c) * inv;
+    wb = std::copysign(t, d) * sinc_of_sqrt(t * t * w2, sinc.c) * inv;
 }
 
 template <class T>

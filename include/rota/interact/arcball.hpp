@@ -106,7 +106,7 @@ struct arcball {
             for (std::size_t i = 0; i < count; ++i) candidates[i] = custom_axes[i];
         }
         const vec3<T> v = normalize(ball_point(p));
-        T best = -std::numeric_limits<T>::infinity();
+        T best = -detail::infinity<T>;
         for (std::size_t i = 0; i < count; ++i) {
             if (normalize(candidates[i]) == vec3<T>{}) continue;
             const T closeness = dot(constrain_to_axis(v, candidates[i]), v);

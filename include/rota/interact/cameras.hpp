@@ -51,7 +51,7 @@ struct orbit_camera {
     T phi{half_pi<T>};
     vec3<T> up{T(0), T(1), T(0)};
     T min_phi{0}, max_phi{pi<T>};
-    T min_distance{0}, max_distance{std::numeric_limits<T>::infinity()};
+    T min_distance{0}, max_distance{detail::infinity<T>};
 
     [[nodiscard]] ROTA_FUNC constexpr T clamped_phi() const noexcept {
         const T lo = min_phi > detail::pole_margin<T>() ? min_phi : detail::pole_margin<T>();

@@ -153,22 +153,31 @@ ROTA_FUNC constexpr int euler_other_axis(int axis, int which) noexcept {
     }
 }
 
+namespace detail {
+// The order of a valid axis sequence (each axis in 0..2, no two equal neighbours).
+ROTA_FUNC constexpr euler_order euler_order_of(int axis0, int axis1, int axis2, bool intrinsic) noexcept {
+    const int sequence = 2 * axis0 + (axis1 == euler_other_axis(axis0, 0) ? 0 : 1) + (axis0 == axis2 ? 6 : 0);
+    return static_cast<euler_order>(sequence + (intrinsic ? 12 : 0));
+}
+}  // namespace detail
+
 // The order with axis sequence (axis0, axis1, axis2) (0 = x, 1 = y, 2 = z) and the given frame, or
 // nullopt when the sequence is not one of the 12 (an axis outside 0..2, or two equal neighbours).
 // Eigen's m.eulerAngles(a0, a1, a2) is make_euler_order(a0, a1, a2, true).
-[[nodiscard]] ROTA_FUNC constexpr std::optional<euler_order> make_euler_order(int axis0, int axis1, int axis2,
-                                                                              bool intrinsic) noexcept {
+// Host code only under CUDA and HIP (std::optional has no device code; docs/cuda.md).
+[[nodiscard]] constexpr std::optional<euler_order> make_euler_order(int axis0, int axis1, int axis2,
+                                                                    bool intrinsic) noexcept {
     const auto valid = [](int a) { return a >= 0 && a <= 2; };
     if (!valid(axis0) || !valid(axis1) || !valid(axis2) || axis0 == axis1 || axis1 == axis2) return std::nullopt;
-    const int sequence = 2 * axis0 + (axis1 == detail::euler_other_axis(axis0, 0) ? 0 : 1) + (axis0 == axis2 ? 6 : 0);
-    return static_cast<euler_order>(sequence + (intrinsic ? 12 : 0));
+    return detail::euler_order_of(axis0, axis1, axis2, intrinsic);
 }
 
 // The order of the other frame with the reversed sequence: to_mat3({a0, a1, a2}, order) equals
 // to_mat3({a2, a1, a0}, reversed_order(order)) (intrinsic_xyz <-> extrinsic_zyx). The two give
 // different angles at gimbal lock, where each puts the free angle in its own a0.
 [[nodiscard]] ROTA_FUNC constexpr euler_order reversed_order(euler_order order) noexcept {
-    return *make_euler_order(euler_axis(order, 2), euler_axis(order, 1), euler_axis(order, 0), !is_intrinsic(order));
+    return detail::euler_order_of(euler_axis(order, 2), euler_axis(order, 1), euler_axis(order, 0),
+                                  !is_intrinsic(order));
 }
 
 // ---- names for import / export ----------------------------------------------------------------------
@@ -187,7 +196,7 @@ ROTA_FUNC constexpr int euler_other_axis(int axis, int which) noexcept {
 enum class euler_order_style { named, scipy, shoemake, threejs, blender };
 
 namespace detail {
-ROTA_FUNC constexpr std::string_view euler_name_in(euler_order order, euler_order_style style) noexcept {
+constexpr std::string_view euler_name_in(euler_order order, euler_order_style style) noexcept {
     constexpr std::string_view named[24] = {
         "extrinsic_xyz", "extrinsic_xzy", "extrinsic_yxz", "extrinsic_yzx", "extrinsic_zxy", "extrinsic_zyx",
         "extrinsic_xyx", "extrinsic_xzx", "extrinsic_yxy", "extrinsic_yzy", "extrinsic_zxz", "extrinsic_zyz",
@@ -219,15 +228,16 @@ ROTA_FUNC constexpr std::string_view euler_name_in(euler_order order, euler_orde
 
 // The name of `order` in `style`, e.g. to_string(euler_order::intrinsic_zyx, euler_order_style::scipy)
 // = "ZYX". An order the style cannot express (a proper Euler or extrinsic order for threejs, ...)
-// gives the empty string. The view points to static storage.
-[[nodiscard]] ROTA_FUNC constexpr std::string_view to_string(
-    euler_order order, euler_order_style style = euler_order_style::named) noexcept {
+// gives the empty string. The view points to static storage. Host code only under CUDA and HIP
+// (std::string_view has no device code; docs/cuda.md), as the two parse_euler_order.
+[[nodiscard]] constexpr std::string_view to_string(euler_order order,
+                                                   euler_order_style style = euler_order_style::named) noexcept {
     return detail::euler_name_in(order, style);
 }
 
 // The order named `name` in `style` (case-sensitive, exact), or nullopt for any other string.
-[[nodiscard]] ROTA_FUNC constexpr std::optional<euler_order> parse_euler_order(std::string_view name,
-                                                                               euler_order_style style) noexcept {
+[[nodiscard]] constexpr std::optional<euler_order> parse_euler_order(std::string_view name,
+                                                                     euler_order_style style) noexcept {
     for (int i = 0; i < 24; ++i) {
         const std::string_view candidate = detail::euler_name_in(static_cast<euler_order>(i), style);
         if (!candidate.empty() && candidate == name) return static_cast<euler_order>(i);
@@ -239,7 +249,7 @@ ROTA_FUNC constexpr std::string_view euler_name_in(euler_order order, euler_orde
 // give intrinsic_xyz; "xyz" and "sxyz" give extrinsic_xyz), or nullopt. An uppercase name is
 // intrinsic, as in scipy and three.js; a Blender rotation_mode ("XYZ", extrinsic) needs
 // parse_euler_order(name, euler_order_style::blender).
-[[nodiscard]] ROTA_FUNC constexpr std::optional<euler_order> parse_euler_order(std::string_view name) noexcept {
+[[nodiscard]] constexpr std::optional<euler_order> parse_euler_order(std::string_view name) noexcept {
     for (const euler_order_style style :
          {euler_order_style::named, euler_order_style::scipy, euler_order_style::shoemake}) {
         if (const std::optional<euler_order> order = parse_euler_order(name, style)) return order;
@@ -466,7 +476,7 @@ template <class T>
     quat<T> q = q_in;
     const T n2 = dot(q, q);
     // Rescale when |q|^2 is so small or large that the squares below could underflow or overflow.
-    if (!(n2 >= std::numeric_limits<T>::min() / epsilon<T> && n2 <= std::numeric_limits<T>::max() / 16)) {
+    if (!(n2 >= detail::min_normal<T> / epsilon<T> && n2 <= detail::max_finite<T> / 16)) {
         if (!is_finite(q)) return detail::euler_nan<T>();
         q = normalize(q);                                           // tiny or huge: rescaled
         if (q == detail::zero<quat<T>>()) q = quat<T>::identity();  // zero: the identity, as in to_mat3(q)

@@ -61,8 +61,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const quat<T>& q) noexcept {
     const T n2 = dot(q, q);
-    if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())
-        return detail::scaled_rotation_matrix(q, T(2) / n2);
+    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::scaled_rotation_matrix(q, T(2) / n2);
     // zero, tiny, huge or non-finite: normalize() handles each (zero stays zero: the identity)
     return detail::scaled_rotation_matrix(normalize(q), T(2));
 }

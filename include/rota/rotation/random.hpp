@@ -35,6 +35,7 @@ namespace rota {
 namespace detail {
 
 // The number of random bits a draw of g carries when g's range is a power of two (0 otherwise).
+ROTA_EXEC_CHECK_DISABLE
 template <class URBG>
 [[nodiscard]] ROTA_FUNC constexpr int power_of_two_bits() noexcept {
     const unsigned long long span = static_cast<unsigned long long>(URBG::max() - URBG::min());
@@ -49,6 +50,7 @@ template <class URBG>
 // ceil(d / bits) draws, concatenated; exact), and within a relative 2^-64 of it otherwise (the draws
 // as digits base (max - min + 1), enough of them for 64 bits, in long double; no rejection loop, so
 // the number of draws is fixed).
+ROTA_EXEC_CHECK_DISABLE
 template <class T, class URBG>
 [[nodiscard]] ROTA_FUNC T uniform_unit_interval(URBG& g) noexcept {
     static_assert(URBG::max() > URBG::min(), "rota: the random bit generator must have more than one value");
@@ -62,18 +64,20 @@ template <class T, class URBG>
     } else if constexpr (b > 0) {
         for (int have = 0; have < d; have += b) bits = (bits << b) | static_cast<bits_t>(g() - URBG::min());
     } else {
-        const long double base = static_cast<long double>(URBG::max() - URBG::min()) + 1.0L;
-        long double x = 0, scale = 1;
-        while (scale < 0x1p64L) {  // at most 64 draws (base >= 2)
-            x = x * base + static_cast<long double>(g() - URBG::min());
+        using wide = widest_float;  // long double (double in device code: 53 bits of the 64 exact)
+        const wide base = static_cast<wide>(URBG::max() - URBG::min()) + wide(1);
+        const wide two_to_64 = wide(0x1p64);
+        wide x = 0, scale = 1;
+        while (scale < two_to_64) {  // at most 64 draws (base >= 2)
+            x = x * base + static_cast<wide>(g() - URBG::min());
             scale *= base;
         }
-        const long double f = std::floor(x / scale * 0x1p64L);  // in [0, 2^64]
-        bits = f >= 0x1p64L ? ~bits_t(0) : static_cast<bits_t>(f);
+        const wide f = std::floor(x / scale * two_to_64);  // in [0, 2^64]
+        bits = f >= two_to_64 ? ~bits_t(0) : static_cast<bits_t>(f);
         bits >>= 64 - d;
     }
     // (bits & mask) < 2^d converts to T exactly (d <= digits of T); dividing by 2^d is exact too.
-    constexpr long double two_to_d = d == 64 ? 0x1p64L : static_cast<long double>(bits_t(1) << d);
+    constexpr widest_float two_to_d = d == 64 ? widest_float(0x1p64) : static_cast<widest_float>(bits_t(1) << d);
     return static_cast<T>(bits & mask) / static_cast<T>(two_to_d);
 }
 
@@ -83,6 +87,7 @@ template <class T, class URBG>
 // header comment): three uniform numbers from g, two sin/cos pairs and two square roots; the result
 // is unit to within 4 u (u = epsilon / 2) and covers both signs q, -q. Call it as
 // random_rotation<float>(g). Reproducible for a given generator and seed (see the header comment).
+ROTA_EXEC_CHECK_DISABLE
 template <class T, class URBG>
 [[nodiscard]] ROTA_FUNC quat<T> random_rotation(URBG& g) noexcept {
     const T u1 = detail::uniform_unit_interval<T>(g);
@@ -98,6 +103,7 @@ template <class T, class URBG>
 // comment): z = 1 - 2 u1 uniform in (-1, 1], r = sqrt(1 - z^2) computed as 2 sqrt(u1 (1 - u1))
 // (no cancellation near the poles), azimuth 2 pi u2: (r cos, r sin, z), unit to within 4 u. Call it
 // as random_unit_vector<double>(g).
+ROTA_EXEC_CHECK_DISABLE
 template <class T, class URBG>
 [[nodiscard]] ROTA_FUNC vec3<T> random_unit_vector(URBG& g) noexcept {
     const T u1 = detail::uniform_unit_interval<T>(g);

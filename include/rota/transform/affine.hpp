@@ -184,7 +184,7 @@ template <class T>
 ROTA_FUNC void snuggle_axes(mat3<T>& v, vec3<T>& k) noexcept {
     constexpr std::size_t perms[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
     std::size_t best = 0;
-    T best_trace = -std::numeric_limits<T>::infinity();
+    T best_trace = -detail::infinity<T>;
     vec3<T> best_signs{T(1), T(1), T(1)};
     for (std::size_t p = 0; p < 6; ++p) {
         const T parity = p < 3 ? T(1) : T(-1);  // the first three are even permutations

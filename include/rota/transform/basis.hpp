@@ -69,11 +69,11 @@ struct coordinate_system {
 
 // The presets of the header comment, with their sources there.
 namespace coordinate_systems {
-inline constexpr coordinate_system gltf{signed_axis::neg_x, signed_axis::pos_y, signed_axis::pos_z, 1.0};
-inline constexpr coordinate_system unity{signed_axis::pos_x, signed_axis::pos_y, signed_axis::pos_z, 1.0};
-inline constexpr coordinate_system unreal{signed_axis::pos_y, signed_axis::pos_z, signed_axis::pos_x, 0.01};
-inline constexpr coordinate_system blender{signed_axis::neg_x, signed_axis::pos_z, signed_axis::neg_y, 1.0};
-inline constexpr coordinate_system ros{signed_axis::neg_y, signed_axis::pos_z, signed_axis::pos_x, 1.0};
+ROTA_CONSTANT coordinate_system gltf{signed_axis::neg_x, signed_axis::pos_y, signed_axis::pos_z, 1.0};
+ROTA_CONSTANT coordinate_system unity{signed_axis::pos_x, signed_axis::pos_y, signed_axis::pos_z, 1.0};
+ROTA_CONSTANT coordinate_system unreal{signed_axis::pos_y, signed_axis::pos_z, signed_axis::pos_x, 0.01};
+ROTA_CONSTANT coordinate_system blender{signed_axis::neg_x, signed_axis::pos_z, signed_axis::neg_y, 1.0};
+ROTA_CONSTANT coordinate_system ros{signed_axis::neg_y, signed_axis::pos_z, signed_axis::pos_x, 1.0};
 }  // namespace coordinate_systems
 
 namespace detail {

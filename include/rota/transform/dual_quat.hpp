@@ -36,7 +36,7 @@ struct dual_quat {
     quat<T> real{};            // the rotation (identity by default)
     quat<T> dual{0, 0, 0, 0};  // 1/2 (t, 0) real
 
-    [[nodiscard]] static constexpr dual_quat identity() noexcept { return {}; }
+    [[nodiscard]] static ROTA_FUNC constexpr dual_quat identity() noexcept { return {}; }
 };
 
 using dual_quatf = dual_quat<float>;
@@ -161,7 +161,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC dual_quat<T> normalize(const dual_quat<T>& q) noexcept {
     const T n2 = dot(q.real, q.real);
-    if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) {
+    if (!(n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>)) {
         // Zero, tiny, huge or non-finite: rescale by the largest component first (or give up).
         const quat<T> r = normalize(q.real);  // zero -> zero, NaN/Inf -> NaN
         if (!is_finite(r) || !is_finite(q.dual)) return {detail::all_nan<quat<T>>(), detail::all_nan<quat<T>>()};

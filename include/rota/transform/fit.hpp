@@ -116,7 +116,7 @@ template <class T>
     for (std::size_t i = 0; i < n; ++i) {
         const T w = detail::weight_of(weights, i);
         if (!(w >= T(0))) return {detail::nan_fit<T>(), false};
-        if (w > std::numeric_limits<T>::max()) {
+        if (w > detail::max_finite<T>) {
             primary = i;
             ++infinite;
             continue;

@@ -134,7 +134,7 @@ template <class T>
     if (scale == T(0)) return {};
     mat3<T> w = m;
     T unscale = scale;
-    if (scale < std::numeric_limits<T>::min()) {            // subnormal: 1 / scale would overflow
+    if (scale < detail::min_normal<T>) {                    // subnormal: 1 / scale would overflow
         constexpr T up = T(1) / (epsilon<T> * epsilon<T>);  // an exact power of two
         w = w * up;
         scale = detail::max_abs_element(w);
@@ -174,10 +174,9 @@ template <class T>
     vec3<T> r = w.col[1] - u0 * dot(u0, w.col[1]);
     r = r - u0 * dot(u0, r);
     const T lr = detail::length_robust(r);
-    vec3<T> u1 =
-        lr > T(16) * epsilon<T> * detail::length_robust(w.col[1]) && lr >= std::numeric_limits<T>::min() / epsilon<T>
-            ? normalize(r)
-            : any_perpendicular(u0);
+    vec3<T> u1 = lr > T(16) * epsilon<T> * detail::length_robust(w.col[1]) && lr >= detail::min_normal<T> / epsilon<T>
+                     ? normalize(r)
+                     : any_perpendicular(u0);
     vec3<T> u2 = normalize(cross(u0, u1));  // unit to rounding, not to |u0| |u1| sin
     vec3<T> s{dot(u0, w.col[0]), dot(u1, w.col[1]), dot(u2, w.col[2])};
     if (s.y < T(0)) {  // any_perpendicular's orientation: negate u2, u3 with s2, s3 (U S V^T, det U kept)

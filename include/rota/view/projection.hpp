@@ -43,7 +43,7 @@ template <class T>
 // (f < n is accepted: it is the near/far swap that turns one mapping into its reverse.)
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec2<T> perspective_depth(T n, T f, depth_range range, bool lh) noexcept {
-    const bool infinite = f > std::numeric_limits<T>::max();
+    const bool infinite = f > detail::max_finite<T>;
     vec2<T> ab{};
     if (range == depth_range::minus_one_to_one)
         ab = infinite ? vec2<T>{T(-1), T(-2) * n} : vec2<T>{-(f + n) / (f - n), -(T(2) * f * n) / (f - n)};
@@ -162,27 +162,27 @@ template <class T>
 // depth buffer: depth = z_near / view depth).
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> infinite_perspective(T fovy, T aspect, T z_near) noexcept {
-    return perspective(fovy, aspect, z_near, std::numeric_limits<T>::infinity());
+    return perspective(fovy, aspect, z_near, detail::infinity<T>);
 }
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> infinite_perspective_zo(T fovy, T aspect, T z_near) noexcept {
-    return perspective_zo(fovy, aspect, z_near, std::numeric_limits<T>::infinity());
+    return perspective_zo(fovy, aspect, z_near, detail::infinity<T>);
 }
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> infinite_perspective_reverse_z(T fovy, T aspect, T z_near) noexcept {
-    return perspective_reverse_z(fovy, aspect, z_near, std::numeric_limits<T>::infinity());
+    return perspective_reverse_z(fovy, aspect, z_near, detail::infinity<T>);
 }
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> infinite_perspective_lh(T fovy, T aspect, T z_near) noexcept {
-    return perspective_lh(fovy, aspect, z_near, std::numeric_limits<T>::infinity());
+    return perspective_lh(fovy, aspect, z_near, detail::infinity<T>);
 }
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> infinite_perspective_lh_zo(T fovy, T aspect, T z_near) noexcept {
-    return perspective_lh_zo(fovy, aspect, z_near, std::numeric_limits<T>::infinity());
+    return perspective_lh_zo(fovy, aspect, z_near, detail::infinity<T>);
 }
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> infinite_perspective_lh_reverse_z(T fovy, T aspect, T z_near) noexcept {
-    return perspective_lh_reverse_z(fovy, aspect, z_near, std::numeric_limits<T>::infinity());
+    return perspective_lh_reverse_z(fovy, aspect, z_near, detail::infinity<T>);
 }
 
 // General (possibly off-centre) perspective frustum: left, right, bottom, top are view-space x, y on
