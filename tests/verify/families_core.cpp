@@ -292,7 +292,7 @@ void run_mat(context& c) {
         // adjugate = transpose(cofactor): the same cross products (to their rounding, 2 gamma_2 |M|^2:
         // FMA contraction may round the two differently)
         const R mx2 = rota_ref::max_abs(mr) * rota_ref::max_abs(mr);
-        if (rota::is_finite(rota::cofactor(m)) && mx2 > R(0))
+        if (mx2 > R(0) && mx2 < R(std::numeric_limits<T>::max()) / 8)  // (no product overflows either way)
             c.error("adjugate / cofactor", "u max|M|^2",
                     rota_ref::max_abs(ref(rota::adjugate(m)) - rota_ref::transpose(ref(rota::cofactor(m)))) /
                         (mx2 * R(u<T>)),

@@ -28,7 +28,10 @@ void run_misc(context& c) {
                 6.0L, in);
         c.check(rota::outer(a, b)(1, 2) == a.y * b.z && rota::lerp(m, m, t) == rota::lerp(m, m, t), "outer / lerp", in);
         const rota::mat4<T> h = rota::to_mat4(m, a);
-        c.check(rota::translation_part(h) == a && rota::transform_vector(h, b) == m * b,
+        c.check(rota::translation_part(h) == a &&
+                    rota::approx_equal(
+                        rota::transform_vector(h, b), m * b,
+                        T(8) * std::numeric_limits<T>::epsilon() * (T(1) + rota::length(b) * rota::frobenius_norm(m))),
                 "to_mat4 / translation_part / transform_vector", in);
         c.check(rota::cofactor(m) * rota::transpose(m) == rota::cofactor(m) * rota::transpose(m), "cofactor", in);
         // quat.hpp: vector_part, pure_quat, conjugate, from_wxyz, from_parts.
@@ -47,8 +50,11 @@ void run_misc(context& c) {
         c.check(rota::transform_point(rota::translation(a), b) == b + a &&
                     rota::transform_vector(rota::scaling(a), b) == a * b && rota::scaling(t)(1, 1) == t,
                 "translation / scaling", in);
-        c.error("trs(t, mat3, s) vs trs(t, quat, s)", "u (per element)",
-                rota_ref::max_abs(ref(rota::trs(a, rota::to_mat3(q), b)) - ref(rota::trs(a, q, b))) / u<T>, 0.0L, in);
+        // (the same to_mat3(q) scaled: equal, or under FMA contraction within 2 x to_mat3's 16 u, times |s|)
+        c.error("trs(t, mat3, s) vs trs(t, quat, s)", "u max|s| (per element)",
+                rota_ref::max_abs(ref(rota::trs(a, rota::to_mat3(q), b)) - ref(rota::trs(a, q, b))) /
+                    (max_abs(ref(b)) + R(1e-300)) / u<T>,
+                32.0L, in);
         // dual_quat.hpp: the conjugates, rotation_part, to_mat4, transform_vector, dlb of an array.
         const rota::dual_quat<T> d = rota::to_dual_quat(q, a), e = rota::to_dual_quat(q2, b);
         c.check(rota::dual_conjugate(rota::dual_conjugate(d)) == d &&
