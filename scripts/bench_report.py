@@ -5,6 +5,10 @@ Benchmarks are named "<operation>/<scalar>/<count>/<variant>". Within each group
 the variant) every variant's time per operation is compared with the "glm" and "eigen" variants of
 the same group, from the same run: ratio = their time / this time (> 1 means faster than them).
 With repetitions, the median is used.
+
+--core NAME JSON DESCRIPTION (repeatable) adds the everyday operations of bench_core.cpp from one build
+each (scripts/bench runs g++ and clang++ at -O2 and -O2 -march=x86-64-v3): per operation rota's time, GLM's,
+Eigen's, rota's ratio to the faster of the two and the target of issue 19, and the measured errors.
 """
 import argparse
 import json
@@ -171,6 +175,119 @@ def markdown(context, rows, compile_cost):
     return "\n".join(out) + "\n"
 
 
+# The everyday operations of bench_core.cpp: (group, label, target at -O2, target at -O2 -march=x86-64-v3),
+# the ratio being rota's speed over the faster of GLM and Eigen in the same run (issue 19; 1.0 where the
+# issue names the operation without a figure).
+CORE_OPS = [
+    ("mat3_product", "mat3 · mat3", 1.0, 1.0),
+    ("mat4_product", "mat4 · mat4", 1.1, 2.0),
+    ("mat3_vec3", "mat3 · vec3", 1.6, 1.6),
+    ("mat4_vec4", "mat4 · vec4", 1.0, 1.0),
+    ("transform_point", "transform_point", 1.0, 1.0),
+    ("quat_product", "quat · quat", 1.0, 1.0),
+    ("rotate", "rotate(q, v)", 1.1, 1.0),
+    ("quat_to_mat3", "quat → mat3", 1.15, 1.0),
+    ("mat3_to_quat", "mat3 → quat", 1.0, 1.0),
+    ("quat_to_mat4", "quat → mat4", 1.0, 1.0),
+    ("trs", "trs(t, q, s)", 1.0, 1.0),
+    ("normalize", "normalize(q)", 1.0, 1.0),
+    ("nlerp", "nlerp", 1.0, 1.0),
+    ("quat_inverse", "inverse(q)", 1.0, 1.0),
+    ("mat3_inverse", "inverse(mat3)", 1.0, 1.0),
+    ("mat4_inverse", "inverse(mat4)", 1.0, 1.0),
+    ("affine_inverse", "affine_inverse", 1.0, 1.0),
+]
+
+
+def core_lookup(path):
+    _, rows = load_benchmarks(path)
+    table = {}
+    for r in rows.values():
+        op = r["group"].split("/")[0]
+        table[(op, r["variant"])] = r
+    return table
+
+
+def core_cell(table, op, variant, key="ns"):
+    r = table.get((op, variant))
+    return None if r is None else r.get(key)
+
+
+def core_markdown(builds):
+    """builds: [(name, json path, description)]; names end in -O2 or -v3 and start with the compiler."""
+    out = ["\n## Everyday operations (issue 19)\n",
+           "ns per operation (median of the repetitions), 1024 float elements in cache, per-call loops; ratio = the "
+           "faster of GLM and Eigen over rota, in the same run of the same binary (> 1: rota is faster). Target: "
+           "issue 19's ratio for that build.\n"]
+    tables = [(name, core_lookup(path), description) for name, path, description in builds]
+    met = total = 0
+    missed = []
+    compilers = []
+    for name, _, _ in tables:
+        compiler = name.rsplit("-", 1)[0]
+        if compiler not in compilers:
+            compilers.append(compiler)
+    for compiler in compilers:
+        group = [(name, t, d) for name, t, d in tables if name.rsplit("-", 1)[0] == compiler]
+        out.append(f"\n### {compiler}\n")
+        for name, _, description in group:
+            out.append(f"- `{name}`: {description}")
+        header = "\n| operation |"
+        rule = "|---|"
+        for name, _, _ in group:
+            header += f" {name} rota | GLM | Eigen | ratio | target |"
+            rule += "---:|---:|---:|---:|---|"
+        out.append(header + "\n" + rule)
+        variants = []
+        for op, label, _, _ in CORE_OPS:
+            variants.append((op, label, "rota"))
+            extra = sorted({v for t in (x[1] for x in group) for (o, v) in t if o == op and v.startswith("rota_")})
+            variants.extend((op, f"{label}, `{v}`", v) for v in extra)
+        targets = {op: (o2, v3) for op, _, o2, v3 in CORE_OPS}
+        for op, label, variant in variants:
+            line = f"| {label} |"
+            for name, t, _ in group:
+                ns = core_cell(t, op, variant)
+                glm, eigen = core_cell(t, op, "glm"), core_cell(t, op, "eigen")
+                base = min(x for x in (glm, eigen) if x) if (glm or eigen) else None
+                ratio = base / ns if base and ns else None
+                target = targets[op][1 if name.endswith("-v3") else 0]
+                fmt = lambda x: "" if x is None else f"{x:.2f}"
+                if variant == "rota" and ratio is not None:
+                    total += 1
+                    ok = ratio >= target
+                    met += ok
+                    if not ok:
+                        missed.append(f"{label} ({name}: {ratio:.2f}x < {target}x)")
+                    verdict = f"≥ {target}: {'met' if ok else '**no**'}"
+                else:
+                    verdict = ""
+                line += (f" {fmt(ns)} | {fmt(glm) if variant == 'rota' else ''} | "
+                         f"{fmt(eigen) if variant == 'rota' else ''} | "
+                         f"{'' if ratio is None else f'{ratio:.2f}x'} | {verdict} |")
+            out.append(line)
+        out.append("\nmax error against long double (absolute; relative to the largest element for trs, "
+                    "transform_point and the inverses; mat3 → quat: q or −q, whichever is nearer):\n")
+        header = "| operation |"
+        rule = "|---|"
+        for name, _, _ in group:
+            header += f" {name} rota | GLM | Eigen |"
+            rule += "---:|---:|---:|"
+        out.append(header + "\n" + rule)
+        for op, label, variant in variants:
+            line = f"| {label} |"
+            for name, t, _ in group:
+                line += f" {fmt_err(core_cell(t, op, variant, 'max_err'))} |"
+                if variant == "rota":
+                    line += (f" {fmt_err(core_cell(t, op, 'glm', 'max_err'))} | "
+                             f"{fmt_err(core_cell(t, op, 'eigen', 'max_err'))} |")
+                else:
+                    line += " | |"
+            out.append(line)
+    out.append(f"\nTargets met: {met} of {total}." + (" Missed: " + "; ".join(missed) + "." if missed else ""))
+    return "\n".join(out) + "\n"
+
+
 def svg_chart(rows, path):
     """Horizontal bars: each variant's speed relative to GLM in its group, or to Eigen where the group has no
     GLM variant (polar: GLM has no polar decomposition), log scale."""
@@ -225,22 +342,29 @@ def svg_chart(rows, path):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("bench_json")
+    parser.add_argument("bench_json", nargs="?", help="rota_bench's JSON (the full suite)")
     parser.add_argument("--compile-cost", help="JSON written by scripts/compile_cost.py")
+    parser.add_argument("--core", nargs=3, action="append", default=[], metavar=("NAME", "JSON", "DESCRIPTION"),
+                        help="rota_bench_core's JSON from one build (repeatable)")
     parser.add_argument("--markdown", help="write the table here")
     parser.add_argument("--svg", help="write the bar chart here")
     args = parser.parse_args()
-    context, rows = load_benchmarks(args.bench_json)
-    compile_cost = None
-    if args.compile_cost:
-        with open(args.compile_cost) as f:
-            compile_cost = json.load(f)
-    text = markdown(context, rows, compile_cost)
+    text = ""
+    rows = {}
+    if args.bench_json:
+        context, rows = load_benchmarks(args.bench_json)
+        compile_cost = None
+        if args.compile_cost:
+            with open(args.compile_cost) as f:
+                compile_cost = json.load(f)
+        text = markdown(context, rows, compile_cost)
+    if args.core:
+        text += core_markdown(args.core)
     sys.stdout.write(text)
     if args.markdown:
         with open(args.markdown, "w") as f:
             f.write(text)
-    if args.svg:
+    if args.svg and rows:
         svg_chart(rows, args.svg)
 
 
