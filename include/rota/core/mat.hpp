@@ -15,6 +15,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "../detail/simd_core.hpp"
 #include "vec.hpp"
 
 namespace rota {
@@ -112,13 +113,6 @@ template <class M, class F>
 [[nodiscard]] ROTA_FUNC constexpr M zip_columns(const M& a, const M& b, F f) noexcept {
     return zip_columns(a, b, f, indices<M>{});
 }
-// M * v as a sum of columns, col[0] v.x + col[1] v.y + ...: the evaluation order of GLM.
-template <class M, std::size_t... C>
-[[nodiscard]] ROTA_FUNC constexpr typename M::column_type times(const M& m, const typename M::column_type& v,
-                                                                std::index_sequence<C...>) noexcept {
-    return (... + (m.col[C] * get<C>(v)));
-}
-
 template <class U, class M, std::size_t... C>
 [[nodiscard]] ROTA_FUNC constexpr typename rebind<M, U>::type cast_columns(const M& a,
                                                                            std::index_sequence<C...>) noexcept {
@@ -160,16 +154,83 @@ template <class M, detail::enable_if_matrix<M> = 0>
     return detail::map_columns(a, [s](const auto& p) { return p / s; });
 }
 
+namespace detail {
+// The products written out component by component, always inline (ROTA_KERNEL): g++ -O2 left the
+// generic column loops above as calls, several per mat4 product (issue 19). Each component is the
+// column sum col[0] v.x + col[1] v.y + ... evaluated left to right, GLM's order, in every form:
+// mat4f goes through one 16-byte register per column where the build has vector extensions
+// (detail/simd_core.hpp), with the same bits.
+// Any other matrix type (mat2): the column sum as a fold, in the same order.
+template <class M, std::size_t... C>
+[[nodiscard]] ROTA_KERNEL constexpr typename M::column_type times(const M& m, const typename M::column_type& v,
+                                                                  std::index_sequence<C...>) noexcept {
+    return (... + (m.col[C] * get<C>(v)));
+}
+template <class M>
+[[nodiscard]] ROTA_KERNEL constexpr typename M::column_type mat_times(const M& m,
+                                                                      const typename M::column_type& v) noexcept {
+    return times(m, v, indices<M>{});
+}
+template <class M>
+[[nodiscard]] ROTA_KERNEL constexpr M mat_product(const M& a, const M& b) noexcept {
+    return map_columns(b, [&a](const auto& column) { return mat_times(a, column); });
+}
+template <class T>
+[[nodiscard]] ROTA_KERNEL constexpr vec3<T> mat_times(const mat3<T>& m, const vec3<T>& v) noexcept {
+    return {(m.col[0].x * v.x + m.col[1].x * v.y) + m.col[2].x * v.z,
+            (m.col[0].y * v.x + m.col[1].y * v.y) + m.col[2].y * v.z,
+            (m.col[0].z * v.x + m.col[1].z * v.y) + m.col[2].z * v.z};
+}
+template <class T>
+[[nodiscard]] ROTA_KERNEL constexpr vec4<T> mat_times_scalar(const mat4<T>& m, const vec4<T>& v) noexcept {
+    return {((m.col[0].x * v.x + m.col[1].x * v.y) + m.col[2].x * v.z) + m.col[3].x * v.w,
+            ((m.col[0].y * v.x + m.col[1].y * v.y) + m.col[2].y * v.z) + m.col[3].y * v.w,
+            ((m.col[0].z * v.x + m.col[1].z * v.y) + m.col[2].z * v.z) + m.col[3].z * v.w,
+            ((m.col[0].w * v.x + m.col[1].w * v.y) + m.col[2].w * v.z) + m.col[3].w * v.w};
+}
+template <class T>
+[[nodiscard]] ROTA_KERNEL constexpr vec4<T> mat_times(const mat4<T>& m, const vec4<T>& v) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            vec4<T> r;
+            simd4::mat4_times(&m, &v, &r);
+            return r;
+        }
+    }
+#endif
+    return mat_times_scalar(m, v);
+}
+template <class T>
+[[nodiscard]] ROTA_KERNEL constexpr mat3<T> mat_product(const mat3<T>& a, const mat3<T>& b) noexcept {
+    return {{mat_times(a, b.col[0]), mat_times(a, b.col[1]), mat_times(a, b.col[2])}};
+}
+template <class T>
+[[nodiscard]] ROTA_KERNEL constexpr mat4<T> mat_product(const mat4<T>& a, const mat4<T>& b) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            mat4<T> r;
+            simd4::mat4_product(&a, &b, &r);
+            return r;
+        }
+    }
+#endif
+    return {{mat_times_scalar(a, b.col[0]), mat_times_scalar(a, b.col[1]), mat_times_scalar(a, b.col[2]),
+             mat_times_scalar(a, b.col[3])}};
+}
+}  // namespace detail
+
 // Matrix times column vector.
 template <class M, detail::enable_if_matrix<M> = 0>
-[[nodiscard]] ROTA_FUNC constexpr typename M::column_type operator*(const M& m,
-                                                                    const typename M::column_type& v) noexcept {
-    return detail::times(m, v, detail::indices<M>{});
+[[nodiscard]] ROTA_KERNEL constexpr typename M::column_type operator*(const M& m,
+                                                                      const typename M::column_type& v) noexcept {
+    return detail::mat_times(m, v);
 }
 // Matrix product: (a * b) * v == a * (b * v); b is applied first.
 template <class M, detail::enable_if_matrix<M> = 0>
-[[nodiscard]] ROTA_FUNC constexpr M operator*(const M& a, const M& b) noexcept {
-    return detail::map_columns(b, [&a](const auto& column) { return a * column; });
+[[nodiscard]] ROTA_KERNEL constexpr M operator*(const M& a, const M& b) noexcept {
+    return detail::mat_product(a, b);
 }
 
 template <class M, detail::enable_if_matrix<M> = 0>
@@ -278,18 +339,22 @@ template <class T>
 
 // The adjugate det(M) M^-1 = transpose(cofactor(M)).
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat3<T> adjugate(const mat3<T>& m) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr mat3<T> adjugate(const mat3<T>& m) noexcept {
     return mat3<T>::from_rows(cross(m.col[1], m.col[2]), cross(m.col[2], m.col[0]), cross(m.col[0], m.col[1]));
 }
 
 // M^-1 = adjugate(M) / det(M). A singular matrix (det = 0) or one with non-finite elements gives
 // all-NaN elements, never a mix of huge and infinite values.
+// One division, 1 / det, and nine products (GLM's and Eigen's form; nine divisions cost 3x the
+// whole product, issue 19): each element is rounded once more, within the accuracy bound of
+// docs/accuracy.md.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
     const mat3<T> adj = adjugate(m);
-    const T det = dot(m.col[0], row(adj, 0));
+    const T det = dot(m.col[0], vec3<T>{adj.col[0].x, adj.col[1].x, adj.col[2].x});  // row 0 of adj
     if (det == T(0) || !detail::is_finite(det)) return detail::all_nan<mat3<T>>();
-    return adj / det;
+    const T r = T(1) / det;
+    return {{adj.col[0] * r, adj.col[1] * r, adj.col[2] * r}};
 }
 
 // The outer product a b^T.
@@ -308,7 +373,7 @@ struct laplace_minors {
     T s0, s1, s2, s3, s4, s5, c0, c1, c2, c3, c4, c5;
 };
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr laplace_minors<T> minors(const mat4<T>& a) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr laplace_minors<T> minors(const mat4<T>& a) noexcept {
     return {a(0, 0) * a(1, 1) - a(1, 0) * a(0, 1), a(0, 0) * a(1, 2) - a(1, 0) * a(0, 2),
             a(0, 0) * a(1, 3) - a(1, 0) * a(0, 3), a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2),
             a(0, 1) * a(1, 3) - a(1, 1) * a(0, 3), a(0, 2) * a(1, 3) - a(1, 2) * a(0, 3),
@@ -317,7 +382,7 @@ template <class T>
             a(2, 1) * a(3, 3) - a(3, 1) * a(2, 3), a(2, 2) * a(3, 3) - a(3, 2) * a(2, 3)};
 }
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr T determinant(const laplace_minors<T>& k) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr T determinant(const laplace_minors<T>& k) noexcept {
     return k.s0 * k.c5 - k.s1 * k.c4 + k.s2 * k.c3 + k.s3 * k.c2 - k.s4 * k.c1 + k.s5 * k.c0;
 }
 }  // namespace detail
@@ -330,7 +395,7 @@ template <class T>
 // M^-1 by the Laplace expansion in 2x2 minors. Singular or non-finite input gives all-NaN elements.
 // For transforms whose last row is (0, 0, 0, 1) prefer affine_inverse / rigid_inverse.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat4<T> inverse(const mat4<T>& a) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr mat4<T> inverse(const mat4<T>& a) noexcept {
     const detail::laplace_minors<T> k = detail::minors(a);
     const T det = detail::determinant(k);
     if (det == T(0) || !detail::is_finite(det)) return detail::all_nan<mat4<T>>();
@@ -343,12 +408,12 @@ template <class T>
          a(3, 0) * k.s4 - a(3, 1) * k.s2 + a(3, 3) * k.s0, -a(2, 0) * k.s4 + a(2, 1) * k.s2 - a(2, 3) * k.s0},
         {-a(1, 0) * k.c3 + a(1, 1) * k.c1 - a(1, 2) * k.c0, a(0, 0) * k.c3 - a(0, 1) * k.c1 + a(0, 2) * k.c0,
          -a(3, 0) * k.s3 + a(3, 1) * k.s1 - a(3, 2) * k.s0, a(2, 0) * k.s3 - a(2, 1) * k.s1 + a(2, 2) * k.s0});
-    return adj / det;
+    return adj * (T(1) / det);  // one division (as GLM): within the bound of docs/accuracy.md
 }
 
 // The upper-left 3x3 block: the linear part L of an affine transform [L t; 0 1].
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat3<T> linear_part(const mat4<T>& m) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr mat3<T> linear_part(const mat4<T>& m) noexcept {
     return mat3<T>::from_cols(xyz(m.col[0]), xyz(m.col[1]), xyz(m.col[2]));
 }
 // The last column's x, y, z: the translation t of an affine transform [L t; 0 1].
@@ -359,26 +424,31 @@ template <class T>
 
 // The affine transform with linear part `linear` and translation `translation`.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat4<T> to_mat4(const mat3<T>& linear, const vec3<T>& translation = {}) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr mat4<T> to_mat4(const mat3<T>& linear, const vec3<T>& translation = {}) noexcept {
     return mat4<T>::from_cols(to_vec4(linear.col[0], T(0)), to_vec4(linear.col[1], T(0)), to_vec4(linear.col[2], T(0)),
                               to_vec4(translation, T(1)));
 }
 
 // M * (p, 1) without the last row: a point moved by an affine transform.
+// Written out and always inline (issue 19), in the same order: ((c0 p.x + c1 p.y) + c2 p.z) + c3.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr vec3<T> transform_point(const mat4<T>& m, const vec3<T>& p) noexcept {
-    return xyz(m.col[0]) * p.x + xyz(m.col[1]) * p.y + xyz(m.col[2]) * p.z + xyz(m.col[3]);
+[[nodiscard]] ROTA_KERNEL constexpr vec3<T> transform_point(const mat4<T>& m, const vec3<T>& p) noexcept {
+    return {((m.col[0].x * p.x + m.col[1].x * p.y) + m.col[2].x * p.z) + m.col[3].x,
+            ((m.col[0].y * p.x + m.col[1].y * p.y) + m.col[2].y * p.z) + m.col[3].y,
+            ((m.col[0].z * p.x + m.col[1].z * p.y) + m.col[2].z * p.z) + m.col[3].z};
 }
 // M * (v, 0): a direction, which translation does not move.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr vec3<T> transform_vector(const mat4<T>& m, const vec3<T>& v) noexcept {
-    return xyz(m.col[0]) * v.x + xyz(m.col[1]) * v.y + xyz(m.col[2]) * v.z;
+[[nodiscard]] ROTA_KERNEL constexpr vec3<T> transform_vector(const mat4<T>& m, const vec3<T>& v) noexcept {
+    return {(m.col[0].x * v.x + m.col[1].x * v.y) + m.col[2].x * v.z,
+            (m.col[0].y * v.x + m.col[1].y * v.y) + m.col[2].y * v.z,
+            (m.col[0].z * v.x + m.col[1].z * v.y) + m.col[2].z * v.z};
 }
 
 // Inverse of an affine transform [L t; 0 1] as [L^-1, -L^-1 t; 0 1]. The last row of `m` is
 // assumed to be (0, 0, 0, 1) and is not read. Singular L gives all-NaN elements.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat4<T> affine_inverse(const mat4<T>& m) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr mat4<T> affine_inverse(const mat4<T>& m) noexcept {
     const mat3<T> linear_inverse = inverse(linear_part(m));
     return to_mat4(linear_inverse, -(linear_inverse * xyz(m.col[3])));
 }

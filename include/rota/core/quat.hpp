@@ -18,6 +18,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "../detail/simd_core.hpp"
 #include "scalar.hpp"
 #include "vec.hpp"
 
@@ -64,8 +65,19 @@ template <class T>
 
 // Hamilton product (lecture, "Quaternion product"):
 //   q1 q2 = (s1 w2 + s2 w1 + s1 x s2,  w1 w2 - s1 . s2).
+// Always inline; quatf in one 16-byte register with shuffles where the build has vector extensions
+// (detail/simd_core.hpp: the same products summed in the same order, the same bits; issue 19).
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            quat<T> r;
+            detail::simd4::quat_product(&a, &b, &r);
+            return r;
+        }
+    }
+#endif
     return {a.x * b.w + a.w * b.x + a.y * b.z - a.z * b.y, a.y * b.w + a.w * b.y + a.z * b.x - a.x * b.z,
             a.z * b.w + a.w * b.z + a.x * b.y - a.y * b.x, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
 }
@@ -87,14 +99,22 @@ template <class T>
 // q^-1 = q* / |q|^2, so q q^-1 = 1 for any non-zero q (unit or not). The zero quaternion has no
 // inverse and gives the zero quaternion (its pseudo-inverse), never NaN; NaN or infinite input
 // gives NaN.
+namespace detail {
+// Zero, |q|^2 out of range, or non-finite: q^-1 = conj(u) / |q| with u = q / |q| found robustly
+// (out of line: the common case inlines).
 template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> inverse(const quat<T>& q) noexcept {
-    const T n2 = dot(q, q);
-    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return conjugate(q) / n2;
-    // Zero, |q|^2 out of range, or non-finite: q^-1 = conj(u) / |q| with u = q / |q| found robustly.
+[[nodiscard]] ROTA_NOINLINE quat<T> inverse_rare(const quat<T>& q) noexcept {
     const quat<T> unit = normalize(q);
     if (unit == detail::zero<quat<T>>()) return unit;
     return conjugate(unit) / dot(unit, q);
+}
+}  // namespace detail
+
+template <class T>
+[[nodiscard]] ROTA_KERNEL quat<T> inverse(const quat<T>& q) noexcept {
+    const T n2 = dot(q, q);
+    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::divide(conjugate(q), n2);
+    return detail::inverse_rare(q);
 }
 
 // The representative of q's rotation with w >= 0 (and, when w = 0, with the first non-zero of
@@ -113,7 +133,7 @@ template <class T>
 // (lecture, "Relation between quaternion and rotation": ((w^2 - s^2) v + 2 (s . v) s + 2w (s x v))).
 // Precondition: |q| = 1 (checked by ROTA_ASSERT); for any other q use rotate(normalize(q), v).
 template <class T>
-[[nodiscard]] ROTA_FUNC vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
+[[nodiscard]] ROTA_KERNEL vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q), "rota::rotate(q, v): q is not a unit quaternion");
     const vec3<T> s{q.x, q.y, q.z};
     const vec3<T> t = T(2) * cross(s, v);

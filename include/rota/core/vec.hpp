@@ -15,6 +15,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "../detail/simd_core.hpp"
 #include "scalar.hpp"
 
 namespace rota {
@@ -368,18 +369,41 @@ template <class V, enable_if_linear<V> = 0>
 //   - values too small or too large to square (1e-30f, 1e30f) are rescaled first, so they still
 //     give a unit result;
 //   - a NaN or infinite component gives all-NaN components.
-template <class V, detail::enable_if_linear<V> = 0>
-[[nodiscard]] ROTA_FUNC V normalize(const V& a) noexcept {
+namespace detail {
+// normalize's rare cases: zero, squares that underflow or overflow, and non-finite input. Out of
+// line (ROTA_NOINLINE), so that the common case inlines into the caller's loop as a few
+// instructions (issue 19: the whole function out of line cost more than the arithmetic).
+template <class V>
+[[nodiscard]] ROTA_NOINLINE V normalize_rare(const V& a) noexcept {
     using T = typename V::value_type;
-    const T n2 = dot(a, a);
-    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return a / std::sqrt(n2);
-    // The rare cases: zero, squares that underflow or overflow, and non-finite input.
-    if (detail::is_nan(n2)) return detail::all_nan<V>();
+    if (detail::is_nan(dot(a, a))) return detail::all_nan<V>();
     const T largest = detail::max_abs_component(a, detail::indices<V>{});
     if (largest == T(0)) return detail::zero<V>();
     if (largest > detail::max_finite<T>) return detail::all_nan<V>();
     const V scaled = a / largest;  // the largest component is now +-1: its square neither under- nor overflows
     return scaled / std::sqrt(dot(scaled, scaled));
+}
+// a / s component by component; four floats (vec4f, quatf) in one register where the build has
+// vector extensions (the same bits: each lane is one IEEE division).
+template <class V>
+[[nodiscard]] ROTA_KERNEL V divide(const V& a, typename V::value_type s) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<typename V::value_type, float> && V::dimension == 4 && sizeof(V) == 16) {
+        V r;
+        simd4::scale<true>(&a, s, &r);
+        return r;
+    }
+#endif
+    return a / s;
+}
+}  // namespace detail
+
+template <class V, detail::enable_if_linear<V> = 0>
+[[nodiscard]] ROTA_KERNEL V normalize(const V& a) noexcept {
+    using T = typename V::value_type;
+    const T n2 = dot(a, a);
+    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::divide(a, std::sqrt(n2));
+    return detail::normalize_rare(a);
 }
 
 template <class T>

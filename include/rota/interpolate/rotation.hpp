@@ -53,7 +53,7 @@ namespace rota {
 // t). glm::fastMix has no shortest-path flip; Unity's Quaternion.Lerp is this function with t
 // clamped.
 template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> nlerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
+[[nodiscard]] ROTA_KERNEL quat<T> nlerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     return normalize((T(1) - t) * q1 + (dot(q1, q2) < T(0) ? -t : t) * q2);
 }
 

@@ -58,12 +58,19 @@ template <class T>
 // factor 2 replaced by 2 / |q|^2 (Shoemake) so that any non-zero q gives the rotation of q / |q|
 // and the result is orthonormal even when q has drifted off the unit sphere. The zero quaternion
 // gives the identity; NaN gives NaN.
+// Always inline, with the rare cases out of line: one division, no call (issue 19).
+namespace detail {
+// zero, tiny, huge or non-finite: normalize() handles each (zero stays zero: the identity)
 template <class T>
-[[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const quat<T>& q) noexcept {
+[[nodiscard]] ROTA_NOINLINE mat3<T> to_mat3_rare(const quat<T>& q) noexcept {
+    return scaled_rotation_matrix(normalize(q), T(2));
+}
+}  // namespace detail
+template <class T>
+[[nodiscard]] ROTA_KERNEL mat3<T> to_mat3(const quat<T>& q) noexcept {
     const T n2 = dot(q, q);
     if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::scaled_rotation_matrix(q, T(2) / n2);
-    // zero, tiny, huge or non-finite: normalize() handles each (zero stays zero: the identity)
-    return detail::scaled_rotation_matrix(normalize(q), T(2));
+    return detail::to_mat3_rare(q);
 }
 
 // to_mat3 for a quaternion that is already unit: the lecture's matrix with the factor 2 as it
@@ -78,20 +85,25 @@ template <class T>
 
 // The rigid transform that rotates by q, then translates by t: [R(q) t; 0 1].
 template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
+[[nodiscard]] ROTA_KERNEL mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
     return to_mat4(to_mat3(q), translation);
 }
 
 // The unit quaternion of a rotation matrix, with w >= 0 (canonical). Shepperd's method
 // (J. Guidance and Control 1(3), 1978): the largest of 4w^2, 4x^2, 4y^2, 4z^2 is taken from the
 // trace or a diagonal element and the other three components from sums and differences of
-// off-diagonal pairs, so no branch divides by a small number. (The lecture's r = sqrt(1 + trace)
+// off-diagonal pairs, so no case divides by a small number. (The lecture's r = sqrt(1 + trace)
 // alone loses all precision near half-turns, where 1 + trace -> 0.) R should be a rotation; a
 // slightly drifted one gives the quaternion of a nearby rotation (the result is normalised). For
 // a matrix with scale or shear, take to_quat of its polar rotation (polar.hpp).
+// Branch-free (issue 19: the four-way branch mispredicted on random rotations): the case is chosen
+// by selects, and the chosen case's 4 r^2 q' = (r^2, the three sums or differences) (r = 2 |the
+// largest component|, q' = 2r q) is normalised by one square root and one division, with the sign
+// that makes w >= 0. The rare inputs (non-finite, |q'|^2 out of range, w = 0) take the case-by-case
+// form out of line, which gives the documented results.
+namespace detail {
 template <class T>
-[[nodiscard]] ROTA_FUNC quat<T> to_quat(const mat3<T>& m) noexcept {
-    ROTA_ASSERT(detail::scaled_rotation_or_not_finite(m), "rota::to_quat(R): R is not a rotation");
+[[nodiscard]] ROTA_NOINLINE quat<T> to_quat_rare(const mat3<T>& m) noexcept {
     const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
     const T trace = m00 + m11 + m22;
     quat<T> q;
@@ -113,6 +125,35 @@ template <class T>
         q = {(m(0, 2) + m(2, 0)) * s, (m(1, 2) + m(2, 1)) * s, T(0.5) * r, (m(1, 0) - m(0, 1)) * s};
     }
     return canonical(normalize(q));
+}
+}  // namespace detail
+
+template <class T>
+[[nodiscard]] ROTA_KERNEL quat<T> to_quat(const mat3<T>& m) noexcept {
+    ROTA_ASSERT(detail::scaled_rotation_or_not_finite(m), "rota::to_quat(R): R is not a rotation");
+    const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
+    const T trace = m00 + m11 + m22;
+    const T d21 = m(2, 1) - m(1, 2), d02 = m(0, 2) - m(2, 0), d10 = m(1, 0) - m(0, 1);
+    const T s01 = m(0, 1) + m(1, 0), s02 = m(0, 2) + m(2, 0), s12 = m(1, 2) + m(2, 1);
+    // The same case tests as to_quat_rare, as selects: w, else x, else y, else z.
+    const bool case_w = trace >= m00 && trace >= m11 && trace >= m22;
+    const bool case_x = m00 >= m11 && m00 >= m22;
+    const bool case_y = m11 >= m22;
+    const T rw = T(1) + trace, rx = T(1) + m00 - m11 - m22, ry = T(1) - m00 + m11 - m22, rz = T(1) - m00 - m11 + m22;
+    // q' per case: w (d21, d02, d10, rw), x (rx, s01, s02, d21), y (s01, ry, s12, d02), z (s02, s12, rz, d10).
+    const quat<T> qz{s02, s12, rz, d10};
+    const quat<T> qy{s01, ry, s12, d02};
+    const quat<T> qx{rx, s01, s02, d21};
+    const quat<T> qw{d21, d02, d10, rw};
+    const quat<T> yz{case_y ? qy.x : qz.x, case_y ? qy.y : qz.y, case_y ? qy.z : qz.z, case_y ? qy.w : qz.w};
+    const quat<T> xyz{case_x ? qx.x : yz.x, case_x ? qx.y : yz.y, case_x ? qx.z : yz.z, case_x ? qx.w : yz.w};
+    const quat<T> q{case_w ? qw.x : xyz.x, case_w ? qw.y : xyz.y, case_w ? qw.z : xyz.z, case_w ? qw.w : xyz.w};
+    const T n2 = dot(q, q);
+    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T> && q.w != T(0)) {
+        const T n = std::sqrt(n2);
+        return detail::divide(q, q.w < T(0) ? -n : n);
+    }
+    return detail::to_quat_rare(m);
 }
 
 // The angle in [0, pi] of the rotation taking R1 to R2 (geodesic distance on SO(3)):

@@ -74,11 +74,11 @@ template <class T>
 // T * R * S = translation(t) * to_mat4(r) * scaling(s): scale first, then rotate, then translate
 // (the usual "TRS" of scene graphs, glTF and Unity). Built directly: [R diag(s) t; 0 1].
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr mat4<T> trs(const vec3<T>& t, const mat3<T>& r, const vec3<T>& s) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr mat4<T> trs(const vec3<T>& t, const mat3<T>& r, const vec3<T>& s) noexcept {
     return to_mat4(mat3<T>::from_cols(r.col[0] * s.x, r.col[1] * s.y, r.col[2] * s.z), t);
 }
 template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> trs(const vec3<T>& t, const quat<T>& r, const vec3<T>& s) noexcept {
+[[nodiscard]] ROTA_KERNEL mat4<T> trs(const vec3<T>& t, const quat<T>& r, const vec3<T>& s) noexcept {
     return trs(t, to_mat3(r), s);
 }
 template <class T>
