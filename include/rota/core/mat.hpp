@@ -175,8 +175,24 @@ template <class M>
 [[nodiscard]] ROTA_KERNEL constexpr M mat_product(const M& a, const M& b) noexcept {
     return map_columns(b, [&a](const auto& column) { return mat_times(a, column); });
 }
+// The scalar form, also for a matrix just computed in registers (the register form reads memory).
+template <class T>
+[[nodiscard]] ROTA_KERNEL constexpr vec3<T> mat_times_scalar(const mat3<T>& m, const vec3<T>& v) noexcept {
+    return {(m.col[0].x * v.x + m.col[1].x * v.y) + m.col[2].x * v.z,
+            (m.col[0].y * v.x + m.col[1].y * v.y) + m.col[2].y * v.z,
+            (m.col[0].z * v.x + m.col[1].z * v.y) + m.col[2].z * v.z};
+}
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr vec3<T> mat_times(const mat3<T>& m, const vec3<T>& v) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            vec3<T> r;
+            simd4::mat3_times(&m, v, &r);
+            return r;
+        }
+    }
+#endif
     return {(m.col[0].x * v.x + m.col[1].x * v.y) + m.col[2].x * v.z,
             (m.col[0].y * v.x + m.col[1].y * v.y) + m.col[2].y * v.z,
             (m.col[0].z * v.x + m.col[1].z * v.y) + m.col[2].z * v.z};
@@ -203,6 +219,15 @@ template <class T>
 }
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat3<T> mat_product(const mat3<T>& a, const mat3<T>& b) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            mat3<T> r;
+            simd4::mat3_product(&a, b, &r);
+            return r;
+        }
+    }
+#endif
     return {{mat_times(a, b.col[0]), mat_times(a, b.col[1]), mat_times(a, b.col[2])}};
 }
 template <class T>
@@ -433,6 +458,15 @@ template <class T>
 // Written out and always inline (issue 19), in the same order: ((c0 p.x + c1 p.y) + c2 p.z) + c3.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr vec3<T> transform_point(const mat4<T>& m, const vec3<T>& p) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            vec3<T> r;
+            detail::simd4::mat4_transform_point(&m, p, &r);
+            return r;
+        }
+    }
+#endif
     return {((m.col[0].x * p.x + m.col[1].x * p.y) + m.col[2].x * p.z) + m.col[3].x,
             ((m.col[0].y * p.x + m.col[1].y * p.y) + m.col[2].y * p.z) + m.col[3].y,
             ((m.col[0].z * p.x + m.col[1].z * p.y) + m.col[2].z * p.z) + m.col[3].z};
@@ -450,7 +484,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat4<T> affine_inverse(const mat4<T>& m) noexcept {
     const mat3<T> linear_inverse = inverse(linear_part(m));
-    return to_mat4(linear_inverse, -(linear_inverse * xyz(m.col[3])));
+    return to_mat4(linear_inverse, -detail::mat_times_scalar(linear_inverse, xyz(m.col[3])));
 }
 
 // True when R^T R = I and det R = 1 within `tolerance` (each element of R^T R - I and det - 1).

@@ -135,6 +135,13 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_KERNEL vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q), "rota::rotate(q, v): q is not a unit quaternion");
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        vec3<T> r;
+        detail::simd4::quat_rotate(&q, v, &r);  // the same products and sums in one register (issue 19)
+        return r;
+    }
+#endif
     const vec3<T> s{q.x, q.y, q.z};
     const vec3<T> t = T(2) * cross(s, v);
     return v + q.w * t + cross(s, t);

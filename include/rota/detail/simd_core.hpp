@@ -72,11 +72,132 @@ ROTA_KERNEL void quat_product(const void* pa, const void* pb, void* out) noexcep
     store(out, ((t1 + t2) + t3) - t4);
 }
 
+// A vec3<float> as (x, y, z, 0) (from its members: a 12-byte memcpy into a register went through
+// the stack and stalled the store forwarding), and back.
+template <class V3>
+[[nodiscard]] ROTA_KERNEL f4 load3(const V3& v) noexcept {
+    return f4{v.x, v.y, v.z, 0.0f};
+}
+ROTA_KERNEL void store3(void* p, f4 v) noexcept { __builtin_memcpy(p, &v, 12); }
+
+// a x b in lanes 0-2 (a.yzx b.zxy - a.zxy b.yzx, the scalar form's order); lane 3 is a.w b.w - a.w b.w.
+[[nodiscard]] ROTA_KERNEL f4 cross(f4 a, f4 b) noexcept {
+    return __builtin_shufflevector(a, a, 1, 2, 0, 3) * __builtin_shufflevector(b, b, 2, 0, 1, 3) -
+           __builtin_shufflevector(a, a, 2, 0, 1, 3) * __builtin_shufflevector(b, b, 1, 2, 0, 3);
+}
+
+[[nodiscard]] ROTA_KERNEL f4 splat(float x) noexcept { return f4{x, x, x, x}; }
+
+// A mat3<float> (9 floats, 36 bytes) as three column registers, lane 3 unused, read as the 16 bytes
+// at 0 and 16 and the float at 32: the pattern store_mat3 writes (so a matrix just stored is
+// forwarded to the loads), never past the matrix.
+struct m3 {
+    f4 c0, c1, c2;
+};
+[[nodiscard]] ROTA_KERNEL m3 load_mat3(const void* m) noexcept {
+    const char* p = static_cast<const char*>(m);
+    const f4 l0 = load(p), l1 = load(p + 16);
+    float z;
+    __builtin_memcpy(&z, p + 32, sizeof(z));
+    const f4 l2 = f4{z, z, z, z};
+    return {l0, __builtin_shufflevector(l0, l1, 3, 4, 5, 5), __builtin_shufflevector(l1, l2, 2, 3, 4, 4)};
+}
+ROTA_KERNEL void store_mat3(void* m, f4 c0, f4 c1, f4 c2) noexcept {
+    char* p = static_cast<char*>(m);
+    store(p, __builtin_shufflevector(c0, c1, 0, 1, 2, 4));
+    store(p + 16, __builtin_shufflevector(c1, c2, 1, 2, 4, 5));
+    const float last = c2[2];
+    __builtin_memcpy(p + 32, &last, sizeof(float));
+}
+[[nodiscard]] ROTA_KERNEL f4 column_sum3(const m3& a, float x, float y, float z) noexcept {
+    return (a.c0 * splat(x) + a.c1 * splat(y)) + a.c2 * splat(z);
+}
+// out = m v for a mat3<float> and v, out vec3<float>.
+template <class V3>
+ROTA_KERNEL void mat3_times(const void* m, const V3& v, void* out) noexcept {
+    store3(out, column_sum3(load_mat3(m), v.x, v.y, v.z));
+}
+// out = a b for mat3<float> (out may alias neither).
+template <class M3>
+ROTA_KERNEL void mat3_product(const void* a, const M3& b, void* out) noexcept {
+    const m3 c = load_mat3(a);
+    store_mat3(out, column_sum3(c, b.col[0].x, b.col[0].y, b.col[0].z), column_sum3(c, b.col[1].x, b.col[1].y, b.col[1].z),
+               column_sum3(c, b.col[2].x, b.col[2].y, b.col[2].z));
+}
+// out = ((c0 p.x + c1 p.y) + c2 p.z) + c3, the first three lanes (transform_point of a mat4<float>).
+template <class V3>
+ROTA_KERNEL void mat4_transform_point(const void* m, const V3& p, void* out) noexcept {
+    const char* pm = static_cast<const char*>(m);
+    store3(out, ((load(pm) * splat(p.x) + load(pm + 16) * splat(p.y)) + load(pm + 32) * splat(p.z)) + load(pm + 48));
+}
+
+// rotate(q, v) = v + w t + s x t with t = 2 (s x v) (core/quat.hpp's form and order).
+template <class V3>
+ROTA_KERNEL void quat_rotate(const void* q, const V3& v, void* out) noexcept {
+    const f4 s = load(q), x = load3(v);
+    const f4 t = 2.0f * cross(s, x);
+    store3(out, (x + splat<3>(s) * t) + cross(s, t));
+}
+
+// The matrix of q with its factor 2 replaced by f (rotation/matrix.hpp's scaled_rotation_matrix,
+// the same products and sums): out is a mat3<float>, stored as 4 + 4 + 1 floats.
+ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
+    const f4 q = load(pq);
+    const f4 qs = q * splat(f);                       // xs, ys, zs, ws
+    const f4 a = q * qs;                              // xx, yy, zz, -
+    const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(qs, qs, 1, 2, 2, 3);  // xy, xz, yz
+    const f4 c = splat<3>(q) * __builtin_shufflevector(qs, qs, 2, 1, 0, 3);  // wz, wy, wx
+    const f4 d = splat(1.0f) - (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
+    const f4 plus = b + c, minus = b - c;  // xy + wz, xz + wy, yz + wx; xy - wz, xz - wy, yz - wx
+    // columns (d0, p0, m1), (m0, d1, p2), (p1, m2, d2)
+    const f4 d0p0 = __builtin_shufflevector(d, plus, 0, 4, 1, 6);  // d0, p0, d1, p2
+    const f4 first = __builtin_shufflevector(d0p0, minus, 0, 1, 5, 4);
+    const f4 second = __builtin_shufflevector(d0p0, __builtin_shufflevector(plus, minus, 1, 6, 1, 6), 2, 3, 4, 5);
+    char* po = static_cast<char*>(out);
+    store(po, first);  // store_mat3's pattern
+    store(po + 16, second);
+    const float last = d[2];
+    __builtin_memcpy(po + 32, &last, sizeof(float));
+}
+
+// to_mat3(q) for any q whose |q|^2 is a normal number (false otherwise, out untouched): the
+// products of the unscaled components, then s = 2 / |q|^2 (|q|^2 summed as (x^2 + y^2) + (z^2 + w^2)
+// from the same squares) applied last, so that the division overlaps the products instead of
+// heading the chain: 1 - s (yy + zz), s (xy + wz), ... Within to_mat3's bound (one rounding more
+// than the factor-2 form at most per element, the same count as before: s is rounded once).
+[[nodiscard]] ROTA_KERNEL bool quat_to_mat3_normalized(const void* pq, float min_normal, float max_finite,
+                                                      void* out) noexcept {
+    const f4 q = load(pq);
+    const f4 a = q * q;  // xx, yy, zz, ww
+    const float n2 = (a[0] + a[1]) + (a[2] + a[3]);
+    if (!(n2 >= min_normal && n2 <= max_finite)) return false;
+    const f4 s = splat(2.0f / n2);
+    const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(q, q, 1, 2, 2, 3);  // xy, xz, yz
+    const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);  // wz, wy, wx
+    const f4 d = splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
+    const f4 plus = s * (b + c), minus = s * (b - c);
+    const f4 d0p0 = __builtin_shufflevector(d, plus, 0, 4, 1, 6);  // d0, p0, d1, p2
+    char* po = static_cast<char*>(out);
+    store(po, __builtin_shufflevector(d0p0, minus, 0, 1, 5, 4));
+    store(po + 16, __builtin_shufflevector(d0p0, __builtin_shufflevector(plus, minus, 1, 6, 1, 6), 2, 3, 4, 5));
+    const float last = d[2];
+    __builtin_memcpy(po + 32, &last, sizeof(float));
+    return true;
+}
+
+// nlerp's combination a (1 - t) + b (+-t) and its |.|^2 in the scalar order ((x^2 + y^2) + z^2) + w^2.
+[[nodiscard]] ROTA_KERNEL f4 combine(const void* pa, float wa, const void* pb, float wb, float& n2) noexcept {
+    const f4 c = wa * load(pa) + wb * load(pb);
+    const f4 p = c * c;
+    n2 = ((p[0] + p[1]) + p[2]) + p[3];
+    return c;
+}
+
 // q * s for each lane (nlerp's and normalize's final scaling), q / s when Divide.
 template <bool Divide>
 ROTA_KERNEL void scale(const void* q, float s, void* out) noexcept {
     const f4 v = load(q);
-    store(out, Divide ? v / (f4{} + s) : v * (f4{} + s));
+    store(out, Divide ? v / splat(s) : v * splat(s));
 }
 
 }  // namespace rota::detail::simd4

@@ -54,6 +54,16 @@ namespace rota {
 // clamped.
 template <class T>
 [[nodiscard]] ROTA_KERNEL quat<T> nlerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        // normalize's common case on the combination in one register, the same bits (issue 19)
+        T n2;
+        quat<T> c;
+        detail::simd4::store(&c, detail::simd4::combine(&q1, T(1) - t, &q2, dot(q1, q2) < T(0) ? -t : t, n2));
+        if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::divide(c, std::sqrt(n2));
+        return detail::normalize_rare(c);
+    }
+#endif
     return normalize((T(1) - t) * q1 + (dot(q1, q2) < T(0) ? -t : t) * q2);
 }
 

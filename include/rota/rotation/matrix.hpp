@@ -44,6 +44,15 @@ namespace detail {
 // replaced by s: 2 for a unit q, 2 / |q|^2 (Shoemake) for any other.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat3<T> scaled_rotation_matrix(const quat<T>& q, T s) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            mat3<T> m;
+            simd4::quat_to_mat3(&q, s, &m);  // the same products and sums in registers (issue 19)
+            return m;
+        }
+    }
+#endif
     const T xs = q.x * s, ys = q.y * s, zs = q.z * s;
     const T wx = q.w * xs, wy = q.w * ys, wz = q.w * zs;
     const T xx = q.x * xs, xy = q.x * ys, xz = q.x * zs;
@@ -68,6 +77,13 @@ template <class T>
 }  // namespace detail
 template <class T>
 [[nodiscard]] ROTA_KERNEL mat3<T> to_mat3(const quat<T>& q) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        mat3<T> m;
+        if (detail::simd4::quat_to_mat3_normalized(&q, detail::min_normal<T>, detail::max_finite<T>, &m)) return m;
+        return detail::to_mat3_rare(q);
+    }
+#endif
     const T n2 = dot(q, q);
     if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::scaled_rotation_matrix(q, T(2) / n2);
     return detail::to_mat3_rare(q);
