@@ -84,7 +84,7 @@ const matrices<T>& data(family f) {
                     for (std::size_t r = 0; r < 3; ++r) m(r, c) += static_cast<L>(g.uniform(-1e-3, 1e-3));
             }
             const rota::mat3<T> mt = rota::cast<T>(m);
-            const rota::polar_result<L> p = rota::polar(rota::cast<L>(mt), polar_method::svd);
+            const rota::polar_result<L> p = rota::polar(rota::cast<L>(mt), rota::polar_method::svd);
             slot->m.push_back(mt);
             slot->q_ref.push_back(p.rotation * p.sign);
         }
@@ -189,11 +189,11 @@ void register_polar() {
         });
         add(bench_name(op, s, count, "rota_polar_svd"), [=](benchmark::State& st) {
             per_call<T>(
-                st, f, same, [](const M& m) { return rota::polar(m, polar_method::svd); }, from_rota<T>);
+                st, f, same, [](const M& m) { return rota::polar(m, rota::polar_method::svd); }, from_rota<T>);
         });
         add(bench_name(op, s, count, "rota_newton_plain"), [=](benchmark::State& st) {
             per_call<T>(
-                st, f, same, [](const M& m) { return rota::polar(m, polar_method::unscaled_newton); }, from_rota<T>);
+                st, f, same, [](const M& m) { return rota::polar(m, rota::polar_method::unscaled_newton); }, from_rota<T>);
         });
         add(bench_name(op, s, count, "rota_batch"), [=](benchmark::State& st) {
             const matrices<T>& d = data<T>(f);

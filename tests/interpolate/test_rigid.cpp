@@ -144,8 +144,12 @@ TEST_CASE_TEMPLATE("interpolate_affine: the factors at t are slerp and lerp of t
         CHECK(p.sign == T(1));
         CHECK(max_error(p.rotation, r) <= 1024 * u<T>);
         CHECK(max_error(p.stretch, lerp(p1.stretch, p2.stretch, t)) <= 1024 * u<T>);
-        CHECK(xyz(m.col[3]) == lerp(xyz(m1.col[3]), xyz(m2.col[3]), t));
-        CHECK(row(m, 3) == vec4<T>{0, 0, 0, 1});
+        // The same lerp, rounded alike or, where the compiler contracts it into FMAs differently in
+        // the two places (aarch64, -march=x86-64-v3), within 2 u of the larger end per component.
+        const vec3<T> a1 = xyz(m1.col[3]), a2 = xyz(m2.col[3]);
+        const T scale = std::fmax(length(a1), length(a2));
+        REQUIRE(approx_equal(xyz(m.col[3]), lerp(a1, a2, t), T(4 * u<T>) * scale));
+        REQUIRE(row(m, 3) == vec4<T>{0, 0, 0, 1});
     }
 }
 

@@ -24,6 +24,7 @@ using namespace rota;
 using rota_test::all_nan;
 using rota_test::gamma;
 using rota_test::ld;
+using rota_test::max_error;
 using rota_test::nan_v;
 using rota_test::rng;
 using rota_test::rotation_angle_between;
@@ -102,8 +103,15 @@ TEST_CASE_TEMPLATE("nlerp: unit, shortest arc, the ends are the normalised keys"
         const quat<T> q = nlerp(a, b, t);
         // normalize() is within gamma_8 of unit (test_quat.cpp).
         CHECK(rota_test::abs_diff(length(q), 1) <= gamma<T>(8));
-        CHECK(nlerp(a, b, T(0)) == normalize(a));
-        CHECK(nlerp(a, b, T(1)) == normalize(dot(a, b) < 0 ? -b : b));
+        // The ends: normalize's bits where multiply-adds are not contracted (x86-64 at -O2); where
+        // the compiler contracts them (aarch64, -march=x86-64-v3) |q|^2 may round differently in
+        // the two functions: within 1 u per component.
+        REQUIRE(max_error(nlerp(a, b, T(0)), normalize(a)) <= 2 * u<T>);
+        REQUIRE(max_error(nlerp(a, b, T(1)), normalize(dot(a, b) < 0 ? -b : b)) <= 2 * u<T>);
+#if !defined(__FP_FAST_FMA) && !defined(__FP_FAST_FMAF) && !defined(__aarch64__)
+        REQUIRE(nlerp(a, b, T(0)) == normalize(a));
+        REQUIRE(nlerp(a, b, T(1)) == normalize(dot(a, b) < 0 ? -b : b));
+#endif
         // On the short arc: the same great circle as slerp, and within the angle of the keys.
         const ldouble total = rotation_angle_between(a, b);
         CHECK(rotation_angle_between(a, q) + rotation_angle_between(q, b) <= total + 64 * u<T>);

@@ -204,9 +204,13 @@ std::vector<std::pair<std::string, family_generator<T>>> families() {
 }
 
 // 10^4 random cases per family; 2500 for long double, whose x87 arithmetic is slow and whose
-// oracle has no more precision than it.
+// oracle has no more precision than it. ROTA_TEST_CASE_DIVISOR divides both for slow runs
+// (scripts/test-aarch64 under qemu: 10).
+#ifndef ROTA_TEST_CASE_DIVISOR
+#define ROTA_TEST_CASE_DIVISOR 1
+#endif
 template <class T>
-constexpr int cases_per_family = std::numeric_limits<T>::digits > 53 ? 2500 : 10000;
+constexpr int cases_per_family = (std::numeric_limits<T>::digits > 53 ? 2500 : 10000) / ROTA_TEST_CASE_DIVISOR;
 
 }  // namespace
 

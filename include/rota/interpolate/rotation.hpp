@@ -48,7 +48,8 @@ namespace rota {
 // (lecture, "Interpolation of Quaternion - LERP"). The path is the same great arc as slerp's but
 // the angular speed is not constant (up to 8 degrees off at the worst t between opposite
 // rotations); it is exact to rounding for nearby keys. The result is unit (all-zero input gives
-// the zero quaternion, as normalize does); normalize(q1) at t = 0 and normalize(+-q2) at t = 1; t
+// the zero quaternion, as normalize does); normalize(q1) at t = 0 and normalize(+-q2) at t = 1 (to
+// the bit, or within 1 u per component where the compiler contracts multiply-adds); t
 // outside [0, 1] extrapolates along the same great circle (t keeps its sign: q2' is flipped, not
 // t). glm::fastMix has no shortest-path flip; Unity's Quaternion.Lerp is this function with t
 // clamped.
