@@ -116,7 +116,7 @@ inline void reset_level() noexcept {
 // out[i] = slerp(a[i], b[i], t[i]) for i < n (interpolate.hpp: shortest path, exact ends, t outside
 // [0, 1] extrapolates, NaN in gives NaN out; the same error bounds). In place: out may be a or b.
 template <class T>
-ROTA_FUNC void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::size_t n) noexcept {
+inline void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::size_t n) noexcept {
     if constexpr (detail::batch_vectorised<T>) {
         detail::batch_slerp_run(a, b, detail::batch_t_per_pair<T>{t}, out, n);
     } else {
@@ -127,7 +127,7 @@ ROTA_FUNC void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* ou
 // out[i] = slerp(a[i], b[i], t) for i < n: one t for every pair (e.g. sampling two poses at one
 // time). In place: out may be a or b.
 template <class T>
-ROTA_FUNC void slerp(const quat<T>* a, const quat<T>* b, T t, quat<T>* out, std::size_t n) noexcept {
+inline void slerp(const quat<T>* a, const quat<T>* b, T t, quat<T>* out, std::size_t n) noexcept {
     if constexpr (detail::batch_vectorised<T>) {
         if (t >= T(0) && t <= T(1)) {
             detail::batch_slerp_run(a, b, detail::batch_t_shared<T>{t}, out, n);
@@ -140,7 +140,7 @@ ROTA_FUNC void slerp(const quat<T>* a, const quat<T>* b, T t, quat<T>* out, std:
 // out[i] = polar(m[i]) for i < n (polar.hpp: M = sign * rotation * stretch, the same error bounds
 // and degenerate cases). out must not overlap m.
 template <class T>
-ROTA_FUNC void polar(const mat3<T>* m, polar_result<T>* out, std::size_t n) noexcept {
+inline void polar(const mat3<T>* m, polar_result<T>* out, std::size_t n) noexcept {
     if constexpr (detail::batch_vectorised<T>) {
         detail::batch_polar_run(m, out, n);
     } else {
@@ -156,7 +156,7 @@ ROTA_FUNC void polar(const mat3<T>* m, polar_result<T>* out, std::size_t n) noex
 // out[i] = rotate(q[i], v[i]) for i < n (quat.hpp's v + 2w (s x v) + 2 s x (s x v)); q[i] should
 // be unit (not checked: another q gives that formula evaluated on it, as rotate with assertions off).
 template <class T>
-ROTA_FUNC void rotate(const quat<T>* q, const vec3<T>* v, vec3<T>* out, std::size_t n) noexcept {
+inline void rotate(const quat<T>* q, const vec3<T>* v, vec3<T>* out, std::size_t n) noexcept {
     detail::batch_ops_run(detail::batch_rotate_each<T>{}, detail::values<T>(q), detail::values<T>(v),
                           detail::values<T>(out), static_cast<T*>(nullptr), n);
 }
@@ -164,7 +164,7 @@ ROTA_FUNC void rotate(const quat<T>* q, const vec3<T>* v, vec3<T>* out, std::siz
 // out[i] = rotate(q, v[i]) for i < n: one quaternion for every vector, through its matrix (the
 // same polynomial in q: to_mat3_unit(q) v, to within rotate's bound).
 template <class T>
-ROTA_FUNC void rotate(const quat<T>& q, const vec3<T>* v, vec3<T>* out, std::size_t n) noexcept {
+inline void rotate(const quat<T>& q, const vec3<T>* v, vec3<T>* out, std::size_t n) noexcept {
     const auto op = detail::make_batch_matrix_times<T, false>(detail::scaled_rotation_matrix(q, T(2)), vec3<T>{});
     detail::batch_ops_run(op, detail::values<T>(v), static_cast<const T*>(nullptr), detail::values<T>(out),
                           static_cast<T*>(nullptr), n);
@@ -172,7 +172,7 @@ ROTA_FUNC void rotate(const quat<T>& q, const vec3<T>* v, vec3<T>* out, std::siz
 
 // out[i] = transform_point(m, p[i]) for i < n: m (p, 1) without the last row (mat.hpp).
 template <class T>
-ROTA_FUNC void transform_points(const mat4<T>& m, const vec3<T>* p, vec3<T>* out, std::size_t n) noexcept {
+inline void transform_points(const mat4<T>& m, const vec3<T>* p, vec3<T>* out, std::size_t n) noexcept {
     const auto op = detail::make_batch_matrix_times<T, true>(linear_part(m), translation_part(m));
     detail::batch_ops_run(op, detail::values<T>(p), static_cast<const T*>(nullptr), detail::values<T>(out),
                           static_cast<T*>(nullptr), n);
@@ -182,7 +182,7 @@ ROTA_FUNC void transform_points(const mat4<T>& m, const vec3<T>* p, vec3<T>* out
 // (affine.hpp: the normals of the surface m maps, unit, flipped with the orientation when
 // det L < 0; a zero normal, or one that L collapses, gives the zero vector).
 template <class T>
-ROTA_FUNC void transform_normals(const mat4<T>& m, const vec3<T>* normal, vec3<T>* out, std::size_t n) noexcept {
+inline void transform_normals(const mat4<T>& m, const vec3<T>* normal, vec3<T>* out, std::size_t n) noexcept {
     const detail::batch_normal_transform<T> op{
         detail::make_batch_matrix_times<T, false>(cofactor(linear_part(m)), vec3<T>{})};
     detail::batch_ops_run(op, detail::values<T>(normal), static_cast<const T*>(nullptr), detail::values<T>(out),
@@ -192,7 +192,7 @@ ROTA_FUNC void transform_normals(const mat4<T>& m, const vec3<T>* normal, vec3<T
 // out[i] = to_mat3(q[i]) for i < n (matrix.hpp: any non-zero q gives the rotation of q / |q|, zero
 // the identity). out must not overlap q.
 template <class T>
-ROTA_FUNC void to_mat3(const quat<T>* q, mat3<T>* out, std::size_t n) noexcept {
+inline void to_mat3(const quat<T>* q, mat3<T>* out, std::size_t n) noexcept {
     detail::batch_ops_run(detail::batch_quat_to_mat3<T>{}, detail::values<T>(q), static_cast<const T*>(nullptr),
                           detail::values(out), static_cast<T*>(nullptr), n);
 }
@@ -201,7 +201,7 @@ ROTA_FUNC void to_mat3(const quat<T>* q, mat3<T>* out, std::size_t n) noexcept {
 // the three elementary quaternions as it comes; a non-finite angle gives NaN). out must not
 // overlap angles.
 template <class T>
-ROTA_FUNC void to_quat(const vec3<T>* angles, euler_order order, quat<T>* out, std::size_t n) noexcept {
+inline void to_quat(const vec3<T>* angles, euler_order order, quat<T>* out, std::size_t n) noexcept {
     const detail::batch_euler_to_quat<T> op{detail::euler_frame_of(order), order};
     detail::batch_ops_run(op, detail::values<T>(angles), static_cast<const T*>(nullptr), detail::values<T>(out),
                           static_cast<T*>(nullptr), n);
@@ -217,15 +217,15 @@ ROTA_FUNC void to_quat(const vec3<T>* angles, euler_order order, quat<T>* out, s
 // out_points[i] = d.apply(points[i]) and out_normals[i] = deform_normal(d, points[i], normals[i])
 // (Barr's normalize(cof(J) n)) for i < n. In place: out_points may be points, out_normals normals.
 template <class D, class T>
-ROTA_FUNC void deform(const D& d, const vec3<T>* points, const vec3<T>* normals, vec3<T>* out_points,
-                      vec3<T>* out_normals, std::size_t n) noexcept {
+inline void deform(const D& d, const vec3<T>* points, const vec3<T>* normals, vec3<T>* out_points, vec3<T>* out_normals,
+                   std::size_t n) noexcept {
     static_assert(std::is_same_v<typename D::value_type, T>, "rota::batch::deform: the deformer's scalar type");
     detail::batch_deform_run(d, detail::values<T>(points), detail::values<T>(normals), detail::values<T>(out_points),
                              detail::values<T>(out_normals), n);
 }
 // Points only.
 template <class D, class T>
-ROTA_FUNC void deform(const D& d, const vec3<T>* points, vec3<T>* out_points, std::size_t n) noexcept {
+inline void deform(const D& d, const vec3<T>* points, vec3<T>* out_points, std::size_t n) noexcept {
     static_assert(std::is_same_v<typename D::value_type, T>, "rota::batch::deform: the deformer's scalar type");
     detail::batch_deform_run(d, detail::values<T>(points), static_cast<const T*>(nullptr),
                              detail::values<T>(out_points), static_cast<T*>(nullptr), n);
@@ -234,8 +234,8 @@ ROTA_FUNC void deform(const D& d, const vec3<T>* points, vec3<T>* out_points, st
 // that do not move here (face normals at face centroids, corner normals at their vertices). In
 // place: out may be normals.
 template <class D, class T>
-ROTA_FUNC void deform_normals(const D& d, const vec3<T>* points, const vec3<T>* normals, vec3<T>* out,
-                              std::size_t n) noexcept {
+inline void deform_normals(const D& d, const vec3<T>* points, const vec3<T>* normals, vec3<T>* out,
+                           std::size_t n) noexcept {
     static_assert(std::is_same_v<typename D::value_type, T>, "rota::batch::deform_normals: the deformer's scalar type");
     detail::batch_deform_run(d, detail::values<T>(points), detail::values<T>(normals), static_cast<T*>(nullptr),
                              detail::values<T>(out), n);

@@ -35,7 +35,9 @@
 //                 clang++ >= 9; not nvcc or its device pass), else 0: core/scalar.hpp then classifies
 //                 NaN and infinity by their bits, which -ffast-math cannot fold away.
 //   ROTA_UNROLL   before a loop in rota/detail: unroll it fully (fixed trip counts over register
-//                 arrays, which GCC's -O2 would otherwise keep in memory).
+//                 arrays, which GCC's -O2 would otherwise keep in memory); `#pragma unroll` in
+//                 device code, nothing in the host pass of nvcc and hipcc (their front ends reject
+//                 GCC's pragma).
 //   ROTA_ASSERT   precondition checks, on by default unless NDEBUG is defined. Force them with
 //                 ROTA_ENABLE_ASSERTS, remove them with ROTA_DISABLE_ASSERTS.
 //                 A failed check calls ROTA_ASSERT_HANDLER(expression, message, file, line) when you
@@ -189,7 +191,9 @@ using widest_float = long double;
 #define ROTA_HAS_BIT_CAST 0
 #endif
 
-#if defined(__GNUC__)
+#if ROTA_DEVICE_PASS
+#define ROTA_UNROLL _Pragma("unroll 16")
+#elif defined(__GNUC__) && !defined(__CUDACC__) && !defined(__HIPCC__)
 #define ROTA_UNROLL _Pragma("GCC unroll 16")
 #else
 #define ROTA_UNROLL

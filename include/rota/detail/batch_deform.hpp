@@ -214,8 +214,8 @@ struct deform_kernel_of<bend<T>> {
 
 // Points (and normals, where not null) of n elements through d; in place allowed (out == in).
 template <class D, class T>
-ROTA_FUNC void batch_deform_run(const D& d, const T* points, const T* normals, T* out_points, T* out_normals,
-                                std::size_t n) noexcept {
+inline void batch_deform_run(const D& d, const T* points, const T* normals, T* out_points, T* out_normals,
+                             std::size_t n) noexcept {
     using K = deform_kernel_of<D>;
     bool kernel_applies = K::exists;
     if constexpr (K::exists)
@@ -254,8 +254,8 @@ ROTA_FUNC void batch_deform_run(const D& d, const T* points, const T* normals, T
 // cof(J2) cof(J1); normalising in between changes no direction). Normals only: the intermediate
 // points are needed, so they go through a buffer in blocks.
 template <class First, class Second, class T>
-ROTA_FUNC void batch_deform_run(const composed<First, Second>& d, const T* points, const T* normals, T* out_points,
-                                T* out_normals, std::size_t n) noexcept {
+inline void batch_deform_run(const composed<First, Second>& d, const T* points, const T* normals, T* out_points,
+                             T* out_normals, std::size_t n) noexcept {
     if (out_points != nullptr) {
         batch_deform_run(d.first, points, normals, out_points, out_normals, n);
         batch_deform_run(d.second, out_points, normals != nullptr ? out_normals : nullptr, out_points, out_normals, n);

@@ -83,7 +83,7 @@ ROTA_KERNEL void batch_ops_at(const Op& op, const T* a, const T* b, T* x, T* y, 
 
 // op over n elements at the active level. Null streams (0 values per element) may be null pointers.
 template <class Op, class T>
-ROTA_FUNC void batch_ops_run(const Op& op, const T* a, const T* b, T* x, T* y, std::size_t n) noexcept {
+inline void batch_ops_run(const Op& op, const T* a, const T* b, T* x, T* y, std::size_t n) noexcept {
     run_at_level([&](auto level) ROTA_KERNEL_LAMBDA { batch_ops_at<decltype(level)::value>(op, a, b, x, y, n); });
 }
 

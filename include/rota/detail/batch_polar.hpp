@@ -131,7 +131,7 @@ ROTA_KERNEL void batch_polar_run_block(const mat3<T>* m, polar_result<T>* out, s
 // out[i] = polar(m[i]) for i < n, on the active level (batch.hpp): the same loops, compiled for the
 // level's instruction set.
 template <class T>
-ROTA_FUNC void batch_polar_run(const mat3<T>* m, polar_result<T>* out, std::size_t n) noexcept {
+inline void batch_polar_run(const mat3<T>* m, polar_result<T>* out, std::size_t n) noexcept {
     run_at_level([&](auto level) ROTA_KERNEL_LAMBDA {
         constexpr std::size_t lanes = batch_lanes<T>;
         for (std::size_t base = 0; base < n; base += lanes)

@@ -229,8 +229,8 @@ ROTA_KERNEL void batch_slerp_at(const quat<T>* a, const quat<T>* b, const TSourc
 
 // out[i] = slerp(a[i], b[i], t.at(i)) for i < n, on the active level (batch.hpp).
 template <class T, class TSource>
-ROTA_FUNC void batch_slerp_run(const quat<T>* a, const quat<T>* b, const TSource& t, quat<T>* out,
-                               std::size_t n) noexcept {
+inline void batch_slerp_run(const quat<T>* a, const quat<T>* b, const TSource& t, quat<T>* out,
+                            std::size_t n) noexcept {
     run_at_level([&](auto level) ROTA_KERNEL_LAMBDA { batch_slerp_at<decltype(level)::value>(a, b, t, out, n); });
 }
 

@@ -97,10 +97,14 @@ template <class T>
 struct has_slerp_kernel<T, std::void_t<decltype(slerp_coefficients<T>::sinc())>> : std::true_type {};
 
 // ---- polynomials --------------------------------------------------------------------------------
+// ROTA_KERNEL (always_inline): the batch kernels run them on SIMD registers inside their AVX2 and
+// AVX-512 entry points, and an out-of-line copy is compiled for the baseline instruction set (g++
+// once left polynomial_horner on 16-float registers out of line, as SSE2 code, in a large
+// translation unit, tests/cuda/test_host_calls.cpp, and that code crashed).
 
 // x^P for P a power of two, by squaring.
 template <std::size_t P, class T>
-[[nodiscard]] ROTA_FUNC constexpr T power_of_two_power(const T& x) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr T power_of_two_power(const T& x) noexcept {
     if constexpr (P == 1)
         return x;
     else
@@ -117,7 +121,7 @@ template <std::size_t P, class T>
 // c[B] + c[B+1] x + ... + c[B+N-1] x^(N-1) in Estrin's scheme: the two halves are independent,
 // so the dependency chain is about log2(N) multiply-adds long instead of N (Horner).
 template <std::size_t B, std::size_t N, class S, class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC constexpr T estrin(const S (&c)[M], const T& x) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr T estrin(const S (&c)[M], const T& x) noexcept {
     static_assert(N >= 1 && B + N <= M, "rota::detail::estrin: coefficient range out of bounds");
     if constexpr (N == 1) {
         return T(c[B]);
@@ -127,19 +131,19 @@ template <std::size_t B, std::size_t N, class S, class T, std::size_t M>
     }
 }
 template <class S, class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC constexpr T polynomial(const S (&c)[M], const T& x) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr T polynomial(const S (&c)[M], const T& x) noexcept {
     return estrin<0, M>(c, x);
 }
 // The same polynomial by Horner's rule: fewer operations (no powers of x), a longer chain.
 template <std::size_t B, class S, class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC constexpr T horner(const S (&c)[M], const T& x) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr T horner(const S (&c)[M], const T& x) noexcept {
     if constexpr (B + 1 == M)
         return T(c[B]);
     else
         return mul_add(horner<B + 1>(c, x), x, T(c[B]));
 }
 template <class S, class T, std::size_t M>
-[[nodiscard]] ROTA_FUNC constexpr T polynomial_horner(const S (&c)[M], const T& x) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr T polynomial_horner(const S (&c)[M], const T& x) noexcept {
     return horner<0>(c, x);
 }
 
