@@ -36,6 +36,7 @@ endif()
 if(ROTA_BUILD_TESTS OR ROTA_BUILD_EXAMPLES OR ROTA_BUILD_APPS OR ROTA_BUILD_BENCHMARKS)
   include(cmake/dependencies.cmake)
   include(cmake/warnings.cmake)
+  include(cmake/cuda.cmake)
 endif()
 
 if(ROTA_BUILD_TESTS)
