@@ -235,7 +235,7 @@ struct op_refs {
     std::vector<rota::mat4<L>> mat4_product, quat_to_mat4, trs, mat4_inverse, affine_inverse;
     std::vector<rota::vec3<L>> mat3_vec3, transform_point, rotate;
     std::vector<rota::vec4<L>> mat4_vec4;
-    std::vector<rota::quat<L>> quat_product, normalize, nlerp, quat_inverse;
+    std::vector<rota::quat<L>> quat_product, normalize, nlerp, slerp, quat_inverse;
     explicit op_refs(const inputs& d) {
         mat3_product = reference([](const auto& a, const auto& b) { return a * b; }, d.r, d.r2);
         mat4_product = reference([](const auto& a, const auto& b) { return a * b; }, d.m4, d.m4b);
@@ -249,8 +249,10 @@ struct op_refs {
         quat_to_mat4 = reference([](const auto& q) { return rota::to_mat4(q); }, d.a);
         trs = reference([](const auto& t, const auto& q, const auto& s) { return rota::trs(t, q, s); }, d.v, d.a, d.s);
         normalize = reference([](const auto& q) { return rota::normalize(q); }, d.raw);
-        for (std::size_t i = 0; i < count; ++i)
+        for (std::size_t i = 0; i < count; ++i) {
             nlerp.push_back(rota::nlerp(rota::cast<L>(d.a[i]), rota::cast<L>(d.b[i]), static_cast<L>(d.t[i])));
+            slerp.push_back(rota::slerp(rota::cast<L>(d.a[i]), rota::cast<L>(d.b[i]), static_cast<L>(d.t[i])));
+        }
         mat3_inverse = reference([](const auto& m) { return rota::inverse(m); }, d.m3);
         mat4_inverse = reference([](const auto& m) { return rota::inverse(m); }, d.m4i);
         quat_inverse = reference([](const auto& q) { return rota::inverse(q); }, d.raw);
@@ -405,6 +407,24 @@ const bool registered = [] {
             return Eigen::Quaternionf((1.0f - t) * a.coeffs() + tb * b.coeffs()).normalized();
         },
         ref.nlerp, absolute, d.a, d.b, d.t);
+
+    // slerp beside nlerp (the docs' nlerp-against-slerp and slerp_fast-against-slerp figures come from
+    // this group and the nlerp group of the same run).
+    add_lib(
+        "slerp", "rota", rota_types,
+        [](const rota::quatf& a, const rota::quatf& b, float t) { return rota::slerp(a, b, t); }, ref.slerp,
+        sign_free, d.a, d.b, d.t);
+    add_lib(
+        "slerp", "rota_fast", rota_types,
+        [](const rota::quatf& a, const rota::quatf& b, float t) { return rota::slerp_fast(a, b, t); }, ref.slerp,
+        sign_free, d.a, d.b, d.t);
+    add_lib(
+        "slerp", "glm", glm_types, [](const glm::quat& a, const glm::quat& b, float t) { return glm::slerp(a, b, t); },
+        ref.slerp, sign_free, d.a, d.b, d.t);
+    add_lib(
+        "slerp", "eigen", eigen_types,
+        [](const Eigen::Quaternionf& a, const Eigen::Quaternionf& b, float t) { return a.slerp(t, b); }, ref.slerp,
+        sign_free, d.a, d.b, d.t);
 
     add_lib(
         "mat3_inverse", "rota", rota_types, [](const rota::mat3f& m) { return rota::inverse(m); }, ref.mat3_inverse,

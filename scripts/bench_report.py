@@ -196,6 +196,7 @@ CORE_OPS = [
     ("mat3_inverse", "inverse(mat3)", 1.0, 1.0),
     ("mat4_inverse", "inverse(mat4)", 1.0, 1.0),
     ("affine_inverse", "affine_inverse", 1.0, 1.0),
+    ("slerp", "slerp (no target: for nlerp's and slerp_fast's speed against it)", None, None),
 ]
 
 
@@ -253,7 +254,7 @@ def core_markdown(builds):
                 ratio = base / ns if base and ns else None
                 target = targets[op][1 if name.endswith("-v3") else 0]
                 fmt = lambda x: "" if x is None else f"{x:.2f}"
-                if variant == "rota" and ratio is not None:
+                if variant == "rota" and ratio is not None and target is not None:
                     total += 1
                     ok = ratio >= target
                     met += ok

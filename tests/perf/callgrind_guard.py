@@ -62,7 +62,7 @@ def inclusive_counts(path):
 def measure(binary):
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "callgrind.out")
-        subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out, binary], check=True,
+        subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out, os.path.abspath(binary)], check=True,
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         counts = {}
         for name, cost in inclusive_counts(out).items():

@@ -375,6 +375,15 @@ template <class T>
 // docs/accuracy.md.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            mat3<T> r;
+            detail::simd4::mat3_inverse(&m, &r);
+            return r;
+        }
+    }
+#endif
     const mat3<T> adj = adjugate(m);
     const T det = dot(m.col[0], vec3<T>{adj.col[0].x, adj.col[1].x, adj.col[2].x});  // row 0 of adj
     if (det == T(0) || !detail::is_finite(det)) return detail::all_nan<mat3<T>>();
@@ -483,6 +492,15 @@ template <class T>
 // assumed to be (0, 0, 0, 1) and is not read. Singular L gives all-NaN elements.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat4<T> affine_inverse(const mat4<T>& m) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            mat4<T> r;
+            detail::simd4::affine_inverse(&m, &r);
+            return r;
+        }
+    }
+#endif
     const mat3<T> linear_inverse = inverse(linear_part(m));
     return to_mat4(linear_inverse, -detail::mat_times_scalar(linear_inverse, xyz(m.col[3])));
 }

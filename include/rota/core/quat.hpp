@@ -112,6 +112,13 @@ template <class T>
 
 template <class T>
 [[nodiscard]] ROTA_KERNEL quat<T> inverse(const quat<T>& q) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        quat<T> r;
+        if (detail::simd4::quat_inverse(&q, detail::min_normal<T>, detail::max_finite<T>, &r)) return r;
+        return detail::inverse_rare(q);
+    }
+#endif
     const T n2 = dot(q, q);
     if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::divide(conjugate(q), n2);
     return detail::inverse_rare(q);

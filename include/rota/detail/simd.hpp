@@ -5,6 +5,10 @@
 // target macros, and where ROTA_NO_SIMD and the CUDA/HIP device pass turn everything off):
 //   packed4<T>        one quaternion in one vector register, for single calls (simd_packed.hpp):
 //                     float with SSE2 or NEON, double with AVX; has_packed4<T> says where.
+//   simd4::           one quaternion or one matrix column per 16-byte register for the single
+//                     calls of core/ (simd_core.hpp: products, conversions, normalize, inverses),
+//                     where ROTA_SIMD_PACKED4_FLOAT; the core headers include it themselves (the
+//                     rest of this door needs core), through nothing but config.hpp and scalar.hpp.
 //   vlanes<T, N>      N lanes in one vector register of the compilers' vector extensions
 //                     (simd_lanes.hpp), and vector_path<T, N>, the loads and stores of batch.hpp's
 //                     register paths.
@@ -73,6 +77,7 @@ inline constexpr batch_level compiled_level = ROTA_SIMD_AVX512 ? batch_level::av
 }  // namespace rota::detail
 
 #if ROTA_SIMD_PACKED4_FLOAT
+#include "simd_core.hpp"
 #include "simd_packed.hpp"
 #endif
 #if ROTA_SIMD_VECTORS

@@ -15,6 +15,8 @@
 #if ROTA_SIMD_PACKED4_FLOAT
 #include <cstdint>
 
+#include "../core/scalar.hpp"
+
 namespace rota::detail::simd4 {
 
 typedef float f4 __attribute__((vector_size(16)));
@@ -43,10 +45,29 @@ template <int I>
 }
 
 // out = a * b for 4x4 column-major float matrices (16 contiguous floats each; out may alias neither).
+// Where 32-byte vectors are native (AVX: ROTA_SIMD_PACKED4_DOUBLE), two columns of the product per
+// register: half the shuffles and multiply-adds of the 16-byte form, the same sums.
 ROTA_KERNEL void mat4_product(const void* a, const void* b, void* out) noexcept {
     const char* pa = static_cast<const char*>(a);
     const char* pb = static_cast<const char*>(b);
     char* po = static_cast<char*>(out);
+#if ROTA_SIMD_PACKED4_DOUBLE
+    typedef float f8 __attribute__((vector_size(32)));
+    const auto twice = [](f4 x) ROTA_KERNEL_LAMBDA { return __builtin_shufflevector(x, x, 0, 1, 2, 3, 0, 1, 2, 3); };
+    const f8 a0 = twice(load(pa)), a1 = twice(load(pa + 16)), a2 = twice(load(pa + 32)), a3 = twice(load(pa + 48));
+    const auto two_columns = [&](int j) ROTA_KERNEL_LAMBDA {
+        f8 bj;
+        __builtin_memcpy(&bj, pb + j, sizeof(bj));
+        const f8 r = ((a0 * __builtin_shufflevector(bj, bj, 0, 0, 0, 0, 4, 4, 4, 4) +
+                       a1 * __builtin_shufflevector(bj, bj, 1, 1, 1, 1, 5, 5, 5, 5)) +
+                      a2 * __builtin_shufflevector(bj, bj, 2, 2, 2, 2, 6, 6, 6, 6)) +
+                     a3 * __builtin_shufflevector(bj, bj, 3, 3, 3, 3, 7, 7, 7, 7);
+        __builtin_memcpy(po + j, &r, sizeof(r));
+    };
+    two_columns(0);  // written twice, not looped: g++ -O2 kept the loop and the result on the stack
+    two_columns(32);
+    return;
+#endif
     const f4 c[4] = {load(pa), load(pa + 16), load(pa + 32), load(pa + 48)};
     store(po, column_sum(c, load(pb)));
     store(po + 16, column_sum(c, load(pb + 16)));
@@ -160,6 +181,13 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
     __builtin_memcpy(po + 32, &last, sizeof(float));
 }
 
+// (a0 + a1) + (a2 + a3) in every lane, without leaving the register (the division that follows
+// is on the critical path; the sum is the same in each lane: + commutes exactly).
+[[nodiscard]] ROTA_KERNEL f4 pair_sum(f4 a) noexcept {
+    const f4 p = a + __builtin_shufflevector(a, a, 1, 0, 3, 2);
+    return p + __builtin_shufflevector(p, p, 2, 3, 0, 1);
+}
+
 // to_mat3(q) for any q whose |q|^2 is a normal number (false otherwise, out untouched): the
 // products of the unscaled components, then s = 2 / |q|^2 (|q|^2 summed as (x^2 + y^2) + (z^2 + w^2)
 // from the same squares) applied last, so that the division overlaps the products instead of
@@ -169,9 +197,9 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
                                                       void* out) noexcept {
     const f4 q = load(pq);
     const f4 a = q * q;  // xx, yy, zz, ww
-    const float n2 = (a[0] + a[1]) + (a[2] + a[3]);
-    if (!(n2 >= min_normal && n2 <= max_finite)) return false;
-    const f4 s = splat(2.0f / n2);
+    const f4 n2 = pair_sum(a);
+    if (!(n2[0] >= min_normal && n2[0] <= max_finite)) return false;
+    const f4 s = splat(2.0f) / n2;
     const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(q, q, 1, 2, 2, 3);  // xy, xz, yz
     const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);  // wz, wy, wx
     const f4 d = splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
@@ -183,6 +211,102 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
     const float last = d[2];
     __builtin_memcpy(po + 32, &last, sizeof(float));
     return true;
+}
+
+// The columns of to_mat3(q) as 4-lane registers with lane 3 = 0 (to_mat4, trs), from the same
+// products and sums as quat_to_mat3_normalized; false where |q|^2 is not a normal number.
+[[nodiscard]] ROTA_KERNEL bool quat_to_columns(const void* pq, float min_normal, float max_finite, m3& col) noexcept {
+    const f4 q = load(pq);
+    const f4 a = q * q;
+    const f4 n2 = pair_sum(a);
+    if (!(n2[0] >= min_normal && n2[0] <= max_finite)) return false;
+    const f4 s = splat(2.0f) / n2;
+    const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(q, q, 1, 2, 2, 3);
+    const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);
+    const f4 d = splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
+    const f4 zero{};
+    const f4 plus = s * (b + c), minus = __builtin_shufflevector(s * (b - c), zero, 0, 1, 2, 4);  // lane 3: 0
+    col.c0 = __builtin_shufflevector(__builtin_shufflevector(d, plus, 0, 4, 0, 4), minus, 0, 1, 5, 7);  // d0 p0 m1 0
+    col.c1 = __builtin_shufflevector(__builtin_shufflevector(minus, d, 0, 5, 3, 3), plus, 0, 1, 6, 2);  // m0 d1 p2 0
+    col.c2 = __builtin_shufflevector(__builtin_shufflevector(plus, minus, 1, 6, 7, 7), d, 0, 1, 6, 2);  // p1 m2 d2 0
+    return true;
+}
+// The columns of a mat3<float> in memory with lane 3 = 0.
+[[nodiscard]] ROTA_KERNEL m3 load_mat3_columns(const void* m) noexcept {
+    const m3 c = load_mat3(m);
+    const f4 zero{};
+    return {__builtin_shufflevector(c.c0, zero, 0, 1, 2, 4), __builtin_shufflevector(c.c1, zero, 0, 1, 2, 4),
+            __builtin_shufflevector(c.c2, zero, 0, 1, 2, 4)};
+}
+// [R diag(s) t; 0 1] from the columns of R (lane 3 = 0): trs and to_mat4(q, t).
+template <class V3>
+ROTA_KERNEL void store_affine(void* out, const m3& col, const V3& scale, const V3& t) noexcept {
+    char* p = static_cast<char*>(out);
+    const f4 zero{};
+    store(p, __builtin_shufflevector(col.c0 * splat(scale.x), zero, 0, 1, 2, 4));  // lane 3 stays 0 for any scale
+    store(p + 16, __builtin_shufflevector(col.c1 * splat(scale.y), zero, 0, 1, 2, 4));
+    store(p + 32, __builtin_shufflevector(col.c2 * splat(scale.z), zero, 0, 1, 2, 4));
+    store(p + 48, f4{t.x, t.y, t.z, 1.0f});
+}
+template <class V3>
+ROTA_KERNEL void store_rigid(void* out, const m3& col, const V3& t) noexcept {
+    char* p = static_cast<char*>(out);
+    store(p, col.c0);
+    store(p + 16, col.c1);
+    store(p + 32, col.c2);
+    store(p + 48, f4{t.x, t.y, t.z, 1.0f});
+}
+
+// q^-1 = conj(q) / |q|^2 (|q|^2 in dot's order) where |q|^2 is a normal number, else false.
+[[nodiscard]] ROTA_KERNEL bool quat_inverse(const void* pq, float min_normal, float max_finite, void* out) noexcept {
+    const f4 q = load(pq);
+    const f4 p = q * q;
+    const float n2 = ((p[0] + p[1]) + p[2]) + p[3];
+    if (!(n2 >= min_normal && n2 <= max_finite)) return false;
+    store(out, (f4)((i4)q ^ i4{INT32_MIN, INT32_MIN, INT32_MIN, 0}) / splat(n2));
+    return true;
+}
+
+// The inverse of the 3x3 matrix of columns c0, c1, c2 (lane 3 ignored) as columns with lane 3 = 0:
+// the adjugate's rows c1 x c2, c2 x c0, c0 x c1 times 1 / det, det = c0 . (c1 x c2) in dot's
+// order (core/mat.hpp's inverse, the same products); false where det is 0 or not finite.
+[[nodiscard]] ROTA_KERNEL bool inverse3(f4 c0, f4 c1, f4 c2, m3& col) noexcept {
+    const f4 r0 = cross(c1, c2), r1 = cross(c2, c0), r2 = cross(c0, c1);
+    const f4 p = c0 * r0;
+    const float det = (p[0] + p[1]) + p[2];
+    const bool ok = !(det == 0.0f || !is_finite(det));
+    const f4 inv = splat(ok ? 1.0f / det : nan<float>);  // the all-NaN result otherwise (selected, not branched)
+    const f4 s0 = r0 * inv, s1 = r1 * inv, s2 = r2 * inv, zero{};
+    const f4 lo = __builtin_shufflevector(s0, s1, 0, 4, 1, 5), hi = __builtin_shufflevector(s0, s1, 2, 6, 2, 6);
+    const f4 lo2 = __builtin_shufflevector(s2, zero, 0, 4, 1, 4), hi2 = __builtin_shufflevector(s2, zero, 2, 4, 2, 4);
+    col.c0 = __builtin_shufflevector(lo, lo2, 0, 1, 4, 5);  // (s0.x, s1.x, s2.x, 0)
+    col.c1 = __builtin_shufflevector(lo, lo2, 2, 3, 6, 7);  // (s0.y, s1.y, s2.y, 0)
+    col.c2 = __builtin_shufflevector(hi, hi2, 0, 1, 4, 5);  // (s0.z, s1.z, s2.z, 0)
+    return ok;
+}
+// inverse(mat3f): all-NaN where det is 0 or not finite (NaN lanes: NaN * anything is NaN).
+ROTA_KERNEL void mat3_inverse(const void* m, void* out) noexcept {
+    const m3 a = load_mat3(m);
+    m3 col;
+    (void)inverse3(a.c0, a.c1, a.c2, col);
+    store_mat3(out, col.c0, col.c1, col.c2);
+}
+// [L^-1, -(L^-1 t); 0 1] of a mat4<float> [L t; * *] (core/mat.hpp's affine_inverse, the same
+// products: L^-1 t summed as ((c0 t.x + c1 t.y) + c2 t.z)); where det L is 0 or not finite, the
+// all-NaN [L^-1, t'] with the last row (0, 0, 0, 1).
+ROTA_KERNEL void affine_inverse(const void* m, void* out) noexcept {
+    const char* pm = static_cast<const char*>(m);
+    const f4 t = load(pm + 48);
+    m3 col;
+    const bool ok = inverse3(load(pm), load(pm + 16), load(pm + 32), col);
+    const f4 u = (col.c0 * splat<0>(t) + col.c1 * splat<1>(t)) + col.c2 * splat<2>(t);
+    const f4 zero{}, nan4 = splat(nan<float>);
+    char* po = static_cast<char*>(out);
+    // singular: the NaN lanes of the columns' lane 3 (0 * NaN) are set back to 0
+    store(po, __builtin_shufflevector(ok ? col.c0 : nan4, zero, 0, 1, 2, 4));
+    store(po + 16, __builtin_shufflevector(ok ? col.c1 : nan4, zero, 0, 1, 2, 4));
+    store(po + 32, __builtin_shufflevector(ok ? col.c2 : nan4, zero, 0, 1, 2, 4));
+    store(po + 48, __builtin_shufflevector(ok ? -u : nan4, splat(1.0f), 0, 1, 2, 4));
 }
 
 // nlerp's combination a (1 - t) + b (+-t) and its |.|^2 in the scalar order ((x^2 + y^2) + z^2) + w^2.

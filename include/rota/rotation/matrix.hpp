@@ -75,6 +75,20 @@ template <class T>
     return scaled_rotation_matrix(normalize(q), T(2));
 }
 }  // namespace detail
+#if ROTA_SIMD_PACKED4_FLOAT
+namespace detail {
+// The columns of to_mat3(q) in registers, lane 3 = 0 (to_mat4, trs): both cases end in the same
+// registers, so the caller has one store path (two stores merged through general registers cost
+// 2x in g++).
+[[nodiscard]] ROTA_KERNEL simd4::m3 rotation_columns(const quat<float>& q) noexcept {
+    simd4::m3 c;
+    if (simd4::quat_to_columns(&q, min_normal<float>, max_finite<float>, c)) return c;
+    const mat3<float> r = to_mat3_rare(q);
+    return simd4::load_mat3_columns(&r);
+}
+}  // namespace detail
+#endif
+
 template <class T>
 [[nodiscard]] ROTA_KERNEL mat3<T> to_mat3(const quat<T>& q) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
@@ -102,6 +116,13 @@ template <class T>
 // The rigid transform that rotates by q, then translates by t: [R(q) t; 0 1].
 template <class T>
 [[nodiscard]] ROTA_KERNEL mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        mat4<T> m;
+        detail::simd4::store_rigid(&m, detail::rotation_columns(q), translation);  // one store path (issue 19)
+        return m;
+    }
+#endif
     return to_mat4(to_mat3(q), translation);
 }
 

@@ -79,6 +79,13 @@ template <class T>
 }
 template <class T>
 [[nodiscard]] ROTA_KERNEL mat4<T> trs(const vec3<T>& t, const quat<T>& r, const vec3<T>& s) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        mat4<T> m;
+        detail::simd4::store_affine(&m, detail::rotation_columns(r), s, t);  // to_mat3(r)'s columns times s
+        return m;
+    }
+#endif
     return trs(t, to_mat3(r), s);
 }
 template <class T>
