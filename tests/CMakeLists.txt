@@ -73,6 +73,9 @@ rota_add_test(interop/glm_ctor_init LIBS glm::glm)
 rota_add_test(interop/eigen LIBS Eigen3::Eigen)
 rota_add_test(batch)
 rota_add_test(batch_ops)
+# and as a debug build runs them: -O0 inlines only what is forced (test_batch_debug.cpp says why).
+rota_add_test(batch_debug)
+target_compile_options(test_batch_debug PRIVATE -O0)
 # The batch kernels are checked as users run them: optimised (at -O0 their vector code is ~50x
 # slower, and every level runs the whole file).
 target_compile_options(test_batch PRIVATE -O2)

@@ -86,7 +86,7 @@ using level = detail::batch_level;
 
 // The best level the running CPU supports, checked once (on x86-64 with g++ or clang++ the batch
 // functions are compiled for AVX2 and AVX-512 as well, whatever the build's flags, and run the best
-// one; elsewhere the level the build targets).
+// one; elsewhere, and in unoptimised -O0 builds, the level the build targets).
 [[nodiscard]] inline level supported_level() noexcept {
     return detail::cpu_level();
 }

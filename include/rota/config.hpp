@@ -152,7 +152,11 @@ using widest_float = long double;
 
 // Run-time dispatch of the batch kernels (x86-64): functions compiled for AVX2 and AVX-512 by
 // target attributes, whatever the flags of the translation unit, chosen by a cached CPU check.
-#if ROTA_SIMD_VECTORS && (defined(__x86_64__) || defined(_M_X64))
+// Optimised builds only: at -O0 the compilers leave helpers of the kernels out of line, compiled
+// for the translation unit's target, and a baseline function cannot exchange AVX registers with an
+// AVX2 one (different calling conventions: wrong results and crashes). Unoptimised builds run the
+// batch functions at the level their flags target.
+#if ROTA_SIMD_VECTORS && (defined(__x86_64__) || defined(_M_X64)) && defined(__OPTIMIZE__)
 #define ROTA_SIMD_DISPATCH 1
 #if defined(__clang__)
 #define ROTA_TARGET_AVX2 __attribute__((target("avx2,fma"), flatten))

@@ -102,7 +102,8 @@ ROTA_FUNC void batch_slerp_portable(const quat<T>* a, const quat<T>* b, const TS
     for (std::size_t base = first; base < last; base += lanes) {
         const std::size_t count = last - base < lanes ? last - base : lanes;
         batch_slerp_run_block(
-            a + base, b + base, [&t, base](std::size_t i) { return t.at(base + i); }, out + base, count);
+            a + base, b + base, [&t, base](std::size_t i) ROTA_KERNEL_LAMBDA { return t.at(base + i); }, out + base,
+            count);
     }
 }
 
@@ -155,7 +156,7 @@ ROTA_KERNEL bool batch_slerp_registers(const quat<T>* a, const quat<T>* b, TLane
         S::store_aligned(wb[g], weight_b);
     }
     for (std::size_t g = 0; g < registers; ++g) {
-        const auto q = [&](std::size_t c) {
+        const auto q = [&](std::size_t c) ROTA_KERNEL_LAMBDA {
             return lanes4<V>{S::load_aligned(ab[g][c]), S::load_aligned(ab[g][c + 1]), S::load_aligned(ab[g][c + 2]),
                              S::load_aligned(ab[g][c + 3])};
         };
@@ -178,7 +179,7 @@ ROTA_KERNEL bool batch_slerp_register_partial(const quat<T>* a, const quat<T>* b
         in_a[i] = a[j], in_b[i] = b[j], in_t[i] = t.at(j);
     }
     if (!batch_slerp_registers<S>(
-            in_a, in_b, [&in_t](std::size_t i) { return S::load_lanes(in_t + i); }, result, 1))
+            in_a, in_b, [&in_t](std::size_t i) ROTA_KERNEL_LAMBDA { return S::load_lanes(in_t + i); }, result, 1))
         return false;
     for (std::size_t i = 0; i < count; ++i) out[base + i] = result[i];
     return true;
@@ -205,7 +206,8 @@ ROTA_KERNEL void batch_slerp_run_registers(const quat<T>* a, const quat<T>* b, c
         const std::size_t registers = left < batch_simd_registers ? left : batch_simd_registers;
         const std::size_t end = base + registers * width;
         if (!batch_slerp_registers<S>(
-                a + base, b + base, [&t, base](std::size_t i) { return t.template lanes<S>(base + i); }, out + base,
+                a + base, b + base,
+                [&t, base](std::size_t i) ROTA_KERNEL_LAMBDA { return t.template lanes<S>(base + i); }, out + base,
                 registers))
             batch_slerp_portable(a, b, t, out, base, end);
         base = end;

@@ -84,7 +84,7 @@ template <class T>
     // Written out, with no loop over the columns and no constant start (a start at 0 lets GCC fold
     // the first comparison into a branch it then cannot if-convert): loops over lanes of this
     // vectorise.
-    const auto larger = [](T r, T x) {
+    const auto larger = [](T r, T x) ROTA_KERNEL_LAMBDA {
         const T a = std::fabs(x);
         return a > r ? a : r;
     };
@@ -175,7 +175,7 @@ template <class T, bool Fma = fast_fma<T>>
 // cof(X) (columns c1 x c2, c2 x c0, c0 x c1) with every element accurate to a few u.
 template <class T, bool Fma = fast_fma<T>>
 [[nodiscard]] ROTA_KERNEL mat3<T> accurate_cofactor(const mat3<T>& x) noexcept {
-    const auto cross_acc = [](const vec3<T>& p, const vec3<T>& q) {
+    const auto cross_acc = [](const vec3<T>& p, const vec3<T>& q) ROTA_KERNEL_LAMBDA {
         return vec3<T>{accurate_minor<T, Fma>(p.y, q.z, p.z, q.y), accurate_minor<T, Fma>(p.z, q.x, p.x, q.z),
                        accurate_minor<T, Fma>(p.x, q.y, p.y, q.x)};
     };
@@ -220,7 +220,8 @@ struct newton_sqrt {
         T y;
         std::memcpy(&y, &bits, sizeof y);
         const T half_x = T(0.5) * x;
-        const auto step = [half_x](T r) { return r * (T(1.5) - half_x * r * r); };  // written out: no loop
+        const auto step = [half_x](T r)
+                              ROTA_KERNEL_LAMBDA { return r * (T(1.5) - half_x * r * r); };  // written out: no loop
         y = step(step(step(y)));
         if constexpr (std::is_same_v<T, double>) y = step(y);
         return x * y;
@@ -330,7 +331,7 @@ template <class Sqrt = std_sqrt, class T>
 [[nodiscard]] ROTA_FUNC mat3<T> polar_newton_orthogonal(const mat3<T>& x0, const mat3<T>& c0, T sign) noexcept {
     mat3<T> y = polar_newton_step<Sqrt>(x0, c0, sign);  // stage 0, the accurate first step
     polar_newton_for_stages<T>(
-        [&y, sign](auto stage) { y = polar_newton_stage<Sqrt, decltype(stage)::value>(y, sign); });
+        [&y, sign](auto stage) ROTA_KERNEL_LAMBDA { y = polar_newton_stage<Sqrt, decltype(stage)::value>(y, sign); });
     return y;
 }
 
@@ -341,7 +342,7 @@ ROTA_KERNEL void polar_newton_finish(const mat3<T>& m, const mat3<T>& q, T sign,
                                      mat3<T>& stretch) noexcept {
     rotation = q * sign;
     // Q^T M, element (r, c) = q_r . m_c, written without transpose's loops.
-    const auto column = [&q](const vec3<T>& mc) {
+    const auto column = [&q](const vec3<T>& mc) ROTA_KERNEL_LAMBDA {
         return vec3<T>{dot(q.col[0], mc), dot(q.col[1], mc), dot(q.col[2], mc)};
     };
     stretch = symmetric_part(mat3<T>::from_cols(column(m.col[0]), column(m.col[1]), column(m.col[2])));
