@@ -109,8 +109,9 @@ template <class T>
 // slerp for t in [0, 1] without a branch: t is clamped to [0, 1] (no extrapolation; NaN or
 // infinite t gives NaN), the angle comes from 1 - |q1 . q2| (which changes the result only at
 // second order), the polynomials are shorter and one reciprocal replaces two divisions. The same
-// shortest path at the same constant speed. Per call 5-20% faster than slerp; and because it has
-// no branch at all, a loop calling it vectorises (GCC -O3 on AVX2: 2.3 ns per float slerp and
+// shortest path at the same constant speed. Per call about as fast as slerp (measured 0.91-1.13x
+// slerp's speed in float, g++ and clang++ at -O2 and -O2 -march=x86-64-v3, docs/bench.md); its use
+// is in loops: because it has no branch at all, a loop calling it vectorises (GCC -O3 on AVX2: 2.3 ns per float slerp and
 // 6.4 ns per double one, against glm::slerp's 19 and 33 ns, docs/interpolation.md). Maximum
 // error on unit inputs (checked by the tests): float 5e-7 per component, double 2e-15 per
 // component; t = 0 and t = 1 give q1 and +-q2 to within that error, not exactly. long double:
