@@ -90,7 +90,9 @@ bool openmesh_read(Mesh& mesh, std::string_view bytes, const std::string& ext, O
 // into `mesh`, whose properties and `options` say what to read, as for OpenMesh::IO::read_mesh
 // (`options` then says what the file had). Returns what is wrong ("line 7: ...", "not a valid obj
 // mesh", ...) or nothing on success; then every vertex is finite. Never aborts or throws for bad
-// bytes (only std::bad_alloc when memory runs out).
+// bytes of OFF, OBJ, PLY or STL (only std::bad_alloc when memory runs out; tests/fuzz/fuzz_mesh_read).
+// OM files go to OpenMesh's binary reader unchecked, and it trusts the indices they hold: read only
+// .om files you trust.
 template <class Mesh>
 std::optional<std::string> read_mesh_from_memory(Mesh& mesh, std::string_view bytes, const std::string& ext,
                                                  OpenMesh::IO::Options& options) {

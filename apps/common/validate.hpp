@@ -146,11 +146,13 @@ inline std::optional<std::string> check_off_counts(line_reader& r, long long& nv
     nv = -1;  // nothing more to check here
     if (prefix.find_first_of("4n") != std::string::npos) return "4-D and n-D OFF files are not supported";
     if (t.size() > 1 && t[1] == "BINARY") return check_off_binary(r.text, r.position, prefix);
-    std::size_t next_token = 1;
-    if (t.size() == 1) {
-        if (!r.next(t)) return "the header has no vertex and face counts";
-        next_token = 0;
-    }
+    // OpenMesh reads the counts from the line after the keyword, whatever follows the keyword on its
+    // own line: counts there would be checked here and then ignored by the reader (found by
+    // tests/fuzz/fuzz_mesh_read: "OFF 0 0" then "-1 ..." made it reserve gigabytes).
+    if (t.size() > 1)
+        return at_line(r.number) + "the vertex and face counts belong on the line after OFF (as OpenMesh reads them)";
+    if (!r.next(t)) return "the header has no vertex and face counts";
+    const std::size_t next_token = 0;
     if (t.size() < next_token + 2 || !integer(t[next_token], nv) || !integer(t[next_token + 1], nf) || nv < 0 || nf < 0)
         return at_line(r.number) + "expected the vertex and face counts";
     return std::nullopt;

@@ -7,9 +7,8 @@
 # Other parts of the project add their own targets with
 #   rota_add_fuzz_target(<name> <source> [LIBS <targets...>] [CORPUS <dir>])
 # (defined below, only where libFuzzer is available: guard with if(COMMAND rota_add_fuzz_target)).
-# The mesh readers of rota-deform are the intended next one: a fuzz_mesh_read.cpp next to them whose
-# LLVMFuzzerTestOneInput passes the bytes to rota_apps::read_mesh_from_memory (apps/common/mesh_io.hpp)
-# for each extension, registered from apps/ with rota_add_fuzz_target(mesh_read ... LIBS OpenMeshCore).
+# fuzz_mesh_read covers rota-deform's mesh reader (apps/deform/mesh_io.hpp, read from memory) where
+# OpenMesh is found.
 
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(STATUS "rota: the fuzz targets need clang++ with libFuzzer (the clang preset): not built with ${CMAKE_CXX_COMPILER_ID}")
@@ -59,3 +58,7 @@ rota_add_fuzz_target(rotations fuzz_rotations.cpp)
 rota_add_fuzz_target(polar fuzz_polar.cpp)
 rota_add_fuzz_target(view fuzz_view.cpp)
 rota_add_fuzz_target(deform fuzz_deform.cpp)
+if(TARGET OpenMeshCore)
+  rota_add_fuzz_target(mesh_read fuzz_mesh_read.cpp LIBS OpenMeshCore)
+  target_include_directories(fuzz_mesh_read PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+endif()

@@ -132,6 +132,9 @@ TEST_CASE("what a libFuzzer run of read_mesh_from_memory found (each crashed, hu
     // then ran out of memory).
     says("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n9223372036854775807 0 1 2\n", ".off", "face 0 is incomplete");
     says("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1 1\n", ".off", "a face needs three vertices");
+    // Counts on the keyword's line, which OpenMesh does not read there (tests/fuzz/fuzz_mesh_read).
+    says("OFF 0 0\n-1 8 0\n", ".off", "the vertex and face counts belong on the line after OFF");
+    says("OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", ".off", "belong on the line after OFF");
     // ASCII PLY: a value that is not a number, extra values, and "#" where PLY has no comments
     // ("end_header#" made OpenMesh read the binary data as header lines, forever).
     const std::string header =
