@@ -275,8 +275,10 @@ ROTA_KERNEL void store_rigid(void* out, const m3& col, const V3& t) noexcept {
     const f4 p = c0 * r0;
     const float det = (p[0] + p[1]) + p[2];
     const bool ok = !(det == 0.0f || !is_finite(det));
-    const f4 inv = splat(ok ? 1.0f / det : nan<float>);  // the all-NaN result otherwise (selected, not branched)
-    const f4 s0 = r0 * inv, s1 = r1 * inv, s2 = r2 * inv, zero{};
+    // The all-NaN result otherwise, selected after the products (not branched): under -ffast-math a
+    // product with a NaN operand may be assumed away, a select of the NaN constant may not.
+    const f4 inv = splat(1.0f / det), nan4 = splat(nan<float>);
+    const f4 s0 = ok ? r0 * inv : nan4, s1 = ok ? r1 * inv : nan4, s2 = ok ? r2 * inv : nan4, zero{};
     const f4 lo = __builtin_shufflevector(s0, s1, 0, 4, 1, 5), hi = __builtin_shufflevector(s0, s1, 2, 6, 2, 6);
     const f4 lo2 = __builtin_shufflevector(s2, zero, 0, 4, 1, 4), hi2 = __builtin_shufflevector(s2, zero, 2, 4, 2, 4);
     col.c0 = __builtin_shufflevector(lo, lo2, 0, 1, 4, 5);  // (s0.x, s1.x, s2.x, 0)
