@@ -248,7 +248,9 @@ TEST_CASE_TEMPLATE("batch::slerp: NaN, infinite and out-of-range lanes go the sc
         // kernel's estimate 18u |wb b_i| + u per component of the exact value (|wb| <= 1), so their
         // difference has a norm below 2 (18u + 2u) = 40u.
         quat<T> scalar;
-        CHECK(rota_test::asserts_during([&] { scalar = slerp(c.a[n - 1], c.b[n - 1], c.t[n - 1]); }) == 1);
+        // (one precondition report where asserts are on; none in the ci-ndebug build)
+        CHECK(rota_test::asserts_during([&] { scalar = slerp(c.a[n - 1], c.b[n - 1], c.t[n - 1]); }) ==
+              (ROTA_ASSERTS_ENABLED ? 1 : 0));
         CHECK(ld(length(out[n - 1] - scalar)) <= 40 * u<T>);
     });
 }
