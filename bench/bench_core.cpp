@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <type_traits>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -21,6 +20,7 @@
 #include <rota/interop/eigen.hpp>
 #include <rota/interop/glm.hpp>
 #include <rota/rota.hpp>
+#include <type_traits>
 #include <vector>
 
 #include "common.hpp"
@@ -31,17 +31,17 @@ using L = long double;
 constexpr std::size_t count = 1024;
 
 struct inputs {
-    std::vector<rota::quatf> a, b;      // unit quaternions, uniform on the sphere
-    std::vector<rota::quatf> raw;       // any length in [0.5, 2] (normalize, inverse)
-    std::vector<rota::quat<L>> a_exact;   // the long double quaternions a was rounded from
-    std::vector<rota::mat3f> r, r2;     // rotations, rounded from to_mat3 of long double quaternions
-    std::vector<rota::mat4f> m4, m4b;   // random entries in [-1, 1]
-    std::vector<rota::mat3f> m3;        // random entries in [-1, 1] plus 3 I: condition numbers below ~10
-    std::vector<rota::mat4f> m4i;       // random entries in [-1, 1] plus 4 I (the inverses' inputs)
-    std::vector<rota::mat4f> affine;    // trs(t, q, s), t in [-10, 10]^3, s in [0.5, 2]^3
-    std::vector<rota::vec3f> v, s;      // v in [-1, 1]^3; s in [0.5, 2]^3
-    std::vector<rota::vec4f> v4;        // in [-1, 1]^4
-    std::vector<float> t;               // in [0, 1]
+    std::vector<rota::quatf> a, b;       // unit quaternions, uniform on the sphere
+    std::vector<rota::quatf> raw;        // any length in [0.5, 2] (normalize, inverse)
+    std::vector<rota::quat<L>> a_exact;  // the long double quaternions a was rounded from
+    std::vector<rota::mat3f> r, r2;      // rotations, rounded from to_mat3 of long double quaternions
+    std::vector<rota::mat4f> m4, m4b;    // random entries in [-1, 1]
+    std::vector<rota::mat3f> m3;         // random entries in [-1, 1] plus 3 I: condition numbers below ~10
+    std::vector<rota::mat4f> m4i;        // random entries in [-1, 1] plus 4 I (the inverses' inputs)
+    std::vector<rota::mat4f> affine;     // trs(t, q, s), t in [-10, 10]^3, s in [0.5, 2]^3
+    std::vector<rota::vec3f> v, s;       // v in [-1, 1]^3; s in [0.5, 2]^3
+    std::vector<rota::vec4f> v4;         // in [-1, 1]^4
+    std::vector<float> t;                // in [0, 1]
     inputs() {
         rota_bench::rng g(20241219);
         const auto u = [&g](double lo = -1, double hi = 1) { return static_cast<float>(g.uniform(lo, hi)); };
@@ -141,8 +141,7 @@ struct back_to_rota {
                       std::is_same_v<X, Eigen::Quaternionf>)
             return rota::from_eigen(x);
         else if constexpr (std::is_same_v<X, glm::vec3> || std::is_same_v<X, glm::vec4> ||
-                           std::is_same_v<X, glm::mat3> || std::is_same_v<X, glm::mat4> ||
-                           std::is_same_v<X, glm::quat>)
+                           std::is_same_v<X, glm::mat3> || std::is_same_v<X, glm::mat4> || std::is_same_v<X, glm::quat>)
             return rota::from_glm(x);
         else
             return x;
@@ -331,12 +330,12 @@ const bool registered = [] {
         absolute, d.a);
     add_lib(
         "quat_to_mat3", "eigen", eigen_types,
-        [](const Eigen::Quaternionf& q) -> Eigen::Matrix3f { return q.toRotationMatrix(); }, ref.quat_to_mat3,
-        absolute, d.a);
+        [](const Eigen::Quaternionf& q) -> Eigen::Matrix3f { return q.toRotationMatrix(); }, ref.quat_to_mat3, absolute,
+        d.a);
 
     add_lib(
-        "mat3_to_quat", "rota", rota_types, [](const rota::mat3f& m) { return rota::to_quat(m); }, d.a_exact,
-        sign_free, d.r);
+        "mat3_to_quat", "rota", rota_types, [](const rota::mat3f& m) { return rota::to_quat(m); }, d.a_exact, sign_free,
+        d.r);
     add_lib(
         "mat3_to_quat", "glm", glm_types, [](const glm::mat3& m) { return glm::quat_cast(m); }, d.a_exact, sign_free,
         d.r);
@@ -412,8 +411,8 @@ const bool registered = [] {
     // this group and the nlerp group of the same run).
     add_lib(
         "slerp", "rota", rota_types,
-        [](const rota::quatf& a, const rota::quatf& b, float t) { return rota::slerp(a, b, t); }, ref.slerp,
-        sign_free, d.a, d.b, d.t);
+        [](const rota::quatf& a, const rota::quatf& b, float t) { return rota::slerp(a, b, t); }, ref.slerp, sign_free,
+        d.a, d.b, d.t);
     add_lib(
         "slerp", "rota_fast", rota_types,
         [](const rota::quatf& a, const rota::quatf& b, float t) { return rota::slerp_fast(a, b, t); }, ref.slerp,
@@ -453,8 +452,8 @@ const bool registered = [] {
         "quat_inverse", "glm", glm_types, [](const glm::quat& q) { return glm::inverse(q); }, ref.quat_inverse,
         relative, d.raw);
     add_lib(
-        "quat_inverse", "eigen", eigen_types, [](const Eigen::Quaternionf& q) { return q.inverse(); },
-        ref.quat_inverse, relative, d.raw);
+        "quat_inverse", "eigen", eigen_types, [](const Eigen::Quaternionf& q) { return q.inverse(); }, ref.quat_inverse,
+        relative, d.raw);
 
     add_lib(
         "affine_inverse", "rota", rota_types, [](const rota::mat4f& m) { return rota::affine_inverse(m); },

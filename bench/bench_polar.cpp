@@ -193,7 +193,8 @@ void register_polar() {
         });
         add(bench_name(op, s, count, "rota_newton_plain"), [=](benchmark::State& st) {
             per_call<T>(
-                st, f, same, [](const M& m) { return rota::polar(m, rota::polar_method::unscaled_newton); }, from_rota<T>);
+                st, f, same, [](const M& m) { return rota::polar(m, rota::polar_method::unscaled_newton); },
+                from_rota<T>);
         });
         add(bench_name(op, s, count, "rota_batch"), [=](benchmark::State& st) {
             const matrices<T>& d = data<T>(f);

@@ -15,9 +15,9 @@
 #include "support/test.hpp"
 
 using namespace rota;
+using rota_test::for_each_level;
 using rota_test::frobenius_ld;
 using rota_test::ld;
-using rota_test::for_each_level;
 using rota_test::level_width;
 using rota_test::rng;
 using L = long double;
@@ -41,7 +41,6 @@ std::size_t simd_group() {
     const std::size_t w = simd_width<T>();
     return w >= 2 ? w * detail::batch_simd_registers : block<T>;
 }
-
 
 #ifdef ROTA_TEST_EXPECT_AVX2
 static_assert(ROTA_SIMD_AVX2 == 1, "this build of the tests must be compiled for AVX2 (-mavx2 -mfma)");

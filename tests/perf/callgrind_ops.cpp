@@ -72,10 +72,10 @@ void fill() {
     }
 }
 
-#define ROTA_PERF_RUN(name, out, expression)                              \
-    __attribute__((noinline)) void run_##name() {                         \
-        for (std::size_t i = 0; i < count; ++i) out[i] = (expression);    \
-        __asm__ volatile("" : : "r"(out) : "memory");                     \
+#define ROTA_PERF_RUN(name, out, expression)                           \
+    __attribute__((noinline)) void run_##name() {                      \
+        for (std::size_t i = 0; i < count; ++i) out[i] = (expression); \
+        __asm__ volatile("" : : "r"(out) : "memory");                  \
     }
 
 ROTA_PERF_RUN(mat3_product, out_m3, in.r[i] * in.r2[i])

@@ -312,7 +312,7 @@ template <class T>
     return b.rate == T(0) ? detail::infinity<T> : T(1) / b.rate;
 }
 
-// The inverse of a bend (geometry-formulas.md 1.3, in a form without 1/rate): with a = rate Y,
+// The inverse of a bend (Barr 1984, solved for the undeformed point, in a form without 1/rate): with a = rate Y,
 // b = 1 - rate Z, the angle about the centre of curvature is atan2(a, b); inside the bend
 //   y_b = (Y / b) deform_atanc(a / b)   (= atan2(a, b) / rate when b <= 0)
 //   z_b = (2 Z - rate (Y^2 + Z^2)) / (1 + hypot(a, b))     (= (1 - hypot(a, b)) / rate)

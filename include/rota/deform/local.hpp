@@ -124,7 +124,7 @@ template <class T>
 }
 
 // The supremum of |t| for which a local translation does not fold over: det J > 0 everywhere iff
-// |t| max|grad w| < 1 (geometry-formulas.md 2.1). The map is then also one-to-one, because every
+// |t| max|grad w| < 1 (det J = 1 + t . grad w > 0 then). The map is then also one-to-one, because every
 // point moves along the same direction t.
 //   gaussian  sigma sqrt(e/2) ~ 1.1658 sigma   (max |grad w| = sqrt(2/e) / sigma at d = sigma/sqrt2)
 //   smooth    sigma 25 sqrt5 / 96 ~ 0.5823 sigma (max |grad w| = 96 / (25 sqrt5 sigma) at d = sigma/sqrt5)

@@ -103,7 +103,8 @@ ROTA_KERNEL void batch_polar_run_block(const mat3<T>* m, polar_result<T>* out, s
         mat3<T> x0, c0;
         T det;
         // (Kahan's minors where the level has FMA: see fast_fma.)
-        fast[i] = static_cast<int>(polar_newton_prepare<T, fast_fma<T> || level_has_fma<L>>(in.get(i), x0, c0, det));
+        fast[i] =
+            static_cast<int>(polar_newton_prepare < T, fast_fma<T> || level_has_fma < L >> (in.get(i), x0, c0, det));
         // = sign_of(det) on the lanes that take this path (det neither 0 nor NaN), but without a
         // select between two constants, which GCC would fold into the arithmetic below and then
         // not if-convert (the other lanes get their sign from polar_svd).

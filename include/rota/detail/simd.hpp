@@ -61,11 +61,10 @@ inline constexpr bool level_has_fma = L == batch_level::avx2 || L == batch_level
 // Lanes of T per register at level L (0: that level runs the portable loops for T).
 template <batch_level L, class T>
 inline constexpr std::size_t register_width = !(std::is_same_v<T, float> || std::is_same_v<T, double>) ? 0
-                                              : L == batch_level::avx512                                 ? 64 / sizeof(T)
-                                              : L == batch_level::avx2                                   ? 32 / sizeof(T)
-                                              : (L == batch_level::sse2 || L == batch_level::neon)
-                                                  ? 16 / sizeof(T)
-                                                  : 0;
+                                              : L == batch_level::avx512                               ? 64 / sizeof(T)
+                                              : L == batch_level::avx2                                 ? 32 / sizeof(T)
+                                              : (L == batch_level::sse2 || L == batch_level::neon)     ? 16 / sizeof(T)
+                                                                                                       : 0;
 
 // The best level the translation unit's own flags give.
 inline constexpr batch_level compiled_level = ROTA_SIMD_AVX512 ? batch_level::avx512

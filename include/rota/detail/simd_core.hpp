@@ -28,7 +28,9 @@ typedef std::int32_t i4 __attribute__((vector_size(16)));
     __builtin_memcpy(&r, p, sizeof(r));
     return r;
 }
-ROTA_KERNEL void store(void* p, f4 v) noexcept { __builtin_memcpy(p, &v, sizeof(v)); }
+ROTA_KERNEL void store(void* p, f4 v) noexcept {
+    __builtin_memcpy(p, &v, sizeof(v));
+}
 
 template <int I>
 [[nodiscard]] ROTA_KERNEL f4 splat(f4 v) noexcept {
@@ -99,7 +101,9 @@ template <class V3>
 [[nodiscard]] ROTA_KERNEL f4 load3(const V3& v) noexcept {
     return f4{v.x, v.y, v.z, 0.0f};
 }
-ROTA_KERNEL void store3(void* p, f4 v) noexcept { __builtin_memcpy(p, &v, 12); }
+ROTA_KERNEL void store3(void* p, f4 v) noexcept {
+    __builtin_memcpy(p, &v, 12);
+}
 
 // a x b in lanes 0-2 (a.yzx b.zxy - a.zxy b.yzx, the scalar form's order); lane 3 is a.w b.w - a.w b.w.
 [[nodiscard]] ROTA_KERNEL f4 cross(f4 a, f4 b) noexcept {
@@ -107,7 +111,9 @@ ROTA_KERNEL void store3(void* p, f4 v) noexcept { __builtin_memcpy(p, &v, 12); }
            __builtin_shufflevector(a, a, 2, 0, 1, 3) * __builtin_shufflevector(b, b, 1, 2, 0, 3);
 }
 
-[[nodiscard]] ROTA_KERNEL f4 splat(float x) noexcept { return f4{x, x, x, x}; }
+[[nodiscard]] ROTA_KERNEL f4 splat(float x) noexcept {
+    return f4{x, x, x, x};
+}
 
 // A mat3<float> (9 floats, 36 bytes) as three column registers, lane 3 unused, read as the 16 bytes
 // at 0 and 16 and the float at 32: the pattern store_mat3 writes (so a matrix just stored is
@@ -142,8 +148,8 @@ ROTA_KERNEL void mat3_times(const void* m, const V3& v, void* out) noexcept {
 template <class M3>
 ROTA_KERNEL void mat3_product(const void* a, const M3& b, void* out) noexcept {
     const m3 c = load_mat3(a);
-    store_mat3(out, column_sum3(c, b.col[0].x, b.col[0].y, b.col[0].z), column_sum3(c, b.col[1].x, b.col[1].y, b.col[1].z),
-               column_sum3(c, b.col[2].x, b.col[2].y, b.col[2].z));
+    store_mat3(out, column_sum3(c, b.col[0].x, b.col[0].y, b.col[0].z),
+               column_sum3(c, b.col[1].x, b.col[1].y, b.col[1].z), column_sum3(c, b.col[2].x, b.col[2].y, b.col[2].z));
 }
 // out = ((c0 p.x + c1 p.y) + c2 p.z) + c3, the first three lanes (transform_point of a mat4<float>).
 template <class V3>
@@ -164,10 +170,10 @@ ROTA_KERNEL void quat_rotate(const void* q, const V3& v, void* out) noexcept {
 // the same products and sums): out is a mat3<float>, stored as 4 + 4 + 1 floats.
 ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
     const f4 q = load(pq);
-    const f4 qs = q * splat(f);                       // xs, ys, zs, ws
-    const f4 a = q * qs;                              // xx, yy, zz, -
+    const f4 qs = q * splat(f);  // xs, ys, zs, ws
+    const f4 a = q * qs;         // xx, yy, zz, -
     const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(qs, qs, 1, 2, 2, 3);  // xy, xz, yz
-    const f4 c = splat<3>(q) * __builtin_shufflevector(qs, qs, 2, 1, 0, 3);  // wz, wy, wx
+    const f4 c = splat<3>(q) * __builtin_shufflevector(qs, qs, 2, 1, 0, 3);                                // wz, wy, wx
     const f4 d = splat(1.0f) - (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
     const f4 plus = b + c, minus = b - c;  // xy + wz, xz + wy, yz + wx; xy - wz, xz - wy, yz - wx
     // columns (d0, p0, m1), (m0, d1, p2), (p1, m2, d2)
@@ -194,15 +200,16 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
 // heading the chain: 1 - s (yy + zz), s (xy + wz), ... Within to_mat3's bound (one rounding more
 // than the factor-2 form at most per element, the same count as before: s is rounded once).
 [[nodiscard]] ROTA_KERNEL bool quat_to_mat3_normalized(const void* pq, float min_normal, float max_finite,
-                                                      void* out) noexcept {
+                                                       void* out) noexcept {
     const f4 q = load(pq);
     const f4 a = q * q;  // xx, yy, zz, ww
     const f4 n2 = pair_sum(a);
     if (!(n2[0] >= min_normal && n2[0] <= max_finite)) return false;
     const f4 s = splat(2.0f) / n2;
     const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(q, q, 1, 2, 2, 3);  // xy, xz, yz
-    const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);  // wz, wy, wx
-    const f4 d = splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
+    const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);                                // wz, wy, wx
+    const f4 d =
+        splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
     const f4 plus = s * (b + c), minus = s * (b - c);
     const f4 d0p0 = __builtin_shufflevector(d, plus, 0, 4, 1, 6);  // d0, p0, d1, p2
     char* po = static_cast<char*>(out);
@@ -223,9 +230,10 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
     const f4 s = splat(2.0f) / n2;
     const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(q, q, 1, 2, 2, 3);
     const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);
-    const f4 d = splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
+    const f4 d =
+        splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
     const f4 zero{};
-    const f4 plus = s * (b + c), minus = __builtin_shufflevector(s * (b - c), zero, 0, 1, 2, 4);  // lane 3: 0
+    const f4 plus = s * (b + c), minus = __builtin_shufflevector(s * (b - c), zero, 0, 1, 2, 4);        // lane 3: 0
     col.c0 = __builtin_shufflevector(__builtin_shufflevector(d, plus, 0, 4, 0, 4), minus, 0, 1, 5, 7);  // d0 p0 m1 0
     col.c1 = __builtin_shufflevector(__builtin_shufflevector(minus, d, 0, 5, 3, 3), plus, 0, 1, 6, 2);  // m0 d1 p2 0
     col.c2 = __builtin_shufflevector(__builtin_shufflevector(plus, minus, 1, 6, 7, 7), d, 0, 1, 6, 2);  // p1 m2 d2 0

@@ -111,11 +111,10 @@ template <class T>
 // second order), the polynomials are shorter and one reciprocal replaces two divisions. The same
 // shortest path at the same constant speed. Per call about as fast as slerp (measured 0.91-1.13x
 // slerp's speed in float, g++ and clang++ at -O2 and -O2 -march=x86-64-v3, docs/bench.md); its use
-// is in loops: because it has no branch at all, a loop calling it vectorises (GCC -O3 on AVX2: 2.3 ns per float slerp and
-// 6.4 ns per double one, against glm::slerp's 19 and 33 ns, docs/interpolation.md). Maximum
-// error on unit inputs (checked by the tests): float 5e-7 per component, double 2e-15 per
-// component; t = 0 and t = 1 give q1 and +-q2 to within that error, not exactly. long double:
-// slerp with t clamped.
+// is in loops: because it has no branch at all, a loop calling it vectorises (GCC -O3 on AVX2: 2.3 ns per float slerp
+// and 6.4 ns per double one, against glm::slerp's 19 and 33 ns, docs/interpolation.md). Maximum error on unit inputs
+// (checked by the tests): float 5e-7 per component, double 2e-15 per component; t = 0 and t = 1 give q1 and +-q2 to
+// within that error, not exactly. long double: slerp with t clamped.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_fast(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q1) && detail::unit_or_not_finite(q2),

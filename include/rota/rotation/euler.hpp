@@ -2,7 +2,7 @@
 // rota/rotation/euler.hpp: Euler angles in all 24 conventions (12 axis sequences x {extrinsic, intrinsic}),
 // to and from matrices and quaternions, with robust extraction at and near gimbal lock.
 //
-// Conventions (the lecture's "Rotation: Focus Euler angles" slides; DESIGN.md "Euler angles").
+// Conventions (docs/lecture.md, "Euler angles"; docs/euler.md).
 // The angles (a0, a1, a2) are applied in sequence order, with the active rotations rotation_x/y/z
 // of rotation.hpp (column vectors, right-handed):
 //   extrinsic_xyz   R = Rz(a2) Ry(a1) Rx(a0)   about the fixed (static, world) axes: x first

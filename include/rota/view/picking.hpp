@@ -164,7 +164,7 @@ template <class T>
 
 // The world displacement t that moves `anchor` with the mouse from pixel_from to pixel_to (y down):
 // t lies in the plane through anchor parallel to the screen (view z constant), and anchor + t
-// projects exactly pixel_to - pixel_from away from anchor's projection (geometry-formulas.md §2.2;
+// projects exactly pixel_to - pixel_from away from anchor's projection (the drag plane through the anchor;
 // the input of the lecture's interactive Gaussian deformer, and of panning).
 // For the usual projections (perspective, frustum, ortho, any depth convention or handedness) clip w
 // does not depend on view x, y, so the plane maps to the screen affinely and t solves the 2x2 system
