@@ -27,6 +27,8 @@
 //                 1 when single calls may pack one quaternion into a 4-lane vector of the compilers'
 //                 vector extensions (g++ or clang++; float where 16-byte vectors are native, SSE2 or
 //                 NEON; double only with AVX's 32-byte vectors), else 0.
+//   ROTA_SIMD_MAT3_INVERSE  1 where inverse(mat3f) uses registers: ROTA_SIMD_PACKED4_FLOAT with
+//                 clang++ (g++ runs the scalar form faster), else 0.
 //   ROTA_DEVICE_PASS  1 while nvcc or hipcc compiles device code, else 0: no SIMD path exists there.
 //                 Define ROTA_NO_SIMD to turn every SIMD path off (portable loops and plain scalar
 //                 code everywhere; the results stay within the same bounds). Only rota/detail/simd.hpp
@@ -182,6 +184,14 @@ using widest_float = long double;
 #define ROTA_SIMD_PACKED4_DOUBLE 1
 #else
 #define ROTA_SIMD_PACKED4_DOUBLE 0
+#endif
+// inverse(mat3f) in registers for clang++ only: there it is as fast as the scalar code at -O2 and
+// 25 % faster with AVX; g++ 12 schedules the register form 20-35 % slower than its scalar code
+// (docs/bench.md, "The everyday operations"), so g++ keeps the scalar code.
+#if ROTA_SIMD_PACKED4_FLOAT && defined(__clang__)
+#define ROTA_SIMD_MAT3_INVERSE 1
+#else
+#define ROTA_SIMD_MAT3_INVERSE 0
 #endif
 
 #ifndef ROTA_HAS_BIT_CAST

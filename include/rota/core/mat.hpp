@@ -372,10 +372,10 @@ template <class T>
 // all-NaN elements, never a mix of huge and infinite values.
 // One division, 1 / det, and nine products (GLM's and Eigen's form; nine divisions cost 3x the
 // whole product, issue 19): each element is rounded once more, within the accuracy bound of
-// docs/accuracy.md.
+// docs/accuracy.md. In registers where ROTA_SIMD_MAT3_INVERSE (clang++; config.hpp says why).
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
-#if ROTA_SIMD_PACKED4_FLOAT
+#if ROTA_SIMD_MAT3_INVERSE
     if constexpr (std::is_same_v<T, float>) {
         if (!__builtin_is_constant_evaluated()) {
             mat3<T> r;
