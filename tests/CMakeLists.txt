@@ -1,7 +1,7 @@
 # rota's test suite: one doctest executable per header, in folders that mirror include/rota/ (GLM,
 # Eigen and tests/reference as references), shared helpers in support/, a self-containment and
-# layering check per public header, packaging tests that consume rota the supported ways, and the
-# verification harness (verify/) and fuzzers (fuzz/).
+# layering check per public header, packaging tests that consume rota the supported ways, checks of
+# the docs' links and code blocks (docs/), and the verification harness (verify/) and fuzzers (fuzz/).
 
 add_library(rota_test_main STATIC support/main.cpp)
 target_link_libraries(rota_test_main PUBLIC rota::rota doctest::doctest rota_warnings)
@@ -109,6 +109,7 @@ if(TARGET OpenMeshCore)
 endif()
 
 include(headers.cmake)
+include(docs/docs.cmake)
 include(package/package.cmake)
 add_subdirectory(verify)
 add_subdirectory(fuzz)

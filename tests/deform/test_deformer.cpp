@@ -199,7 +199,7 @@ TEST_CASE_TEMPLATE("normals: deform_normal(J, n) against the normals of deformed
 
 TEST_CASE_TEMPLATE("a published twist normal uses theta instead of theta' and is wrong away from z = 1; rota is not", T,
                    float, double) {
-    // geometry-formulas.md 1.2: an Eigen-based twistModelZ computes the normal's z as
+    // A published Eigen-based twistModelZ computes the normal's z as
     // n_x y theta - n_y x theta + n_z with theta = k z; the right factor is theta' = k (Barr 1984).
     rng g(0xe2);
     const T k = T(0.9);

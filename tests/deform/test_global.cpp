@@ -274,7 +274,7 @@ TEST_CASE_TEMPLATE("bend inverse: inverse(b)(b(p)) = p and J^-1 J = I where the 
 }
 
 TEST_CASE_TEMPLATE("Blender's Simple Deform formulas: twist, taper and bend with limits", T, float, double) {
-    // MOD_simpledeform.cc (geometry-formulas.md 1.5), in the modifier space (origin 0), limits [lo, hi],
+    // Blender's source/blender/modifiers/intern/MOD_simpledeform.cc, in the modifier space (origin 0), limits [lo, hi],
     // f = factor / (hi - lo), the cut dcut = co - clamp(co) added back along the end tangent.
     rng g(0xdf);
     for (int i = 0; i < 10000; ++i) {

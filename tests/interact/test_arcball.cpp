@@ -52,7 +52,7 @@ TEST_CASE_TEMPLATE("the arcball controller is path independent; its incremental 
             const quat<T> now = ball.drag(p);
             (void)inc.drag(i == n ? start : p);
             if (style == arcball_style::trackball) {
-                // The press point is carried onto the current point (the DESIGN.md rotation).
+                // The press point is carried onto the current point (docs/lecture.md, section 9).
                 worst_map = std::fmax(worst_map, length(rotate_ld(now, normalize(cast<LD>(ball.ball_point(start)))) -
                                                         normalize(cast<LD>(ball.ball_point(p)))));
             }

@@ -59,7 +59,7 @@ quat<T> elementary_quat(int axis, T angle) {
     n[static_cast<std::size_t>(axis)] = T(1);
     return from_axis_angle(n, angle);
 }
-// DESIGN.md: extrinsic abc -> R = Rc(a2) Rb(a1) Ra(a0); intrinsic abc -> R = Ra(a0) Rb(a1) Rc(a2).
+// docs/euler.md: extrinsic abc -> R = Rc(a2) Rb(a1) Ra(a0); intrinsic abc -> R = Ra(a0) Rb(a1) Rc(a2).
 template <class T>
 mat3<T> product_matrix(const vec3<T>& a, euler_order o) {
     const mat3<T> r0 = elementary(euler_axis(o, 0), a.x), r1 = elementary(euler_axis(o, 1), a.y);
@@ -235,8 +235,8 @@ TEST_CASE_TEMPLATE(
     }
 }
 
-TEST_CASE_TEMPLATE("the DESIGN.md statements, spelled out: extrinsic about fixed axes, intrinsic about moving axes", T,
-                   float, double) {
+TEST_CASE_TEMPLATE("docs/euler.md's convention: extrinsic about fixed axes, intrinsic about moving axes", T, float,
+                   double) {
     rng g(0xe002);
     const T tol = T(4 * closed_form_bound<T>());  // two closed forms, each within closed_form_bound
     for (int k = 0; k < 1000; ++k) {

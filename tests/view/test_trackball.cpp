@@ -85,7 +85,7 @@ TEST_CASE_TEMPLATE("arcball_rotation maps the press point to the current point b
         const vec2<T> p1{g.uniform(T(-2), T(2)), g.uniform(T(-2), T(2))},
             p2{g.uniform(T(-2), T(2)), g.uniform(T(-2), T(2))};
         const quat<T> q = arcball_rotation(p1, p2);
-        CHECK(q == rotation_between(trackball_point(p1), trackball_point(p2)));  // DESIGN.md's definition
+        CHECK(q == rotation_between(trackball_point(p1), trackball_point(p2)));  // docs/lecture.md, section 9
         const vec3<LD> a = normalize(cast<LD>(trackball_point(p1))), b = normalize(cast<LD>(trackball_point(p2)));
         // rotation_between maps dir(a) onto dir(b) to a few ulps (test_axis_angle.cpp), plus the
         // rounding of the ball points (gamma_6 each).
