@@ -812,8 +812,8 @@ ROTA_FUNC void calls_view(const inputs<T>& x, sink<T>& out) noexcept {
     ROTA_CALL(out, look_at(eye, eye + up, up));
     ROTA_CALL(out, look_at_checked(eye, center, up));
     ROTA_CALL(out, look_at_checked(eye, eye + up, up));
-    ROTA_CALL(out, look_at_lh(eye, center, up));
-    ROTA_CALL(out, look_at_lh_checked(eye, center, up));
+    ROTA_CALL(out, look_at(eye, center, up, handedness::left));
+    ROTA_CALL(out, look_at_checked(eye, center, up, handedness::left));
     ROTA_CALL(out, camera_to_world(view));
     ROTA_CALL(out, camera_position(view));
     ROTA_CALL(out, camera_right(view));
@@ -824,46 +824,49 @@ ROTA_FUNC void calls_view(const inputs<T>& x, sink<T>& out) noexcept {
     ROTA_CALL(out, perspective(fovy, aspect, zn, zf));
     ROTA_CALL(out, perspective(fovy, aspect, zn, detail::infinity<T>));
     ROTA_CALL(out, perspective(T(4), aspect, zn, zf));
-    ROTA_CALL(out, perspective_zo(fovy, aspect, zn, zf));
-    ROTA_CALL(out, perspective_reverse_z(fovy, aspect, zn, zf));
-    ROTA_CALL(out, perspective_lh(fovy, aspect, zn, zf));
-    ROTA_CALL(out, perspective_lh_zo(fovy, aspect, zn, zf));
-    ROTA_CALL(out, perspective_lh_reverse_z(fovy, aspect, zn, zf));
+    ROTA_CALL(out, perspective(fovy, aspect, zn, zf, clip_depth::zero_to_one));
+    ROTA_CALL(out, perspective(fovy, aspect, zn, zf, clip_depth::one_to_zero));
+    ROTA_CALL(out, perspective(fovy, aspect, zn, zf, clip_depth::minus_one_to_one, handedness::left));
+    ROTA_CALL(out, perspective(fovy, aspect, zn, zf, clip_depth::zero_to_one, handedness::left));
+    ROTA_CALL(out, perspective(fovy, aspect, zn, zf, clip_depth::one_to_zero, handedness::left));
     ROTA_CALL(out, infinite_perspective(fovy, aspect, zn));
-    ROTA_CALL(out, infinite_perspective_zo(fovy, aspect, zn));
-    ROTA_CALL(out, infinite_perspective_reverse_z(fovy, aspect, zn));
-    ROTA_CALL(out, infinite_perspective_lh(fovy, aspect, zn));
-    ROTA_CALL(out, infinite_perspective_lh_zo(fovy, aspect, zn));
-    ROTA_CALL(out, infinite_perspective_lh_reverse_z(fovy, aspect, zn));
+    ROTA_CALL(out, infinite_perspective(fovy, aspect, zn, clip_depth::zero_to_one));
+    ROTA_CALL(out, infinite_perspective(fovy, aspect, zn, clip_depth::one_to_zero));
+    ROTA_CALL(out, infinite_perspective(fovy, aspect, zn, clip_depth::minus_one_to_one, handedness::left));
+    ROTA_CALL(out, infinite_perspective(fovy, aspect, zn, clip_depth::zero_to_one, handedness::left));
+    ROTA_CALL(out, infinite_perspective(fovy, aspect, zn, clip_depth::one_to_zero, handedness::left));
     const T l = T(-0.2), r = T(0.3), b = T(-0.1), t = T(0.25);
     ROTA_CALL(out, frustum(l, r, b, t, zn, zf));
-    ROTA_CALL(out, frustum_zo(l, r, b, t, zn, zf));
-    ROTA_CALL(out, frustum_reverse_z(l, r, b, t, zn, zf));
-    ROTA_CALL(out, frustum_lh(l, r, b, t, zn, zf));
-    ROTA_CALL(out, frustum_lh_zo(l, r, b, t, zn, zf));
-    ROTA_CALL(out, frustum_lh_reverse_z(l, r, b, t, zn, zf));
+    ROTA_CALL(out, frustum(l, r, b, t, zn, zf, clip_depth::zero_to_one));
+    ROTA_CALL(out, frustum(l, r, b, t, zn, zf, clip_depth::one_to_zero));
+    ROTA_CALL(out, frustum(l, r, b, t, zn, zf, clip_depth::minus_one_to_one, handedness::left));
+    ROTA_CALL(out, frustum(l, r, b, t, zn, zf, clip_depth::zero_to_one, handedness::left));
+    ROTA_CALL(out, frustum(l, r, b, t, zn, zf, clip_depth::one_to_zero, handedness::left));
     ROTA_CALL(out, ortho(l, r, b, t, zn, zf));
     ROTA_CALL(out, ortho(l, r, b, t));
-    ROTA_CALL(out, ortho_zo(l, r, b, t, zn, zf));
-    ROTA_CALL(out, ortho_reverse_z(l, r, b, t, zn, zf));
-    ROTA_CALL(out, ortho_lh(l, r, b, t, zn, zf));
-    ROTA_CALL(out, ortho_lh_zo(l, r, b, t, zn, zf));
-    ROTA_CALL(out, ortho_lh_reverse_z(l, r, b, t, zn, zf));
+    ROTA_CALL(out, ortho(l, r, b, t, zn, zf, clip_depth::zero_to_one));
+    ROTA_CALL(out, ortho(l, r, b, t, zn, zf, clip_depth::one_to_zero));
+    ROTA_CALL(out, ortho(l, r, b, t, zn, zf, clip_depth::minus_one_to_one, handedness::left));
+    ROTA_CALL(out, ortho(l, r, b, t, zn, zf, clip_depth::zero_to_one, handedness::left));
+    ROTA_CALL(out, ortho(l, r, b, t, zn, zf, clip_depth::one_to_zero, handedness::left));
     ROTA_CALL(out, flip_clip_y(proj));
     // picking.hpp
     const vec3<T> obj = x.v[1];
     const vec3<T> win = project(obj, view, proj, vp);
     ROTA_CALL(out, win);
-    ROTA_CALL(out, project_zo(obj, view, perspective_zo(fovy, aspect, zn, zf), vp));
+    ROTA_CALL(out, project(obj, view, perspective(fovy, aspect, zn, zf, clip_depth::zero_to_one), vp,
+                           clip_depth::zero_to_one));
     ROTA_CALL(out, unproject(win, view, proj, vp));
-    ROTA_CALL(out, unproject_zo(win, view, perspective_zo(fovy, aspect, zn, zf), vp));
+    ROTA_CALL(out, unproject(win, view, perspective(fovy, aspect, zn, zf, clip_depth::zero_to_one), vp,
+                             clip_depth::zero_to_one));
     ROTA_CALL(out, unproject(win, view, proj, vec4<T>{}));
     ROTA_CALL(out, pixel_to_ndc(vp, vec2<T>{T(100), T(200)}));
     ROTA_CALL(out, ndc_to_pixel(vp, x.p[0]));
     ROTA_CALL(out, screen_ray(view, proj, vp, vec2<T>{T(100), T(200)}));
     ROTA_CALL(out, screen_ray(view, ortho(l, r, b, t, zn, zf), vp, vec2<T>{T(100), T(200)}));
-    ROTA_CALL(out, screen_ray_lh(look_at_lh(eye, center, up), perspective_lh(fovy, aspect, zn, zf), vp,
-                                 vec2<T>{T(300), T(20)}));
+    ROTA_CALL(out, screen_ray(look_at(eye, center, up, handedness::left),
+                              perspective(fovy, aspect, zn, zf, clip_depth::minus_one_to_one, handedness::left), vp,
+                              vec2<T>{T(300), T(20)}, handedness::left));
     ROTA_CALL(out, drag_to_world(view, proj, vp, obj, vec2<T>{T(100), T(200)}, vec2<T>{T(110), T(190)}));
     // trackball.hpp
     ROTA_CALL(out, trackball_point(x.p[0]));
@@ -881,8 +884,10 @@ ROTA_FUNC void calls_view(const inputs<T>& x, sink<T>& out) noexcept {
     // frustum.hpp
     const view_frustum<T> f = frustum_planes(proj * view);
     ROTA_CALL(out, f);
-    ROTA_CALL(out, frustum_planes(perspective_zo(fovy, aspect, zn, zf) * view, clip_depth::zero_to_one));
-    ROTA_CALL(out, frustum_planes(perspective_lh_reverse_z(fovy, aspect, zn, zf) * look_at_lh(eye, center, up),
+    ROTA_CALL(out, frustum_planes(perspective(fovy, aspect, zn, zf, clip_depth::zero_to_one) * view,
+                                  clip_depth::zero_to_one));
+    ROTA_CALL(out, frustum_planes(perspective(fovy, aspect, zn, zf, clip_depth::one_to_zero, handedness::left) *
+                                      look_at(eye, center, up, handedness::left),
                                   clip_depth::one_to_zero, handedness::left));
     ROTA_CALL(out, signed_distance(f.planes[4], obj));
     ROTA_CALL(out, is_inside(f, obj));

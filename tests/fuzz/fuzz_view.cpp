@@ -14,25 +14,25 @@ rota::mat4<T> projection(input& in) {
         case 0:
             return rota::perspective(a, b, n, f);
         case 1:
-            return rota::perspective_zo(a, b, n, f);
+            return rota::perspective(a, b, n, f, rota::clip_depth::zero_to_one);
         case 2:
-            return rota::perspective_reverse_z(a, b, n, f);
+            return rota::perspective(a, b, n, f, rota::clip_depth::one_to_zero);
         case 3:
-            return rota::perspective_lh(a, b, n, f);
+            return rota::perspective(a, b, n, f, rota::clip_depth::minus_one_to_one, rota::handedness::left);
         case 4:
             return rota::infinite_perspective(a, b, n);
         case 5:
-            return rota::infinite_perspective_lh_zo(a, b, n);
+            return rota::infinite_perspective(a, b, n, rota::clip_depth::zero_to_one, rota::handedness::left);
         case 6:
             return rota::frustum(a, b, c, d, n, f);
         case 7:
-            return rota::frustum_lh_reverse_z(a, b, c, d, n, f);
+            return rota::frustum(a, b, c, d, n, f, rota::clip_depth::one_to_zero, rota::handedness::left);
         case 8:
             return rota::ortho(a, b, c, d, n, f);
         case 9:
-            return rota::ortho_lh_zo(a, b, c, d, n, f);
+            return rota::ortho(a, b, c, d, n, f, rota::clip_depth::zero_to_one, rota::handedness::left);
         case 10:
-            return rota::ortho_reverse_z(a, b, c, d, n, f);
+            return rota::ortho(a, b, c, d, n, f, rota::clip_depth::one_to_zero);
         default:
             return rota::ortho(a, b, c, d);
     }
@@ -45,7 +45,7 @@ struct target {
         const rota::vec3<T> eye = in.vec3<T>(), center = in.vec3<T>(), up = in.vec3<T>();
         const bool lh = in.flag();
         const rota::checked<rota::mat4<T>> v =
-            lh ? rota::look_at_lh_checked(eye, center, up) : rota::look_at_checked(eye, center, up);
+            rota::look_at_checked(eye, center, up, lh ? rota::handedness::left : rota::handedness::right);
         if (rota::is_finite(eye) && rota::is_finite(center) && rota::is_finite(up)) {
             // (the translation -R eye has the size of |eye|: finite where |eye| < max / 2)
             if (rota::detail::length_robust(eye) < std::numeric_limits<T>::max() / 2)

@@ -74,26 +74,31 @@ void run_misc(context& c) {
         const rota::mat4<T> p = rota::perspective(T(1), T(1.3), T(0.1), T(50));
         c.check(rota::flip_clip_y(rota::flip_clip_y(p)) == p &&
                     rota::ortho(T(-1), T(2), T(-3), T(4)) == rota::ortho(T(-1), T(2), T(-3), T(4), T(-1), T(1)) &&
-                    rota::infinite_perspective_zo(T(1), T(1.3), T(0.1)) ==
-                        rota::perspective_zo(T(1), T(1.3), T(0.1), std::numeric_limits<T>::infinity()) &&
-                    rota::infinite_perspective_lh_reverse_z(T(1), T(1.3), T(0.1)) ==
-                        rota::perspective_lh_reverse_z(T(1), T(1.3), T(0.1), std::numeric_limits<T>::infinity()),
+                    rota::infinite_perspective(T(1), T(1.3), T(0.1), rota::clip_depth::zero_to_one) ==
+                        rota::perspective(T(1), T(1.3), T(0.1), std::numeric_limits<T>::infinity(),
+                                          rota::clip_depth::zero_to_one) &&
+                    rota::infinite_perspective(T(1), T(1.3), T(0.1), rota::clip_depth::one_to_zero,
+                                               rota::handedness::left) ==
+                        rota::perspective(T(1), T(1.3), T(0.1), std::numeric_limits<T>::infinity(),
+                                          rota::clip_depth::one_to_zero, rota::handedness::left),
                 "flip_clip_y / ortho 2-D / infinite_perspective", in);
-        // picking.hpp: project_zo / unproject_zo round trip; screen_ray_lh points to view +z.
+        // picking.hpp: the [0, 1] project / unproject round trip; the left-handed screen_ray points to view +z.
         const rota::mat4<T> view =
             rota::look_at(a * T(3) + rota::vec3<T>{T(0), T(0), T(20)}, b, rota::vec3<T>{T(0), T(1), T(0)});
-        const rota::mat4<T> pz = rota::perspective_zo(T(1), T(1.3), T(0.1), T(50));
+        const rota::mat4<T> pz = rota::perspective(T(1), T(1.3), T(0.1), T(50), rota::clip_depth::zero_to_one);
         const rota::vec4<T> vp{T(0), T(0), T(640), T(480)};
-        const rota::vec3<T> w = rota::project_zo(b, view, pz, vp);
-        c.error("unproject_zo(project_zo(p))", "u (f / n) (|p| + depth)",
-                max_diff(ref(rota::unproject_zo(w, view, pz, vp)), ref(b)) /
+        const rota::vec3<T> w = rota::project(b, view, pz, vp, rota::clip_depth::zero_to_one);
+        c.error("unproject(project(p)) [0, 1]", "u (f / n) (|p| + depth)",
+                max_diff(ref(rota::unproject(w, view, pz, vp, rota::clip_depth::zero_to_one)), ref(b)) /
                     (R(500) * (rota_ref::norm(ref(b)) + R(30))) / u<T>,
                 64.0L, in);
-        const rota::mat4<T> vlh =
-            rota::look_at_lh(rota::vec3<T>{T(0), T(0), T(-20)}, rota::vec3<T>{}, rota::vec3<T>{T(0), T(1), T(0)});
-        const rota::ray<T> rl = rota::screen_ray_lh(vlh, rota::perspective_lh(T(1), T(1.3), T(0.1), T(50)), vp,
-                                                    rota::vec2<T>{T(320), T(240)});
-        c.check(rl.direction.z > T(0), "screen_ray_lh: not into the scene", in);
+        const rota::mat4<T> vlh = rota::look_at(rota::vec3<T>{T(0), T(0), T(-20)}, rota::vec3<T>{},
+                                                rota::vec3<T>{T(0), T(1), T(0)}, rota::handedness::left);
+        const rota::ray<T> rl = rota::screen_ray(
+            vlh,
+            rota::perspective(T(1), T(1.3), T(0.1), T(50), rota::clip_depth::minus_one_to_one, rota::handedness::left),
+            vp, rota::vec2<T>{T(320), T(240)}, rota::handedness::left);
+        c.check(rl.direction.z > T(0), "screen_ray (left-handed): not into the scene", in);
         // global.hpp: make_profile (any callables) gives the linear profile's deformer exactly.
         const T rate = to<T>(g.uniform(-1, 1));
         const auto prof = rota::make_profile([rate](T s) { return rate * s; }, [rate](T) { return rate; });
@@ -151,8 +156,8 @@ const registrar misc{
     "misc.remaining",
     "trace, frobenius_norm, outer, to_mat4(L, t), translation_part, transform_vector, quaternion parts, "
     "axis_angle overloads, to_axis_angle(q), translation, scaling, trs overloads, dual-quaternion "
-    "conjugates, rotation_part, to_mat4(dq), dlb(array), flip_clip_y, ortho 2-D, infinite_perspective*, "
-    "project_zo, unproject_zo, screen_ray_lh, make_profile, bend_inverse::jacobian, look_from, dolly, "
+    "conjugates, rotation_part, to_mat4(dq), dlb(array), flip_clip_y, ortho 2-D, infinite_perspective, "
+    "project / unproject in [0, 1], screen_ray (left-handed), make_profile, bend_inverse::jacobian, look_from, dolly, "
     "turn, move, batch::slerp (one t), mean (weights)",
     run_misc<float>, run_misc<double>};
 

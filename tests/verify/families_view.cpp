@@ -157,9 +157,9 @@ void run_look_at(context& c) {
         }
         if (i % 13 == 0) up = {};
         const bool lh = g.coin();
-        const auto in = [&] { return call(lh ? "rota::look_at_lh" : "rota::look_at", eye, center, up); };
-        const rota::checked<rota::mat4<T>> v =
-            lh ? rota::look_at_lh_checked(eye, center, up) : rota::look_at_checked(eye, center, up);
+        const rota::handedness hand = lh ? rota::handedness::left : rota::handedness::right;
+        const auto in = [&] { return call("rota::look_at", eye, center, up) + (lh ? " with handedness::left" : ""); };
+        const rota::checked<rota::mat4<T>> v = rota::look_at_checked(eye, center, up, hand);
         if (!rota::is_finite(center - eye)) {  // the difference overflows: rota halves it
             c.finite(v.value, "look_at", in);
             return;
@@ -203,7 +203,7 @@ void run_look_at(context& c) {
     });
 }
 const registrar look_at{"view.look_at",
-                        "look_at, look_at_lh, look_at(_lh)_checked, camera_position, camera_to_world, camera axes: up "
+                        "look_at, look_at_checked (both handedness), camera_position, camera_to_world, camera axes: up "
                         "nearly parallel (1e-16 .. 1e-6), eye == center, up = 0, coordinates 1e-30 .. max",
                         run_look_at<float>, run_look_at<double>};
 
@@ -212,19 +212,16 @@ const registrar look_at{"view.look_at",
 template <class T>
 rota::mat4<T> projection_of(int kind, int range, bool lh, T a, T b, T c, T d, T n, T f) {
     using namespace rota;
+    const clip_depth depth =
+        range == 0 ? clip_depth::minus_one_to_one : (range == 1 ? clip_depth::zero_to_one : clip_depth::one_to_zero);
+    const handedness hand = lh ? handedness::left : handedness::right;
     switch (kind) {
         case 0:  // perspective (fovy, aspect, near, far)
-            if (range == 0) return lh ? perspective_lh(a, b, n, f) : perspective(a, b, n, f);
-            if (range == 1) return lh ? perspective_lh_zo(a, b, n, f) : perspective_zo(a, b, n, f);
-            return lh ? perspective_lh_reverse_z(a, b, n, f) : perspective_reverse_z(a, b, n, f);
+            return perspective(a, b, n, f, depth, hand);
         case 1:
-            if (range == 0) return lh ? frustum_lh(a, b, c, d, n, f) : frustum(a, b, c, d, n, f);
-            if (range == 1) return lh ? frustum_lh_zo(a, b, c, d, n, f) : frustum_zo(a, b, c, d, n, f);
-            return lh ? frustum_lh_reverse_z(a, b, c, d, n, f) : frustum_reverse_z(a, b, c, d, n, f);
+            return frustum(a, b, c, d, n, f, depth, hand);
         default:
-            if (range == 0) return lh ? ortho_lh(a, b, c, d, n, f) : ortho(a, b, c, d, n, f);
-            if (range == 1) return lh ? ortho_lh_zo(a, b, c, d, n, f) : ortho_zo(a, b, c, d, n, f);
-            return lh ? ortho_lh_reverse_z(a, b, c, d, n, f) : ortho_reverse_z(a, b, c, d, n, f);
+            return ortho(a, b, c, d, n, f, depth, hand);
     }
 }
 

@@ -61,7 +61,7 @@ LD sin_angle(const vec3<T>& a, const vec3<T>& b) {
 
 // ---- look_at ----------------------------------------------------------------------------------------
 
-TEST_CASE_TEMPLATE("look_at and look_at_lh match glm::lookAt and glm::lookAtLH on 10^4 random cameras", T, float,
+TEST_CASE_TEMPLATE("look_at matches glm::lookAt and, with handedness::left, glm::lookAtLH on 10^4 random cameras", T, float,
                    double) {
     rng g(0xca1);
     LD worst_rota = 0, worst_glm = 0;
@@ -75,7 +75,7 @@ TEST_CASE_TEMPLATE("look_at and look_at_lh match glm::lookAt and glm::lookAtLH o
         const LD axes = gamma<T>(64) / sin_theta + gamma<T>(24);
         const LD translation = (axes + gamma<T>(3)) * length(cast<LD>(c.eye));
         for (const bool lh : {false, true}) {
-            const mat4<T> r = lh ? look_at_lh(c.eye, c.center, c.up) : look_at(c.eye, c.center, c.up);
+            const mat4<T> r = look_at(c.eye, c.center, c.up, lh ? handedness::left : handedness::right);
             const mat4<T> gl = lh ? from_glm(glm::lookAtLH(to_glm(c.eye), to_glm(c.center), to_glm(c.up)))
                                   : from_glm(glm::lookAt(to_glm(c.eye), to_glm(c.center), to_glm(c.up)));
             const mat4<LD> exact = look_at_exact(c, lh);
@@ -92,8 +92,8 @@ TEST_CASE_TEMPLATE("look_at and look_at_lh match glm::lookAt and glm::lookAtLH o
             }
             CHECK(row(r, 3) == vec4<T>{0, 0, 0, 1});
             bool degenerate = true;
-            const mat4<T> flagged = lh ? rota_test::take(look_at_lh_checked(c.eye, c.center, c.up), degenerate)
-                                       : rota_test::take(look_at_checked(c.eye, c.center, c.up), degenerate);
+            const mat4<T> flagged = rota_test::take(
+                look_at_checked(c.eye, c.center, c.up, lh ? handedness::left : handedness::right), degenerate);
             CHECK(flagged == r);
             CHECK(degenerate == (sin_theta <= 8 * rota_test::eps<T>));
         }
@@ -176,8 +176,8 @@ TEST_CASE_TEMPLATE("look_at with up parallel to forward: GLM gives NaN, rota the
     CHECK_FALSE(degenerate);
     CHECK(max_error(near_pole, down) <= 2e-3L);  // the view turns by the 1e-3 rad left to the pole
     // Left-handed: looking down with up = +y gives right = +x, screen up = +z (Unity's top view).
-    const mat4<T> down_lh =
-        rota_test::take(look_at_lh_checked(vec3<T>{0, 5, 0}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0}), degenerate);
+    const mat4<T> down_lh = rota_test::take(
+        look_at_checked(vec3<T>{0, 5, 0}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0}, handedness::left), degenerate);
     CHECK(degenerate);
     CHECK(approx_equal(down_lh, mat4<T>::from_rows({1, 0, 0, 0}, {0, 0, 1, 0}, {0, -1, 0, 5}, {0, 0, 0, 1}), T(0)));
     // Any direction, up exactly or nearly (anti)parallel: a finite rigid view that looks at the target.
@@ -193,8 +193,8 @@ TEST_CASE_TEMPLATE("look_at with up parallel to forward: GLM gives NaN, rota the
             const vec3<T> up = (center - eye) * k + wobble * (std::fabs(k) * length(center - eye));
             for (const bool lh : {false, true}) {
                 degenerate = false;
-                const mat4<T> v = lh ? rota_test::take(look_at_lh_checked(eye, center, up), degenerate)
-                                     : rota_test::take(look_at_checked(eye, center, up), degenerate);
+                const mat4<T> v = rota_test::take(
+                    look_at_checked(eye, center, up, lh ? handedness::left : handedness::right), degenerate);
                 CHECK(degenerate);
                 CHECK(is_finite(v));
                 CHECK(orthonormality_error(v) <= gamma<T>(16));
@@ -233,7 +233,7 @@ TEST_CASE_TEMPLATE("look_at with eye == center, zero up, NaN and infinite input"
     // ... and with up = +z (parallel to that default direction) the fallback gives the same identity.
     CHECK(look_at(eye, eye, vec3<T>{0, 0, 1}) == look_at(eye, eye, vec3<T>{0, 1, 0}));
     // Left-handed: the default direction is +z, again the identity rotation.
-    CHECK(rota_test::take(look_at_lh_checked(eye, eye, vec3<T>{0, 1, 0}), degenerate) ==
+    CHECK(rota_test::take(look_at_checked(eye, eye, vec3<T>{0, 1, 0}, handedness::left), degenerate) ==
           mat4<T>::from_rows({1, 0, 0, -1}, {0, 1, 0, -2}, {0, 0, 1, -3}, {0, 0, 0, 1}));
     CHECK(degenerate);
     // up = 0 is taken as +y, and reported.
@@ -249,7 +249,7 @@ TEST_CASE_TEMPLATE("look_at with eye == center, zero up, NaN and infinite input"
         CHECK(all_nan(rota_test::take(look_at_checked(bad, center, vec3<T>{0, 1, 0}), degenerate)));
         CHECK(degenerate);
         CHECK(all_nan(look_at(eye, bad, vec3<T>{0, 1, 0})));
-        CHECK(all_nan(look_at_lh(eye, center, bad)));
+        CHECK(all_nan(look_at(eye, center, bad, handedness::left)));
     }
     // Huge coordinates whose difference overflows still give the right direction.
     const T big = std::numeric_limits<T>::max() / T(2) * T(1.5);

@@ -14,6 +14,7 @@
 #include <rota/view/frustum.hpp>
 #include <rota/view/projection.hpp>
 #include <string>
+#include <vector>
 
 #include "support/test.hpp"
 #include "support/view_cases.hpp"
@@ -28,31 +29,26 @@ using v4ld = vec4<long double>;
 
 enum class kind { perspective, infinite, frustum, ortho };
 
-// One projection family: its builder, clip convention and view handedness.
+// One projection family and convention: its builder, clip depth and view handedness.
 struct convention {
-    const char* name;
+    std::string name;
     kind shape;
     clip_depth depth;
     bool lh;
 };
-const convention conventions[] = {
-    {"perspective", kind::perspective, clip_depth::minus_one_to_one, false},
-    {"perspective_zo", kind::perspective, clip_depth::zero_to_one, false},
-    {"perspective_reverse_z", kind::perspective, clip_depth::one_to_zero, false},
-    {"perspective_lh", kind::perspective, clip_depth::minus_one_to_one, true},
-    {"perspective_lh_zo", kind::perspective, clip_depth::zero_to_one, true},
-    {"perspective_lh_reverse_z", kind::perspective, clip_depth::one_to_zero, true},
-    {"infinite_perspective", kind::infinite, clip_depth::minus_one_to_one, false},
-    {"infinite_perspective_zo", kind::infinite, clip_depth::zero_to_one, false},
-    {"infinite_perspective_reverse_z", kind::infinite, clip_depth::one_to_zero, false},
-    {"infinite_perspective_lh_reverse_z", kind::infinite, clip_depth::one_to_zero, true},
-    {"frustum", kind::frustum, clip_depth::minus_one_to_one, false},
-    {"frustum_zo", kind::frustum, clip_depth::zero_to_one, false},
-    {"frustum_lh_reverse_z", kind::frustum, clip_depth::one_to_zero, true},
-    {"ortho", kind::ortho, clip_depth::minus_one_to_one, false},
-    {"ortho_zo", kind::ortho, clip_depth::zero_to_one, false},
-    {"ortho_lh_reverse_z", kind::ortho, clip_depth::one_to_zero, true},
-};
+// Every family in every convention: 4 x 3 x 2.
+std::vector<convention> all_conventions() {
+    std::vector<convention> v;
+    const char* const shapes[] = {"perspective", "infinite_perspective", "frustum", "ortho"};
+    const char* const depth_names[] = {"minus_one_to_one", "zero_to_one", "one_to_zero"};
+    for (int k = 0; k < 4; ++k)
+        for (int d = 0; d < 3; ++d)
+            for (const bool lh : {false, true})
+                v.push_back({std::string(shapes[k]) + "(..., " + depth_names[d] + (lh ? ", left)" : ", right)"),
+                             static_cast<kind>(k), static_cast<clip_depth>(d), lh});
+    return v;
+}
+const std::vector<convention> conventions = all_conventions();
 
 // A camera and a lens: the box l, r, b, t (on the near plane, or the orthographic box), near, far.
 template <class T>
@@ -65,7 +61,7 @@ template <class T>
 setup<T> make(const convention& c, rng& g) {
     setup<T> s;
     const rota_test::camera_input<T> cam = rota_test::random_camera<T>(g);
-    s.view = c.lh ? look_at_lh(cam.eye, cam.center, cam.up) : look_at(cam.eye, cam.center, cam.up);
+    s.view = look_at(cam.eye, cam.center, cam.up, c.lh ? handedness::left : handedness::right);
     const rota_test::lens<T> lens = rota_test::random_lens<T>(g);
     s.n = lens.n;
     s.f = c.shape == kind::infinite ? std::numeric_limits<T>::infinity() : (c.shape == kind::ortho ? T(20) : lens.f);
@@ -80,37 +76,20 @@ setup<T> make(const convention& c, rng& g) {
         s.b = s.n * g.uniform(T(-1.5), T(0.2));
         s.t = s.b + s.n * g.uniform(T(0.3), T(2));
     }
-    const auto d = c.depth;
-    using cd = clip_depth;
+    const clip_depth d = c.depth;
+    const handedness h = c.lh ? handedness::left : handedness::right;
     switch (c.shape) {
         case kind::perspective:
-        case kind::infinite: {
-            const T fovy = lens.fovy, a = lens.aspect;
-            if (c.shape == kind::infinite) {
-                s.projection = d == cd::minus_one_to_one ? infinite_perspective(fovy, a, s.n)
-                               : d == cd::zero_to_one    ? infinite_perspective_zo(fovy, a, s.n)
-                               : c.lh                    ? infinite_perspective_lh_reverse_z(fovy, a, s.n)
-                                                         : infinite_perspective_reverse_z(fovy, a, s.n);
-            } else if (c.lh) {
-                s.projection = d == cd::minus_one_to_one ? perspective_lh(fovy, a, s.n, s.f)
-                               : d == cd::zero_to_one    ? perspective_lh_zo(fovy, a, s.n, s.f)
-                                                         : perspective_lh_reverse_z(fovy, a, s.n, s.f);
-            } else {
-                s.projection = d == cd::minus_one_to_one ? perspective(fovy, a, s.n, s.f)
-                               : d == cd::zero_to_one    ? perspective_zo(fovy, a, s.n, s.f)
-                                                         : perspective_reverse_z(fovy, a, s.n, s.f);
-            }
+            s.projection = perspective(lens.fovy, lens.aspect, s.n, s.f, d, h);
             break;
-        }
+        case kind::infinite:
+            s.projection = infinite_perspective(lens.fovy, lens.aspect, s.n, d, h);
+            break;
         case kind::frustum:
-            s.projection = d == cd::minus_one_to_one ? frustum(s.l, s.r, s.b, s.t, s.n, s.f)
-                           : d == cd::zero_to_one    ? frustum_zo(s.l, s.r, s.b, s.t, s.n, s.f)
-                                                     : frustum_lh_reverse_z(s.l, s.r, s.b, s.t, s.n, s.f);
+            s.projection = frustum(s.l, s.r, s.b, s.t, s.n, s.f, d, h);
             break;
         case kind::ortho:
-            s.projection = d == cd::minus_one_to_one ? ortho(s.l, s.r, s.b, s.t, s.n, s.f)
-                           : d == cd::zero_to_one    ? ortho_zo(s.l, s.r, s.b, s.t, s.n, s.f)
-                                                     : ortho_lh_reverse_z(s.l, s.r, s.b, s.t, s.n, s.f);
+            s.projection = ortho(s.l, s.r, s.b, s.t, s.n, s.f, d, h);
             break;
     }
     return s;
@@ -189,7 +168,7 @@ std::array<plane<long double>, 6> geometric_planes(const setup<T>& s, const conv
 }
 }  // namespace
 
-TEST_CASE_TEMPLATE("is_inside(f, p) agrees with the clip-space classification, every convention; 16 x 20 x 500 points",
+TEST_CASE_TEMPLATE("is_inside(f, p) agrees with the clip-space classification, every convention; 24 x 20 x 500 points",
                    T, float, double) {
     rng g(0xf701);
     const long double u = rota_test::unit_roundoff<T>;
@@ -333,8 +312,9 @@ TEST_CASE_TEMPLATE("frustum: infinite far planes, NaN, bad spheres and boxes", T
     const mat4<T> view = look_at(vec3<T>{0, 0, 5}, vec3<T>{0, 0, 0}, vec3<T>{0, 1, 0});
     for (const clip_depth d : {clip_depth::minus_one_to_one, clip_depth::zero_to_one, clip_depth::one_to_zero}) {
         const mat4<T> p = d == clip_depth::minus_one_to_one ? infinite_perspective(T(1), T(1.5), T(0.1))
-                          : d == clip_depth::zero_to_one    ? infinite_perspective_zo(T(1), T(1.5), T(0.1))
-                                                            : infinite_perspective_reverse_z(T(1), T(1.5), T(0.1));
+                          : d == clip_depth::zero_to_one
+                              ? infinite_perspective(T(1), T(1.5), T(0.1), clip_depth::zero_to_one)
+                              : infinite_perspective(T(1), T(1.5), T(0.1), clip_depth::one_to_zero);
         const view_frustum<T> f = frustum_planes(p * view, d);
         // Far along the view: inside however far; behind the camera: outside.
         CHECK(is_inside(f, vec3<T>{0, 0, T(-1e6)}));

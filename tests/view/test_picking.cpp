@@ -55,7 +55,8 @@ scene<T> random_scene(rng& g, bool zo) {
     const vec4<T> vp{g.uniform(T(-100), T(100)), g.uniform(T(-100), T(100)), g.uniform(T(100), T(4000)),
                      g.uniform(T(100), T(4000))};
     return {look_at(c.eye, c.center, c.up),
-            zo ? perspective_zo(p.fovy, p.aspect, p.n, p.f) : perspective(p.fovy, p.aspect, p.n, p.f), vp, p};
+            perspective(p.fovy, p.aspect, p.n, p.f, zo ? clip_depth::zero_to_one : clip_depth::minus_one_to_one), vp,
+            p};
 }
 // A random point inside the view frustum of `s`, at view depth in [near, far].
 template <class T>
@@ -139,14 +140,14 @@ unprojected<T> unproject_exact(const vec3<T>& win, const mat4<T>& m, const mat4<
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("project and project_zo match glm::projectNO / projectZO on 10^4 random points", T, float, double) {
+TEST_CASE_TEMPLATE("project matches glm::projectNO / projectZO (clip_depth::zero_to_one) on 10^4 random points", T, float, double) {
     rng g(0xca7);
     for (int i = 0; i < 10000; ++i) {
         for (const bool zo : {false, true}) {
             const scene<T> s = random_scene<T>(g, zo);
             const vec3<T> p = point_in_frustum(g, s);
             const vec3<T> ours =
-                zo ? project_zo(p, s.view, s.proj, s.viewport) : project(p, s.view, s.proj, s.viewport);
+                project(p, s.view, s.proj, s.viewport, zo ? clip_depth::zero_to_one : clip_depth::minus_one_to_one);
             const vec3<T> gl =
                 from_glm(zo ? glm::projectZO(to_glm(p), to_glm(s.view), to_glm(s.proj), to_glm(s.viewport))
                             : glm::projectNO(to_glm(p), to_glm(s.view), to_glm(s.proj), to_glm(s.viewport)));
@@ -161,7 +162,7 @@ TEST_CASE_TEMPLATE("project and project_zo match glm::projectNO / projectZO on 1
     }
 }
 
-TEST_CASE_TEMPLATE("unproject and unproject_zo match glm::unProjectNO / unProjectZO on 10^4 random window points", T,
+TEST_CASE_TEMPLATE("unproject matches glm::unProjectNO / unProjectZO (clip_depth::zero_to_one) on 10^4 random window points", T,
                    float, double) {
     rng g(0xca8);
     LD worst_ratio = 0;
@@ -173,7 +174,7 @@ TEST_CASE_TEMPLATE("unproject and unproject_zo match glm::unProjectNO / unProjec
             const vec3<T> win{s.viewport.x + g.uniform(T(0), T(1)) * s.viewport.z,
                               s.viewport.y + g.uniform(T(0), T(1)) * s.viewport.w, z};
             const vec3<T> ours =
-                zo ? unproject_zo(win, s.view, s.proj, s.viewport) : unproject(win, s.view, s.proj, s.viewport);
+                unproject(win, s.view, s.proj, s.viewport, zo ? clip_depth::zero_to_one : clip_depth::minus_one_to_one);
             const vec3<T> gl =
                 from_glm(zo ? glm::unProjectZO(to_glm(win), to_glm(s.view), to_glm(s.proj), to_glm(s.viewport))
                             : glm::unProjectNO(to_glm(win), to_glm(s.view), to_glm(s.proj), to_glm(s.viewport)));
@@ -195,9 +196,10 @@ TEST_CASE_TEMPLATE("unproject(project(p)) = p for both depth ranges, within the 
         for (const bool zo : {false, true}) {
             const scene<T> s = random_scene<T>(g, zo);
             const vec3<T> p = point_in_frustum(g, s);
-            const vec3<T> win = zo ? project_zo(p, s.view, s.proj, s.viewport) : project(p, s.view, s.proj, s.viewport);
+            const vec3<T> win =
+                project(p, s.view, s.proj, s.viewport, zo ? clip_depth::zero_to_one : clip_depth::minus_one_to_one);
             const vec3<T> back =
-                zo ? unproject_zo(win, s.view, s.proj, s.viewport) : unproject(win, s.view, s.proj, s.viewport);
+                unproject(win, s.view, s.proj, s.viewport, zo ? clip_depth::zero_to_one : clip_depth::minus_one_to_one);
             // The window point is off by at most project's bound; unproject maps that error through
             // its Jacobian, and adds its own.
             const projected<T> pe = project_exact(p, s.view, s.proj, s.viewport, zo);
@@ -237,9 +239,9 @@ TEST_CASE_TEMPLATE("pixel_to_ndc and ndc_to_pixel: y down, corners, round trip, 
     CHECK(all_nan(ndc_to_pixel(vec4<T>{5, 6, 10, std::numeric_limits<T>::quiet_NaN()}, vec2<T>{T(0.5), T(0.5)})));
     const mat4<T> p = perspective(T(1), T(1), T(0.1), T(10));
     CHECK(all_nan(unproject(vec3<T>{1, 1, T(0.5)}, mat4<T>{}, p, vec4<T>{0, 0, 0, 0})));
-    CHECK(all_nan(unproject_zo(vec3<T>{1, 1, T(0.5)}, mat4<T>{}, p, vec4<T>{0, 0, 100, 0})));
+    CHECK(all_nan(unproject(vec3<T>{1, 1, T(0.5)}, mat4<T>{}, p, vec4<T>{0, 0, 100, 0}, clip_depth::zero_to_one)));
     CHECK(all_nan(project(vec3<T>{0, 0, -1}, mat4<T>{}, p, vec4<T>{7, 8, 0, 0})));
-    CHECK(all_nan(project_zo(vec3<T>{0, 0, -1}, mat4<T>{}, p, vec4<T>{7, 8, 10, 0})));
+    CHECK(all_nan(project(vec3<T>{0, 0, -1}, mat4<T>{}, p, vec4<T>{7, 8, 10, 0}, clip_depth::zero_to_one)));
     CHECK(all_nan(screen_ray(mat4<T>{}, p, vec4<T>{0, 0, 0, 0}, vec2<T>{0, 0}).direction));
     CHECK(all_nan(drag_to_world(mat4<T>{}, p, vec4<T>{0, 0, 100, 0}, vec3<T>{0, 0, -1}, vec2<T>{0, 0}, vec2<T>{1, 1})));
 }
@@ -265,18 +267,22 @@ std::vector<projection_case<T>> projection_cases(rng& g) {
     // [0, 1]: 1 - 1/100, reversed: 1/100.
     return {
         {perspective(p.fovy, p.aspect, p.n, p.f), -1, 1, kind::perspective, false},
-        {perspective_zo(p.fovy, p.aspect, p.n, p.f), 0, 1, kind::perspective, false},
-        {perspective_reverse_z(p.fovy, p.aspect, p.n, p.f), 1, 0, kind::perspective, false},
+        {perspective(p.fovy, p.aspect, p.n, p.f, clip_depth::zero_to_one), 0, 1, kind::perspective, false},
+        {perspective(p.fovy, p.aspect, p.n, p.f, clip_depth::one_to_zero), 1, 0, kind::perspective, false},
         {infinite_perspective(p.fovy, p.aspect, p.n), -1, 0.98L, kind::perspective, false},
-        {infinite_perspective_zo(p.fovy, p.aspect, p.n), 0, 0.99L, kind::perspective, false},
-        {infinite_perspective_reverse_z(p.fovy, p.aspect, p.n), 1, 0.01L, kind::perspective, false},
+        {infinite_perspective(p.fovy, p.aspect, p.n, clip_depth::zero_to_one), 0, 0.99L, kind::perspective, false},
+        {infinite_perspective(p.fovy, p.aspect, p.n, clip_depth::one_to_zero), 1, 0.01L, kind::perspective, false},
         {frustum(l * p.n, r * p.n, b * p.n, t * p.n, p.n, p.f), -1, 1, kind::perspective, false},
         {ortho(-half * p.aspect, half * p.aspect, -half, half, p.n, p.f), -1, 1, kind::parallel, false},
-        {ortho_zo(l * half, r * half, b * half, t * half, p.n, p.f), 0, 1, kind::parallel, false},
-        {ortho_reverse_z(-half, half, -half, half, p.n, p.f), 1, 0, kind::parallel, false},
-        {perspective_lh_zo(p.fovy, p.aspect, p.n, p.f), 0, 1, kind::perspective, true},
-        {infinite_perspective_lh_reverse_z(p.fovy, p.aspect, p.n), 1, 0.01L, kind::perspective, true},
-        {ortho_lh(-half, half, -half * p.aspect, half * p.aspect, p.n, p.f), -1, 1, kind::parallel, true},
+        {ortho(l * half, r * half, b * half, t * half, p.n, p.f, clip_depth::zero_to_one), 0, 1, kind::parallel, false},
+        {ortho(-half, half, -half, half, p.n, p.f, clip_depth::one_to_zero), 1, 0, kind::parallel, false},
+        {perspective(p.fovy, p.aspect, p.n, p.f, clip_depth::zero_to_one, handedness::left), 0, 1, kind::perspective,
+         true},
+        {infinite_perspective(p.fovy, p.aspect, p.n, clip_depth::one_to_zero, handedness::left), 1, 0.01L,
+         kind::perspective, true},
+        {ortho(-half, half, -half * p.aspect, half * p.aspect, p.n, p.f, clip_depth::minus_one_to_one,
+               handedness::left),
+         -1, 1, kind::parallel, true},
     };
 }
 // The exact world point of NDC (x, y, z) under view V and projection P (long double, general inverses).
@@ -306,8 +312,8 @@ TEST_CASE_TEMPLATE("screen_ray contains the pixel's points at the near and far p
         const vec2<T> px{vp.x + g.uniform(T(0), T(1)) * vp.z, vp.y + g.uniform(T(0), T(1)) * vp.w};
         const vec2<LD> ndc = pixel_to_ndc(cast<LD>(vp), cast<LD>(px));
         for (const projection_case<T>& pc : projection_cases<T>(g)) {
-            const mat4<T> view = pc.lh ? look_at_lh(c.eye, c.center, c.up) : look_at(c.eye, c.center, c.up);
-            const ray<T> r = pc.lh ? screen_ray_lh(view, pc.proj, vp, px) : screen_ray(view, pc.proj, vp, px);
+            const mat4<T> view = look_at(c.eye, c.center, c.up, pc.lh ? handedness::left : handedness::right);
+            const ray<T> r = screen_ray(view, pc.proj, vp, px, pc.lh ? handedness::left : handedness::right);
             CHECK(std::fabs(ld(length(r.direction)) - 1) <= gamma<T>(8));
             // Into the scene: along the camera's viewing direction.
             CHECK(dot(r.direction, pc.lh ? camera_back(view) : camera_forward(view)) > T(0));
@@ -359,7 +365,7 @@ TEST_CASE_TEMPLATE("drag_to_world moves the anchor's projection by exactly the p
         const vec2<T> to{vp.x + g.uniform(T(0), T(1)) * vp.z, vp.y + g.uniform(T(0), T(1)) * vp.w};
         const vec2<LD> delta = cast<LD>(to) - cast<LD>(from);
         for (const projection_case<T>& pc : projection_cases<T>(g)) {
-            const mat4<T> view = pc.lh ? look_at_lh(c.eye, c.center, c.up) : look_at(c.eye, c.center, c.up);
+            const mat4<T> view = look_at(c.eye, c.center, c.up, pc.lh ? handedness::left : handedness::right);
             // An anchor on the pixel line of a random pixel, between the near plane and the far point.
             const vec2<LD> ndc{ld(g.uniform(T(-1), T(1))), ld(g.uniform(T(-1), T(1)))};
             const LD z = pc.near_ndc + (pc.far_ndc - pc.near_ndc) * ld(g.uniform(T(0), T(1)));
@@ -488,8 +494,8 @@ TEST_CASE_TEMPLATE("drag_to_world degenerate anchors: in the eye plane, behind t
     CHECK(!is_finite(screen_ray(view, mat4<T>::zero(), vp, from).direction));
     CHECK(!is_finite(screen_ray(view, proj, vp, vec2<T>{nan, 1}).direction));
     // Points at infinite depth have no finite unprojection; the ray still exists.
-    const mat4<T> inf_rev = infinite_perspective_reverse_z(T(1), T(1), T(0.1));
-    CHECK(!is_finite(unproject_zo(vec3<T>{50, 50, 0}, view, inf_rev, vp)));
+    const mat4<T> inf_rev = infinite_perspective(T(1), T(1), T(0.1), clip_depth::one_to_zero);
+    CHECK(!is_finite(unproject(vec3<T>{50, 50, 0}, view, inf_rev, vp, clip_depth::one_to_zero)));
     CHECK(is_finite(screen_ray(view, inf_rev, vp, vec2<T>{50, 50}).direction));
     CHECK(approx_equal(screen_ray(view, inf_rev, vp, vec2<T>{50, 50}).direction, vec3<T>{0, 0, -1}, T(4) * epsilon<T>));
     // project of a point behind the eye: mirrored, as GLM.

@@ -52,9 +52,10 @@ namespace rota {
 // One of the six signed coordinate axes.
 enum class signed_axis { pos_x, neg_x, pos_y, neg_y, pos_z, neg_z };
 
-// The handedness of a coordinate system, or of a view space (view/frustum.hpp). With the object-right,
-// up and forward of the header comment: right x up = -forward (backward) in a right-handed system,
-// right x up = forward in a left-handed one.
+// The handedness of a coordinate system, or of a view space (the trailing argument of look_at, the
+// projections, screen_ray and frustum_planes in view/). With the object-right, up and forward of the
+// header comment: right x up = -forward (backward) in a right-handed system, right x up = forward in
+// a left-handed one.
 enum class handedness { right, left };
 
 // A coordinate system: where its object-right, up and forward point, and its unit of length in

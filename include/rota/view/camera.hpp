@@ -3,10 +3,11 @@
 // "Camera in shader").
 //
 // View space is right-handed: x right, y up, the camera looks down -z (+z points at the viewer), as
-// GLM and OpenGL; the `_lh` variants use a left-handed view space that looks down +z (Direct3D,
-// Unity). View matrices are rigid (rotation + translation, as look_at builds them): camera_position
-// and camera_to_world rely on it. look_at returns a finite rigid view for every finite input;
-// look_at_checked also reports whether it had to use a fallback (docs/design.md, bad-input policy).
+// GLM and OpenGL; the handedness::left option gives a left-handed view space that looks down +z
+// (Direct3D, Unity). View matrices are rigid (rotation + translation, as look_at builds them):
+// camera_position and camera_to_world rely on it. look_at returns a finite rigid view for every
+// finite input; look_at_checked also reports whether it had to use a fallback (docs/design.md,
+// bad-input policy).
 #pragma once
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "../core/mat.hpp"
 #include "../core/scalar.hpp"
 #include "../core/vec.hpp"
+#include "../transform/basis.hpp"
 
 namespace rota {
 
@@ -22,12 +24,15 @@ namespace rota {
 
 namespace detail {
 
-// look_at for both handedness (lh = false: GLM's lookAtRH, true: lookAtLH), plus the fallbacks.
+// look_at for both handedness (right: GLM's lookAtRH, left: lookAtLH), plus the fallbacks.
 template <class T>
 [[nodiscard]] ROTA_FUNC checked<mat4<T>> look_at_frame(const vec3<T>& eye, const vec3<T>& center, const vec3<T>& up,
-                                                       bool lh) noexcept {
+                                                       handedness hand) noexcept {
     bool degenerate = false;
-    if (!is_finite(eye) || !is_finite(center) || !is_finite(up)) return {all_nan<mat4<T>>(), true};
+    if (!is_finite(eye) || !is_finite(center) || !is_finite(up) ||
+        !(hand == handedness::right || hand == handedness::left))
+        return {all_nan<mat4<T>>(), true};
+    const bool lh = hand == handedness::left;
     vec3<T> to_center = center - eye;
     if (!is_finite(to_center)) to_center = center / T(2) - eye / T(2);  // overflowed: same direction, halved
     vec3<T> f = normalize(to_center);
@@ -72,38 +77,30 @@ template <class T>
 // back -f, with f = normalize(center - eye), s = normalize(f x up), u = s x f; translation
 // (-s.eye, -u.eye, f.eye) (lecture, "View matrix": View = [O^T, -O^T eye]). `up` need not be unit
 // nor perpendicular to f.
+// handedness::left is glm::lookAtLH (Direct3D, Unity): the camera looks down +z of view space; rows
+// s = normalize(up x f), u = f x s, f; translation (-s.eye, -u.eye, -f.eye).
 // Degenerate input (GLM returns NaN for the first two; look_at_checked reports them):
 //   - up parallel to f (either direction, to working precision ~8 epsilon) or up = 0: right = the
 //     world axis least aligned with up (x, then y), made perpendicular to f; for up = +y that is
 //     world +x, so looking straight down gives screen-up = -z, looking straight up +z (up = 0 is
 //     taken as +y first);
-//   - eye == center: the camera looks down world -z (the identity orientation), roll from `up`;
-//   - a NaN or infinite component: the all-NaN matrix.
+//   - eye == center: the camera looks down world -z (right-handed) or +z (left-handed), the identity
+//     orientation, roll from `up`;
+//   - a NaN or infinite component, or a handedness value outside the enum: the all-NaN matrix.
 // For every finite input the result is rigid (orthonormal rotation to a few ulps) and looks at
 // center whenever eye != center.
 template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> look_at(const vec3<T>& eye, const vec3<T>& center, const vec3<T>& up) noexcept {
-    return detail::look_at_frame(eye, center, up, false).value;
+[[nodiscard]] ROTA_FUNC mat4<T> look_at(const vec3<T>& eye, const vec3<T>& center, const vec3<T>& up,
+                                        handedness hand = handedness::right) noexcept {
+    return detail::look_at_frame(eye, center, up, hand).value;
 }
 // look_at and whether it used a fallback: `degenerate` is true when up is parallel to the view
-// direction or zero, when eye == center, or for non-finite input (then `value` is all-NaN).
+// direction or zero, when eye == center, or for non-finite input or handedness (then `value` is
+// all-NaN).
 template <class T>
-[[nodiscard]] ROTA_FUNC checked<mat4<T>> look_at_checked(const vec3<T>& eye, const vec3<T>& center,
-                                                         const vec3<T>& up) noexcept {
-    return detail::look_at_frame(eye, center, up, false);
-}
-
-// Left-handed look-at (glm::lookAtLH; Direct3D, Unity): the camera looks down +z of view space.
-// Rows s = normalize(up x f), u = f x s, f; translation (-s.eye, -u.eye, -f.eye). The same
-// fallbacks as look_at (right = world x for up = +y; eye == center looks down world +z).
-template <class T>
-[[nodiscard]] ROTA_FUNC mat4<T> look_at_lh(const vec3<T>& eye, const vec3<T>& center, const vec3<T>& up) noexcept {
-    return detail::look_at_frame(eye, center, up, true).value;
-}
-template <class T>
-[[nodiscard]] ROTA_FUNC checked<mat4<T>> look_at_lh_checked(const vec3<T>& eye, const vec3<T>& center,
-                                                            const vec3<T>& up) noexcept {
-    return detail::look_at_frame(eye, center, up, true);
+[[nodiscard]] ROTA_FUNC checked<mat4<T>> look_at_checked(const vec3<T>& eye, const vec3<T>& center, const vec3<T>& up,
+                                                         handedness hand = handedness::right) noexcept {
+    return detail::look_at_frame(eye, center, up, hand);
 }
 
 // The lecture's Cam = View^-1 (columns right, up, back, eye), by the rigid inverse [R^T, -R^T t]:
@@ -126,7 +123,7 @@ template <class T>
 
 // The camera's axes in world space: rows 0, 1, 2 of the view's rotation. camera_forward is the
 // viewing direction of a right-handed view (-row 2); camera_back is row 2 (the lecture's "back"),
-// which is the viewing direction of a left-handed (_lh) view.
+// which is the viewing direction of a left-handed view (look_at(..., handedness::left)).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> camera_right(const mat4<T>& view) noexcept {
     return {view(0, 0), view(0, 1), view(0, 2)};

@@ -6,9 +6,10 @@
 // Clip space (view/projection.hpp): a point p is visible when its clip coordinates (x, y, z, w) =
 // M (p, 1) satisfy -w <= x <= w, -w <= y <= w and the depth condition of the convention:
 //   clip_depth::minus_one_to_one   -w <= z <= w   (OpenGL, glm::perspective; the default)
-//   clip_depth::zero_to_one         0 <= z <= w   (Vulkan, Direct3D, Metal, WebGPU: the _zo projections)
+//   clip_depth::zero_to_one         0 <= z <= w   (Vulkan, Direct3D, Metal, WebGPU)
 //   clip_depth::one_to_zero         0 <= z <= w with the near plane at z = w, the far plane at z = 0
-//                                                 (reverse-Z: the _reverse_z projections)
+//                                                 (reverse-Z)
+// (the clip_depth argument the projection was built with).
 // Each inequality is linear in p: with r_i the rows of M, left is (r3 + r0) . (p, 1) >= 0, right
 // r3 - r0, bottom r3 + r1, top r3 - r1, and near / far r3 + r2 / r3 - r2 ([-1, 1]), r2 / r3 - r2
 // ([0, 1]), r3 - r2 / r2 (reverse-Z) (G. Gribb and K. Hartmann, "Fast Extraction of Viewing Frustum
@@ -17,7 +18,7 @@
 // [0, 1] matrix puts the near plane behind the camera. Handedness does not change clip space (a
 // left-handed projection has w = +z_view instead of -z_view, and the same inequalities): the
 // handedness argument is there so that a call states the whole convention, and gives the same
-// planes either way. Infinite far planes (infinite_perspective*) give a far plane with a zero normal
+// planes either way. Infinite far planes (infinite_perspective) give a far plane with a zero normal
 // and d > 0, which every point passes. Orthographic and off-centre projections work the same way.
 // With M = projection * view the planes are in world space; with projection * view * model, in the
 // model's space; with the projection alone, in view space.
@@ -44,11 +45,9 @@
 #include "../core/scalar.hpp"
 #include "../core/vec.hpp"
 #include "../transform/basis.hpp"
+#include "projection.hpp"
 
 namespace rota {
-
-// The depth range of clip space (see the header comment).
-enum class clip_depth { minus_one_to_one, zero_to_one, one_to_zero };
 
 // The half-space dot(normal, p) + d >= 0 (inside), with |normal| = 1 (or 0: see the header comment).
 template <class T>

@@ -20,7 +20,9 @@
 #include "../core/mat.hpp"
 #include "../core/scalar.hpp"
 #include "../core/vec.hpp"
+#include "../transform/basis.hpp"
 #include "camera.hpp"
+#include "projection.hpp"
 
 namespace rota {
 
@@ -35,60 +37,42 @@ template <class T>
 
 // ---- window coordinates (GLM's project / unProject) ---------------------------------------------------
 
-// The window coordinates of `obj` (glm::projectNO): clip = proj * model * (obj, 1), NDC = clip / w,
-// window x = vx + (ndc.x + 1) w / 2, y = vy + (ndc.y + 1) h / 2 (y up from the viewport's bottom),
-// z = (ndc.z + 1) / 2 in [0, 1], for `proj` with NDC depth in [-1, 1]. `model` is the model-view
-// matrix. A point with clip w <= 0 (behind the eye, or in its plane) has no window position: the
-// result is what the division gives (mirrored for w < 0, infinite/NaN for w = 0), as with GLM.
-// An empty viewport gives all-NaN.
+// The window coordinates of `obj`: clip = proj * model * (obj, 1), NDC = clip / w, window
+// x = vx + (ndc.x + 1) w / 2, y = vy + (ndc.y + 1) h / 2 (y up from the viewport's bottom), and the
+// window depth in [0, 1] for the clip_depth `depth` that `proj` was built with:
+// z = (ndc.z + 1) / 2 for minus_one_to_one (glm::projectNO, the default), z = ndc.z for zero_to_one
+// and one_to_zero (glm::projectZO). `model` is the model-view matrix. A point with clip w <= 0
+// (behind the eye, or in its plane) has no window position: the result is what the division gives
+// (mirrored for w < 0, infinite/NaN for w = 0), as with GLM. An empty viewport, or a depth value
+// outside the enum, gives all-NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> project(const vec3<T>& obj, const mat4<T>& model, const mat4<T>& proj,
-                                                  const vec4<T>& viewport) noexcept {
-    if (detail::is_empty_viewport(viewport)) return detail::all_nan<vec3<T>>();
-    vec4<T> c = proj * (model * to_vec4(obj, T(1)));
-    c = c / c.w;
-    c = c * T(0.5) + vec4<T>{T(0.5), T(0.5), T(0.5), T(0.5)};
-    return {c.x * viewport.z + viewport.x, c.y * viewport.w + viewport.y, c.z};
-}
-// The same for `proj` with NDC depth in [0, 1] (glm::projectZO): window z = NDC z.
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr vec3<T> project_zo(const vec3<T>& obj, const mat4<T>& model, const mat4<T>& proj,
-                                                     const vec4<T>& viewport) noexcept {
-    if (detail::is_empty_viewport(viewport)) return detail::all_nan<vec3<T>>();
+                                                  const vec4<T>& viewport,
+                                                  clip_depth depth = clip_depth::minus_one_to_one) noexcept {
+    if (detail::is_empty_viewport(viewport) || !detail::is_valid(depth)) return detail::all_nan<vec3<T>>();
     vec4<T> c = proj * (model * to_vec4(obj, T(1)));
     c = c / c.w;
     const T x = c.x * T(0.5) + T(0.5), y = c.y * T(0.5) + T(0.5);
-    return {x * viewport.z + viewport.x, y * viewport.w + viewport.y, c.z};
+    const T z = depth == clip_depth::minus_one_to_one ? c.z * T(0.5) + T(0.5) : c.z;
+    return {x * viewport.z + viewport.x, y * viewport.w + viewport.y, z};
 }
 
-namespace detail {
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr vec3<T> unproject_ndc(const vec4<T>& ndc, const mat4<T>& model,
-                                                        const mat4<T>& proj) noexcept {
-    const vec4<T> obj = inverse(proj * model) * ndc;
-    return xyz(obj) / obj.w;
-}
-}  // namespace detail
-
-// The world point whose window coordinates are `win` (glm::unProjectNO): the inverse of project, by
-// inverse(proj * model). A zero-size (or NaN) viewport and a singular proj * model give all-NaN; a
-// window depth at infinity (z = 1 with an infinite far plane) gives the division by w = 0 (infinite
-// or NaN components): use screen_ray for directions. Near the far plane the result is only as good as
-// the depth: a relative error e in win.z moves the point by about e z_view^2 / z_near.
+// The world point whose window coordinates are `win`: the inverse of project for the same `depth`
+// (glm::unProjectNO, the default; glm::unProjectZO for zero_to_one and one_to_zero), by
+// inverse(proj * model). A zero-size (or NaN) viewport, a depth value outside the enum and a singular
+// proj * model give all-NaN; a window depth at infinity (z = 1 with an infinite far plane) gives the
+// division by w = 0 (infinite or NaN components): use screen_ray for directions. Near the far plane
+// the result is only as good as the depth: a relative error e in win.z moves the point by about
+// e z_view^2 / z_near.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> unproject(const vec3<T>& win, const mat4<T>& model, const mat4<T>& proj,
-                                                    const vec4<T>& viewport) noexcept {
-    if (detail::is_empty_viewport(viewport)) return detail::all_nan<vec3<T>>();
+                                                    const vec4<T>& viewport,
+                                                    clip_depth depth = clip_depth::minus_one_to_one) noexcept {
+    if (detail::is_empty_viewport(viewport) || !detail::is_valid(depth)) return detail::all_nan<vec3<T>>();
     const T x = (win.x - viewport.x) / viewport.z, y = (win.y - viewport.y) / viewport.w;
-    return detail::unproject_ndc(vec4<T>{x * T(2) - T(1), y * T(2) - T(1), win.z * T(2) - T(1), T(1)}, model, proj);
-}
-// The same for `proj` with NDC depth in [0, 1] (glm::unProjectZO): NDC z = window z.
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr vec3<T> unproject_zo(const vec3<T>& win, const mat4<T>& model, const mat4<T>& proj,
-                                                       const vec4<T>& viewport) noexcept {
-    if (detail::is_empty_viewport(viewport)) return detail::all_nan<vec3<T>>();
-    const T x = (win.x - viewport.x) / viewport.z, y = (win.y - viewport.y) / viewport.w;
-    return detail::unproject_ndc(vec4<T>{x * T(2) - T(1), y * T(2) - T(1), win.z, T(1)}, model, proj);
+    const T z = depth == clip_depth::minus_one_to_one ? win.z * T(2) - T(1) : win.z;
+    const vec4<T> obj = inverse(proj * model) * vec4<T>{x * T(2) - T(1), y * T(2) - T(1), z, T(1)};
+    return xyz(obj) / obj.w;
 }
 
 // ---- pixel coordinates (y down): mouse picking and dragging -------------------------------------------
@@ -145,21 +129,16 @@ template <class T>
 
 // The picking ray through a pixel (y down, see pixel_to_ndc), in world space: for a perspective
 // projection it starts at the eye; for an orthographic one at the pixel's point in the camera's plane
-// (view z = 0); the direction is unit and points into the scene (view -z). It contains the pixel's
-// points at every depth: unproject at the near plane and at the far plane lie on it. Works for every
-// projection here (depth [-1, 1], [0, 1], reversed, infinite, off-centre); `view` must be rigid and
-// right-handed (screen_ray_lh for _lh cameras). A zero-size viewport, a singular proj or NaN input
-// gives NaN components.
+// (view z = 0); the direction is unit and points into the scene (view -z, or view +z for
+// handedness::left: the handedness the view and the projection were built with). It contains the
+// pixel's points at every depth: unproject at the near plane and at the far plane lie on it. Works for
+// every projection here (every clip_depth, infinite, off-centre); `view` must be rigid. A zero-size
+// viewport, a singular proj, NaN input or a handedness value outside the enum gives NaN components.
 template <class T>
 [[nodiscard]] ROTA_FUNC ray<T> screen_ray(const mat4<T>& view, const mat4<T>& proj, const vec4<T>& viewport,
-                                          const vec2<T>& pixel) noexcept {
-    return detail::screen_ray_impl(view, proj, viewport, pixel, T(-1));
-}
-// screen_ray for left-handed cameras (look_at_lh, *_lh projections): the direction points to view +z.
-template <class T>
-[[nodiscard]] ROTA_FUNC ray<T> screen_ray_lh(const mat4<T>& view, const mat4<T>& proj, const vec4<T>& viewport,
-                                             const vec2<T>& pixel) noexcept {
-    return detail::screen_ray_impl(view, proj, viewport, pixel, T(1));
+                                          const vec2<T>& pixel, handedness hand = handedness::right) noexcept {
+    if (!detail::is_valid(hand)) return {detail::all_nan<vec3<T>>(), detail::all_nan<vec3<T>>()};
+    return detail::screen_ray_impl(view, proj, viewport, pixel, hand == handedness::left ? T(1) : T(-1));
 }
 
 // The world displacement t that moves `anchor` with the mouse from pixel_from to pixel_to (y down):
