@@ -475,7 +475,8 @@ TEST_CASE_TEMPLATE(
             for (std::size_t i = 0; i < n; ++i) {
                 const vec3<T> sp = d.apply(p[i]), sn = deform_normal(d, p[i], nrm[i]);
                 const T scale = T(16) * T(u<T>) * (T(1) + std::fmax(T(1), std::fabs(p[i].z)));
-                mismatches += !like_scalar(out_p[i], sp, scale) + !like_scalar(out_n[i], sn, 64 * u<T>);
+                mismatches +=
+                    !like_scalar(out_p[i], sp, static_cast<long double>(scale)) + !like_scalar(out_n[i], sn, 64 * u<T>);
             }
             CHECK(mismatches == 0);
         };

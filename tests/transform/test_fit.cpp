@@ -89,7 +89,7 @@ TEST_CASE_TEMPLATE("align_vectors: exactly rotated sets, scipy's convention (R m
     const long double u = rota_test::unit_roundoff<T>;
     for (int i = 0; i < 2000; ++i) {
         const qld r = normalize(cast<long double>(g.unit_quat<T>()));
-        const std::size_t n = 2 + i % 20;
+        const auto n = static_cast<std::size_t>(2 + i % 20);
         std::vector<vec3<T>> a(n), b(n);
         for (std::size_t k = 0; k < n; ++k) {
             b[k] = g.vec3_in(T(-1), T(1));
@@ -120,7 +120,7 @@ TEST_CASE_TEMPLATE("align_vectors: noisy weighted sets against Davenport's q-met
     long double worst = 0;
     for (int i = 0; i < 2000; ++i) {
         const qld r = normalize(cast<long double>(g.unit_quat<T>()));
-        const std::size_t n = 3 + i % 40;
+        const auto n = static_cast<std::size_t>(3 + i % 40);
         std::vector<vec3<T>> a(n), b(n);
         std::vector<T> w(n);
         const bool mirrored = i % 10 == 0;  // some sets with a reflection in them: never returned
@@ -161,7 +161,7 @@ TEST_CASE_TEMPLATE("align_vectors: an infinite weight aligns its pair exactly; t
     const long double u = rota_test::unit_roundoff<T>;
     const T inf = std::numeric_limits<T>::infinity();
     for (int i = 0; i < 500; ++i) {
-        const std::size_t n = 4 + i % 8;
+        const auto n = static_cast<std::size_t>(4 + i % 8);
         std::vector<vec3<T>> a(n), b(n);
         std::vector<T> w(n, T(1));
         for (std::size_t k = 0; k < n; ++k) {
@@ -255,7 +255,7 @@ TEST_CASE_TEMPLATE("umeyama: Eigen::umeyama in long double on the same points; r
     long double worst_r = 0, worst_t = 0, worst_c = 0;
     for (int i = 0; i < 2000; ++i) {
         const bool with_scale = i % 2 == 0;
-        const std::size_t n = 3 + i % 60;
+        const auto n = static_cast<std::size_t>(3 + i % 60);
         const qld r = normalize(cast<long double>(g.unit_quat<T>()));
         const long double c = with_scale ? g.uniform(0.2L, 5.0L) : 1;
         const vld t = cast<long double>(g.vec3_in(T(-10), T(10)));

@@ -22,8 +22,10 @@ target_compile_options(rota_verify PRIVATE $<$<CONFIG:Debug>:-O1 -g0> -DROTA_REF
 set(ROTA_VERIFY_CASES 10000 CACHE STRING "Cases per family and type of the 'verify' test")
 add_test(NAME verify.harness COMMAND rota_verify --cases ${ROTA_VERIFY_CASES} --quiet)
 # Under the sanitizers the fuzz targets (tests/fuzz) cover rota's code; the harness's 10^4 cases per
-# family would add minutes to the asan workflow for no new coverage: not built there.
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+# family would add minutes to the asan workflow for no new coverage: not built there. ROTA_BUILD_HARNESS
+# OFF leaves it out too (the ci-dev preset: the ci-nosimd and ci-ndebug stages run it).
+option(ROTA_BUILD_HARNESS "Build and run the verify harness (rota_verify) in the test suite" ON)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize" OR NOT ROTA_BUILD_HARNESS)
   set_target_properties(rota_verify PROPERTIES EXCLUDE_FROM_ALL ON)
   set_tests_properties(verify.harness PROPERTIES DISABLED ON)
 endif()
