@@ -49,24 +49,57 @@ ROTA_KERNEL void cofactor_times(const V (&j)[9], const V* n, V* out) noexcept {
         cross(c1, c2, k) * n[0] + cross(c2, c0, k) * n[1] + cross(c0, c1, k) * n[2];
 }
 
+// x clamped to [lo, hi] (deform_span's clamp; lo and hi are not NaN here).
+template <class V, class T>
+ROTA_KERNEL V clamp_lanes(const V& x, T lo, T hi) noexcept {
+    return select_less(x, V(lo), V(lo), select_less(V(hi), x, V(hi), x));
+}
+
+// The clamp's chain-rule factor: `inside` in [lo, hi] (ends included, lo < hi), `outside` elsewhere.
+template <class V, class T>
+ROTA_KERNEL V in_span_lanes(const V& x, T lo, T hi, const V& inside, const V& outside) noexcept {
+    return lo < hi ? select_less(x, V(lo), outside, select_less(V(hi), x, outside, inside)) : outside;
+}
+
+// sin theta = 2 sh ch and cos theta - 1 = -2 sh^2 from sh, ch of theta / 2 (no cancellation near 0).
+template <class V>
+ROTA_KERNEL void sincos_from_half(const V& half, V& sh, V& s, V& c1) noexcept {
+    using T = typename lane_scalar<V>::type;
+    V ch;
+    sincos_lanes(half, sh, ch);
+    s = V(T(2)) * sh * ch, c1 = V(T(-2)) * sh * sh;
+}
+
+// Twist's angle and taper's scale: a0 + slope s of the clamped axial coordinate (false where a
+// lane's value is beyond +-limit), and its derivative.
+template <class T>
+struct linear_profile_lanes {
+    T a0, slope, lo, hi;
+    template <class V>
+    ROTA_KERNEL bool value(const V& s, T limit, V& v) const noexcept {
+        v = V(a0) + V(slope) * clamp_lanes(s, lo, hi);
+        return lanes_outside(v, -limit, limit) == 0;
+    }
+    template <class V>
+    ROTA_KERNEL V rate(const V& s) const noexcept {
+        return in_span_lanes(s, lo, hi, V(slope), V(T(0)));
+    }
+};
+
 // The local part of one deformer: delta (in local coordinates) and J (rows) at local point l;
 // false where the block must go to the scalar deformer.
 template <class T>
 struct twist_lanes_kernel {
-    T a0, slope, lo, hi;
+    linear_profile_lanes<T> angle;
     template <class V>
     ROTA_KERNEL bool operator()(const V* l, V* delta, V (&j)[9]) const noexcept {
-        const V s_hat = select_less(l[2], V(lo), V(lo), select_less(V(hi), l[2], V(hi), l[2]));
-        const V theta = V(a0) + V(slope) * s_hat;
-        const T limit = sincos_limit<T>;
-        if (lanes_outside(theta, -limit, limit) != 0) return false;
-        V sh, ch;
-        sincos_lanes(theta * V(T(0.5)), sh, ch);
-        const V s = V(T(2)) * sh * ch, c1 = V(T(-2)) * sh * sh, c = V(T(1)) + c1;
+        V theta;
+        if (!angle.value(l[2], sincos_limit<T>, theta)) return false;
+        V sh, s, c1;
+        sincos_from_half(theta * V(T(0.5)), sh, s, c1);
+        const V c = V(T(1)) + c1;
         delta[0] = l[0] * c1 - l[1] * s, delta[1] = l[0] * s + l[1] * c1, delta[2] = V(T(0));
-        // t' = slope inside [lo, hi] (ends included, lo < hi), 0 outside
-        const V rate =
-            lo < hi ? select_less(l[2], V(lo), V(T(0)), select_less(V(hi), l[2], V(T(0)), V(slope))) : V(T(0));
+        const V rate = angle.rate(l[2]);
         j[0] = c, j[1] = -s, j[2] = -(l[0] * s + l[1] * c) * rate;
         j[3] = s, j[4] = c, j[5] = (l[0] * c - l[1] * s) * rate;
         j[6] = V(T(0)), j[7] = V(T(0)), j[8] = V(T(1));
@@ -75,17 +108,14 @@ struct twist_lanes_kernel {
 };
 template <class T>
 struct taper_lanes_kernel {
-    T a0, slope, lo, hi;
+    linear_profile_lanes<T> scale;
     template <class V>
     ROTA_KERNEL bool operator()(const V* l, V* delta, V (&j)[9]) const noexcept {
-        const V s_hat = select_less(l[2], V(lo), V(lo), select_less(V(hi), l[2], V(hi), l[2]));
-        const V r = V(a0) + V(slope) * s_hat;
-        const T big = std::numeric_limits<T>::max();
-        if (lanes_outside(r, -big, big) != 0) return false;
+        V r;
+        if (!scale.value(l[2], std::numeric_limits<T>::max(), r)) return false;
         const V r1 = r - V(T(1));
         delta[0] = l[0] * r1, delta[1] = l[1] * r1, delta[2] = V(T(0));
-        const V rate =
-            lo < hi ? select_less(l[2], V(lo), V(T(0)), select_less(V(hi), l[2], V(T(0)), V(slope))) : V(T(0));
+        const V rate = scale.rate(l[2]);
         j[0] = r, j[1] = V(T(0)), j[2] = rate * l[0];
         j[3] = V(T(0)), j[4] = r, j[5] = rate * l[1];
         j[6] = V(T(0)), j[7] = V(T(0)), j[8] = V(T(1));
@@ -97,20 +127,18 @@ struct bend_lanes_kernel {
     T rate, lo, hi;
     template <class V>
     ROTA_KERNEL bool operator()(const V* l, V* delta, V (&j)[9]) const noexcept {
-        const V y_hat = select_less(l[1], V(lo), V(lo), select_less(V(hi), l[1], V(hi), l[1]));
+        const V y_hat = clamp_lanes(l[1], lo, hi);
         const V e = l[1] - y_hat, theta = V(rate) * y_hat;
         const T limit = sincos_limit<T>;
         if (lanes_outside(theta, -limit, limit) != 0) return false;
         const V half = theta * V(T(0.5));
-        V sh, ch;
-        sincos_lanes(half, sh, ch);
-        const V s = V(T(2)) * sh * ch, c1 = V(T(-2)) * sh * sh, c = V(T(1)) + c1;
+        V sh, s, c1;
+        sincos_from_half(half, sh, s, c1);
+        const V c = V(T(1)) + c1;
         const V dy = y_hat * (sinc_from(s, theta) - V(T(1))) - s * l[2] + c1 * e;
         const V dz = y_hat * sh * sinc_from(sh, half) + c1 * l[2] + s * e;
         delta[0] = V(T(0)), delta[1] = dy, delta[2] = dz;
-        const V f = lo < hi
-                        ? select_less(l[1], V(lo), V(T(1)), select_less(V(hi), l[1], V(T(1)), V(T(1)) - V(rate) * l[2]))
-                        : V(T(1));
+        const V f = in_span_lanes(l[1], lo, hi, V(T(1)) - V(rate) * l[2], V(T(1)));
         j[0] = V(T(1)), j[1] = V(T(0)), j[2] = V(T(0));
         j[3] = V(T(0)), j[4] = c * f, j[5] = -s;
         j[6] = V(T(0)), j[7] = s * f, j[8] = c;
@@ -130,10 +158,6 @@ struct batch_deform_op {
     Kernel kernel;
     deform_frame<T> frame;
     vec3<T> origin;
-    template <class V>
-    ROTA_FUNC const batch_deform_op& prepare() const noexcept {
-        return *this;
-    }
     // Normals only: the normals go to x (the only output).
     template <class V>
     ROTA_KERNEL bool lanes(const V* p, const V* n, V* x, V* y) const noexcept {
@@ -180,28 +204,25 @@ template <class D>
 struct deform_kernel_of {
     static constexpr bool exists = false;
 };
-template <class T>
-struct deform_kernel_of<twist<T, linear_profile<T>>> {
+// Twist and taper: the linear profile d.*Profile over the span, in the axis's cross-section frame.
+template <class D, class Kernel, linear_profile<typename D::value_type> D::*Profile>
+struct linear_profile_kernel_of {
+    using T = typename D::value_type;
     static constexpr bool exists = true;
-    static ROTA_FUNC twist_lanes_kernel<T> kernel(const twist<T, linear_profile<T>>& d) noexcept {
+    static ROTA_FUNC Kernel kernel(const D& d) noexcept {
         const deform_span<T> span = make_deform_span(d.lo, d.hi);
-        return {d.angle.at_origin, d.angle.slope, span.lo, span.hi};
+        return {{(d.*Profile).at_origin, (d.*Profile).slope, span.lo, span.hi}};
     }
-    static ROTA_FUNC deform_frame<T> frame(const twist<T, linear_profile<T>>& d) noexcept {
-        return cross_section_frame<T>(d.axis);
-    }
+    static ROTA_FUNC deform_frame<T> frame(const D& d) noexcept { return cross_section_frame<T>(d.axis); }
 };
 template <class T>
-struct deform_kernel_of<taper<T, linear_profile<T>>> {
-    static constexpr bool exists = true;
-    static ROTA_FUNC taper_lanes_kernel<T> kernel(const taper<T, linear_profile<T>>& d) noexcept {
-        const deform_span<T> span = make_deform_span(d.lo, d.hi);
-        return {d.scale.at_origin, d.scale.slope, span.lo, span.hi};
-    }
-    static ROTA_FUNC deform_frame<T> frame(const taper<T, linear_profile<T>>& d) noexcept {
-        return cross_section_frame<T>(d.axis);
-    }
-};
+struct deform_kernel_of<twist<T, linear_profile<T>>>
+    : linear_profile_kernel_of<twist<T, linear_profile<T>>, twist_lanes_kernel<T>,
+                               &twist<T, linear_profile<T>>::angle> {};
+template <class T>
+struct deform_kernel_of<taper<T, linear_profile<T>>>
+    : linear_profile_kernel_of<taper<T, linear_profile<T>>, taper_lanes_kernel<T>,
+                               &taper<T, linear_profile<T>>::scale> {};
 template <class T>
 struct deform_kernel_of<bend<T>> {
     static constexpr bool exists = true;

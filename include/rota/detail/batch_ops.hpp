@@ -4,8 +4,8 @@
 //   - an operation reads up to two arrays of records (quaternions, vectors: A and B values per
 //     element) and writes up to two (X and Y values); `lanes` computes a register's worth of
 //     elements from one register per field (on `prepare<V>()`'s copy of the operation, its
-//     constants broadcast into registers once per call), `scalar` one element with the scalar
-//     function;
+//     constants broadcast into registers once per call, where it has a prepare), `scalar` one
+//     element with the scalar function;
 //   - at a level with registers for T (simd.hpp), N records per register are transposed into
 //     fields (simd_lanes.hpp's load_fields), computed, and transposed back; a partial last block
 //     goes through padded copies, so every element is computed by the same code wherever it sits;
@@ -54,6 +54,16 @@ ROTA_KERNEL void batch_ops_block(const Op& op, const P& prepared, const T* a, co
     }
 }
 
+// op.prepare<V>() where the operation has constants to broadcast, else the operation itself.
+template <class V, class Op>
+ROTA_KERNEL auto prepared_for(const Op& op, int) noexcept -> decltype(op.template prepare<V>()) {
+    return op.template prepare<V>();
+}
+template <class V, class Op>
+ROTA_KERNEL const Op& prepared_for(const Op& op, long) noexcept {
+    return op;
+}
+
 template <batch_level L, class Op, class T>
 ROTA_KERNEL void batch_ops_at(const Op& op, const T* a, const T* b, T* x, T* y, std::size_t n) noexcept {
     constexpr std::size_t A = Op::a_values, B = Op::b_values, X = Op::x_values, Y = Op::y_values;
@@ -62,7 +72,7 @@ ROTA_KERNEL void batch_ops_at(const Op& op, const T* a, const T* b, T* x, T* y, 
     if constexpr (N >= 2 && ROTA_SIMD_VECTORS) {
         using V = vlanes<T, N>;
         // The operation's constants broadcast into registers once, in a local (out cannot alias it).
-        const auto prepared = op.template prepare<V>();
+        const auto prepared = prepared_for<V>(op, 0);
         for (; i + N <= n; i += N) batch_ops_block<Op, V>(op, prepared, a + i * A, b + i * B, x + i * X, y + i * Y);
         if (i < n) {  // the last elements through padded copies (the missing ones repeat element i)
             const std::size_t count = n - i;
@@ -111,10 +121,6 @@ ROTA_FUNC T* values(mat3<T>* m) noexcept {
 template <class T>
 struct batch_rotate_each {
     static constexpr std::size_t a_values = 4, b_values = 3, x_values = 3, y_values = 0;
-    template <class V>
-    ROTA_FUNC batch_rotate_each prepare() const noexcept {
-        return *this;
-    }
     template <class V>
     ROTA_KERNEL bool lanes(const V* q, const V* v, V* r, V*) const noexcept {
         const V tx = V(T(2)) * (q[1] * v[2] - q[2] * v[1]);
@@ -210,10 +216,6 @@ template <class T>
 struct batch_quat_to_mat3 {
     static constexpr std::size_t a_values = 4, b_values = 0, x_values = 9, y_values = 0;
     template <class V>
-    ROTA_FUNC batch_quat_to_mat3 prepare() const noexcept {
-        return *this;
-    }
-    template <class V>
     ROTA_KERNEL bool lanes(const V* q, const V*, V* e, V*) const noexcept {
         const V n2 = q[0] * q[0] + q[1] * q[1] + (q[2] * q[2] + q[3] * q[3]);
         if (lanes_outside(n2, std::numeric_limits<T>::min(), std::numeric_limits<T>::max()) != 0) return false;
@@ -243,35 +245,19 @@ struct batch_euler_to_quat {
     euler_frame f;
     euler_order order;
     template <class V>
-    ROTA_FUNC batch_euler_to_quat prepare() const noexcept {
-        return *this;
-    }
-    template <class V>
     ROTA_KERNEL bool lanes(const V* angles, const V*, V* q, V*) const noexcept {
         const T limit = sincos_limit<T>;
         if ((lanes_outside(angles[0], -limit, limit) | lanes_outside(angles[1], -limit, limit) |
              lanes_outside(angles[2], -limit, limit)) != 0)
             return false;
-        const V half = V(T(0.5));
-        const V alpha = (f.intrinsic ? angles[0] : angles[2]) * half, beta = angles[1] * half;
-        const V gamma = (f.intrinsic ? angles[2] : angles[0]) * (f.odd && !f.proper ? -half : half);
+        V alpha, beta, gamma;  // the half angles, as in to_quat
+        euler_to_product(f, angles[0], angles[1], angles[2], V(T(0.5)), alpha, beta, gamma);
         V ca, sa, cb, sb, cc, sc;
         sincos_lanes(alpha, sa, ca);
         sincos_lanes(beta, sb, cb);
         sincos_lanes(gamma, sc, cc);
         V v[3], w;
-        if (f.proper) {
-            w = cb * (ca * cc - sa * sc);
-            v[0] = cb * (ca * sc + sa * cc);
-            v[1] = sb * (ca * cc + sa * sc);
-            v[2] = sb * (sa * cc - ca * sc);
-        } else {
-            w = ca * cb * cc - sa * sb * sc;
-            v[0] = sa * cb * cc + ca * sb * sc;
-            v[1] = ca * sb * cc - sa * cb * sc;
-            v[2] = ca * cb * sc + sa * sb * cc;
-        }
-        if (f.odd) v[2] = -v[2];
+        euler_product_quat(f, ca, sa, cb, sb, cc, sc, v, w);
         ROTA_UNROLL for (std::size_t n = 0; n < 3; ++n) q[static_cast<std::size_t>(f.axis[n])] = v[n];
         q[3] = w;
         return true;

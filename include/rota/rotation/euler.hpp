@@ -331,6 +331,38 @@ ROTA_FUNC euler_result<T> euler_nan() noexcept {
     return {all_nan<vec3<T>>(), false};
 }
 
+// (a0, a1, a2) -> (alpha, beta, gamma) of the product form, times `scale` (batch to_quat: 1/2,
+// the half angles); a Tait-Bryan gamma becomes s gamma (R_k(gamma) = R_z(s gamma) in the frame; a
+// proper order's last factor is R_i, unchanged). Over a scalar or a register of lanes.
+template <class S>
+ROTA_KERNEL void euler_to_product(const euler_frame& f, const S& a0, const S& a1, const S& a2, const S& scale, S& alpha,
+                                  S& beta, S& gamma) noexcept {
+    alpha = (f.intrinsic ? a0 : a2) * scale, beta = a1 * scale;
+    gamma = (f.intrinsic ? a2 : a0) * (f.odd && !f.proper ? -scale : scale);
+}
+
+// q_i(alpha) q_j(beta) q_k(gamma) from the half angles' cosines and sines: w and the components v
+// along (e_i, e_j, e_k). Over a scalar or a register of lanes (batch to_quat).
+template <class S>
+ROTA_KERNEL void euler_product_quat(const euler_frame& f, const S& ca, const S& sa, const S& cb, const S& sb,
+                                    const S& cc, const S& sc, S (&v)[3], S& w) noexcept {
+    if (f.proper) {
+        // (ca + sa i)(cb + sb j)(cc + sc i) = cb cos((a+g)/2) + cb sin((a+g)/2) i
+        //                                   + sb cos((a-g)/2) j + sb sin((a-g)/2) k.
+        w = cb * (ca * cc - sa * sc);
+        v[0] = cb * (ca * sc + sa * cc);
+        v[1] = sb * (ca * cc + sa * sc);
+        v[2] = sb * (sa * cc - ca * sc);
+    } else {
+        // (ca + sa i)(cb + sb j)(cc + sc k).
+        w = ca * cb * cc - sa * sb * sc;
+        v[0] = sa * cb * cc + ca * sb * sc;
+        v[1] = ca * sb * cc - sa * cb * sc;
+        v[2] = ca * cb * sc + sa * sb * cc;
+    }
+    if (f.odd) v[2] = -v[2];  // the component along e_k = -(the one along s e_k)
+}
+
 // (alpha, beta, gamma) of the product form -> (a0, a1, a2).
 template <class T>
 ROTA_FUNC euler_result<T> euler_from_product(const euler_frame& f, T alpha, T beta, T gamma, bool lock) noexcept {
@@ -346,8 +378,8 @@ template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const vec3<T>& angles, euler_order order) noexcept {
     if (!is_finite(angles)) return detail::all_nan<mat3<T>>();
     const detail::euler_frame f = detail::euler_frame_of(order);
-    const T alpha = f.intrinsic ? angles.x : angles.z, beta = angles.y;
-    const T gamma = (f.intrinsic ? angles.z : angles.x) * (f.odd && !f.proper ? T(-1) : T(1));
+    T alpha, beta, gamma;
+    detail::euler_to_product(f, angles.x, angles.y, angles.z, T(1), alpha, beta, gamma);
     const T ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
     const T cc = std::cos(gamma), sc = std::sin(gamma);
     mat3<T> n;
@@ -379,26 +411,12 @@ template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> to_quat(const vec3<T>& angles, euler_order order) noexcept {
     if (!is_finite(angles)) return detail::all_nan<quat<T>>();
     const detail::euler_frame f = detail::euler_frame_of(order);
-    const T alpha = f.intrinsic ? angles.x : angles.z, beta = angles.y;
-    const T gamma = (f.intrinsic ? angles.z : angles.x) * (f.odd && !f.proper ? T(-1) : T(1));
+    T alpha, beta, gamma;
+    detail::euler_to_product(f, angles.x, angles.y, angles.z, T(1), alpha, beta, gamma);
     const T ca = std::cos(alpha / 2), sa = std::sin(alpha / 2), cb = std::cos(beta / 2), sb = std::sin(beta / 2);
     const T cc = std::cos(gamma / 2), sc = std::sin(gamma / 2);
     T v[3], w;
-    if (f.proper) {
-        // (ca + sa i)(cb + sb j)(cc + sc i) = cb cos((a+g)/2) + cb sin((a+g)/2) i
-        //                                   + sb cos((a-g)/2) j + sb sin((a-g)/2) k.
-        w = cb * (ca * cc - sa * sc);
-        v[0] = cb * (ca * sc + sa * cc);
-        v[1] = sb * (ca * cc + sa * sc);
-        v[2] = sb * (sa * cc - ca * sc);
-    } else {
-        // (ca + sa i)(cb + sb j)(cc + sc k).
-        w = ca * cb * cc - sa * sb * sc;
-        v[0] = sa * cb * cc + ca * sb * sc;
-        v[1] = ca * sb * cc - sa * cb * sc;
-        v[2] = ca * cb * sc + sa * sb * cc;
-    }
-    if (f.odd) v[2] = -v[2];  // the component along e_k = -(the one along s e_k)
+    detail::euler_product_quat(f, ca, sa, cb, sb, cc, sc, v, w);
     quat<T> q;
     q.w = w;
     for (int n = 0; n < 3; ++n) {

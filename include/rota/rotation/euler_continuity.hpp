@@ -86,6 +86,17 @@ template <class T>
     return squared_distance(second, previous) < squared_distance(first, previous) ? second : first;
 }
 
+// to_euler(r, order) (r a matrix or quaternion) continued from `previous`, with the lock that
+// to_euler decided.
+template <class R, class T>
+[[nodiscard]] ROTA_FUNC euler_result<T> to_euler_continued(const R& r, euler_order order,
+                                                           const vec3<T>& previous) noexcept {
+    euler_result<T> e = rota::to_euler(r, order);
+    e.angles = compatible(e.angles, previous, order, e.gimbal_lock);
+    if (!is_finite(e.angles)) e.gimbal_lock = false;
+    return e;
+}
+
 }  // namespace detail
 
 // The angle triple of the same rotation as `angles` (in `order`) nearest to `previous`: the 2 pi
@@ -107,20 +118,14 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler(const mat3<T>& r, euler_order order,
                                                  const vec3<T>& previous) noexcept {
-    euler_result<T> e = to_euler(r, order);
-    e.angles = detail::compatible(e.angles, previous, order, e.gimbal_lock);
-    if (!is_finite(e.angles)) e.gimbal_lock = false;
-    return e;
+    return detail::to_euler_continued(r, order, previous);
 }
 
 // The same for a quaternion (q need not be unit; q and -q give the same angles).
 template <class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler(const quat<T>& q, euler_order order,
                                                  const vec3<T>& previous) noexcept {
-    euler_result<T> e = to_euler(q, order);
-    e.angles = detail::compatible(e.angles, previous, order, e.gimbal_lock);
-    if (!is_finite(e.angles)) e.gimbal_lock = false;
-    return e;
+    return detail::to_euler_continued(q, order, previous);
 }
 
 // An Euler filter over a sequence of n frames of angles in `order` (an exported animation curve):
