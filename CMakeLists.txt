@@ -24,7 +24,15 @@ include(GNUInstallDirs)
 # ---- the library: one INTERFACE target, nothing but include paths and C++17 ----------------------
 add_library(rota INTERFACE)
 add_library(rota::rota ALIAS rota)
-target_include_directories(rota INTERFACE
+# For consumers the include directory is a system one: rota's headers do not add to their warnings
+# (imported targets, from find_package, are system anyway). rota's own tests, examples and tools
+# (rota is the top-level project) see every warning of the headers.
+if(PROJECT_IS_TOP_LEVEL)
+  set(rota_system_include "")
+else()
+  set(rota_system_include SYSTEM)
+endif()
+target_include_directories(rota ${rota_system_include} INTERFACE
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_compile_features(rota INTERFACE cxx_std_17)

@@ -20,3 +20,10 @@ export(EXPORT rotaTargets NAMESPACE rota:: FILE "${PROJECT_BINARY_DIR}/rotaTarge
 
 configure_file(cmake/rota.pc.in "${PROJECT_BINARY_DIR}/rota.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/rota.pc" DESTINATION "${CMAKE_INSTALL_DATADIR}/pkgconfig")
+# pkg-config searches <prefix>/share/pkgconfig by itself only for the prefixes /usr and /usr/local:
+# say what any other prefix needs.
+install(CODE "
+  set(rota_pc_dir \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/pkgconfig\")
+  if(NOT CMAKE_INSTALL_PREFIX MATCHES \"^/usr(/local)?/?$\")
+    message(STATUS \"rota: for pkg-config, export PKG_CONFIG_PATH=\${rota_pc_dir}\")
+  endif()")

@@ -4,8 +4,10 @@
 1. Every relative link in README.md and docs/*.md -- [text](target), [label]: target, <img src="...">
    -- names a file or folder of the repository, and a #anchor into a Markdown file names one of its
    headings (GitHub's anchors: lower case, punctuation dropped, spaces to hyphens), and every header
-   they name (`<rota/view/camera.hpp>`, `rota/core/vec.hpp`) is in include/.
-2. No tracked file (git ls-files; the working tree's contents) mentions files that are not in the
+   they name (`<rota/view/camera.hpp>`, `rota/core/vec.hpp`) is in include/, and every repository
+   path they quote (`tests/rotation/test_matrix.cpp`, `scripts/demo`) exists.
+2. README.md names every macro that include/rota/config.hpp defines (its "Configuration macros").
+3. No tracked file (git ls-files; the working tree's contents) mentions files that are not in the
    repository: the private design notes and formula sheet and the lecture's reference folder that
    earlier comments cited. CHANGELOG.md (which records their removal) and this script are not searched.
 
@@ -101,6 +103,32 @@ def check_headers(problems):
     return count
 
 
+PATH_IN_CODE = re.compile(r"`((?:tests|include|docs|scripts|apps|examples|cmake|bench)/[\w./-]*\w)`")
+
+
+def check_paths(problems):
+    count = 0
+    for page in ["README.md"] + sorted("docs/" + f for f in os.listdir(os.path.join(ROOT, "docs")) if f.endswith(".md")):
+        for number, line in enumerate(open(os.path.join(ROOT, page), encoding="utf-8"), 1):
+            for path in PATH_IN_CODE.findall(line):
+                if "*" in path or "<" in path:
+                    continue
+                count += 1
+                if not os.path.exists(os.path.join(ROOT, path)):
+                    problems.append(f"{page}:{number}: quotes the path {path}, which is not in the repository")
+    return count
+
+
+def check_macros(problems):
+    config = open(os.path.join(ROOT, "include", "rota", "config.hpp"), encoding="utf-8").read()
+    readme = open(os.path.join(ROOT, "README.md"), encoding="utf-8").read()
+    macros = sorted(set(re.findall(r"^\s*#\s*define\s+(ROTA_\w+)", config, re.M)))
+    for m in macros:
+        if not re.search(r"\b" + m + r"\b", readme):
+            problems.append(f"README.md: does not name {m}, which include/rota/config.hpp defines")
+    return len(macros)
+
+
 def tracked_files():
     try:
         out = subprocess.run(["git", "-C", ROOT, "ls-files", "-z"], check=True, capture_output=True).stdout
@@ -135,10 +163,13 @@ def main():
     problems = []
     n_links = check_links(problems)
     n_headers = check_headers(problems)
+    n_paths = check_paths(problems)
+    n_macros = check_macros(problems)
     n_files = check_mentions(problems)
     for p in problems:
         print(p)
-    print(f"docs.links: {n_links} relative links and {n_headers} header names in README.md and docs/*.md, "
+    print(f"docs.links: {n_links} relative links, {n_headers} header names and {n_paths} quoted paths in README.md "
+          f"and docs/*.md, {n_macros} config.hpp macros in README.md, "
           f"{n_files} tracked files searched "
           f"for {', '.join(FORBIDDEN)}: {len(problems)} problem(s)")
     return 1 if problems else 0

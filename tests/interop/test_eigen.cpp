@@ -68,3 +68,41 @@ TEST_CASE_TEMPLATE("converted values mean the same transform", T, float, double)
     iso.translate(Eigen::Matrix<T, 3, 1>(1, 2, 3));
     CHECK(from_eigen(iso) == m);
 }
+
+static_assert(std::is_same_v<decltype(from_eigen(Eigen::Matrix4d{}.block<3, 3>(0, 0))), mat3d>);
+static_assert(std::is_same_v<decltype(from_eigen(Eigen::Matrix4f{}.col(3).head<3>())), vec3f>);
+static_assert(std::is_same_v<decltype(from_eigen(Eigen::Vector3d{}.transpose())), vec3d>);
+static_assert(std::is_same_v<decltype(from_eigen(Eigen::Vector2f{} + Eigen::Vector2f{})), vec2f>);
+static_assert(std::is_same_v<decltype(from_eigen(Eigen::Matrix4d{} * Eigen::Matrix4d{})), mat4d>);
+
+TEST_CASE_TEMPLATE("from_eigen takes blocks, maps, transposes and expressions, element by element", T, float, double) {
+    using M4 = Eigen::Matrix<T, 4, 4>;
+    using V3 = Eigen::Matrix<T, 3, 1>;
+    rng g(0xe18);
+    for (int n = 0; n < 1000; ++n) {
+        const mat4<T> m4 = g.mat4_in(T(-1), T(1));
+        const M4 e = to_eigen(m4);
+        // The upper-left 3x3 block is the linear part, the last column's head the translation.
+        CHECK(from_eigen(e.template block<3, 3>(0, 0)) == linear_part(m4));
+        CHECK(from_eigen(e.template topLeftCorner<3, 3>()) == linear_part(m4));
+        CHECK(from_eigen(e.col(3).template head<3>()) == translation_part(m4));
+        CHECK(from_eigen(e.col(2)) == m4.col[2]);
+        CHECK(from_eigen(e.row(1)) == vec4<T>{m4(1, 0), m4(1, 1), m4(1, 2), m4(1, 3)});
+        CHECK(from_eigen(e.transpose()) == transpose(m4));
+        // A block of a row-major matrix, and a Map of column-major memory.
+        const Eigen::Matrix<T, 4, 4, Eigen::RowMajor> row_major = e;
+        CHECK(from_eigen(row_major.template block<3, 3>(1, 1)) ==
+              from_eigen(Eigen::Matrix<T, 3, 3>(e.template block<3, 3>(1, 1))));
+        T memory[16];
+        for (int i = 0; i < 16; ++i) memory[i] = e(i % 4, i / 4);
+        CHECK(from_eigen(Eigen::Map<const M4>(memory)) == m4);
+        // Expressions are evaluated (once) as Eigen would evaluate them.
+        const vec3<T> a = g.vec3_in(T(-1), T(1)), b = g.vec3_in(T(-1), T(1));
+        const V3 sum = to_eigen(a) + to_eigen(b), scaled = T(2) * to_eigen(a);
+        CHECK(from_eigen(to_eigen(a) + to_eigen(b)) == from_eigen(sum));
+        CHECK(from_eigen(T(2) * to_eigen(a)) == from_eigen(scaled));
+        const M4 product = e * e;
+        CHECK(from_eigen(e * e) == from_eigen(product));
+        CHECK(approx_equal(from_eigen(e * e), m4 * m4, 16 * epsilon<T>));
+    }
+}

@@ -3,7 +3,8 @@
 #   - by FetchContent from this source tree (SOURCE_DIR: no network),
 #   - by find_package on the build tree (the exported rotaTargets.cmake),
 #   - by find_package on an install tree (cmake --install into a scratch prefix),
-#   - and by pkg-config on that install tree.
+#   - by pkg-config on that install tree,
+#   - and by the README's own commands and CMake lines (readme.cmake).
 set(consumer_source "${CMAKE_CURRENT_LIST_DIR}/consumer")
 set(package_binary "${CMAKE_BINARY_DIR}/package-tests")
 set(consumer_options
@@ -37,3 +38,9 @@ add_test(NAME package.pkg_config
     "-DOUTPUT=${package_binary}/pkg_config_consumer" "-DCXX=${CMAKE_CXX_COMPILER}"
     -P "${CMAKE_CURRENT_LIST_DIR}/pkg_config.cmake")
 set_tests_properties(package.pkg_config PROPERTIES FIXTURES_REQUIRED rota_installed)
+
+# The README's own lines: the header-only install, pkg-config, and the three CMake ways as printed.
+add_test(NAME package.readme
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE=${PROJECT_SOURCE_DIR}" "-DWORK=${package_binary}/readme"
+    "-DCXX=${CMAKE_CXX_COMPILER}" "-DMAIN=${consumer_source}/main.cpp" "-DGENERATOR=${CMAKE_GENERATOR}"
+    -P "${CMAKE_CURRENT_LIST_DIR}/readme.cmake")

@@ -75,7 +75,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat2<T> inverse(const mat2<T>& m) noexcept {
     const T det = determinant(m);
-    if (det == T(0) || !detail::is_finite(det)) return detail::all_nan<mat2<T>>();
+    if (detail::exactly_equal(det, T(0)) || !detail::is_finite(det)) return detail::all_nan<mat2<T>>();
     return adjugate(m) / det;
 }
 

@@ -132,7 +132,8 @@ template <class T>
     if (q.w < T(0)) return -q;
     if (detail::is_nan(q.w)) return q;
     // w is +0 or -0: the sign of the vector part decides; w comes out as +0.
-    const bool flip = q.x != T(0) ? q.x < T(0) : (q.y != T(0) ? q.y < T(0) : q.z < T(0));
+    const bool flip =
+        !detail::exactly_equal(q.x, T(0)) ? q.x < T(0) : (!detail::exactly_equal(q.y, T(0)) ? q.y < T(0) : q.z < T(0));
     return flip ? quat<T>{-q.x, -q.y, -q.z, T(0)} : quat<T>{q.x, q.y, q.z, T(0)};
 }
 
@@ -207,7 +208,7 @@ template <class T>
     const T n2 = dot(q, q);
     if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return T(0.5) * std::log(n2);
     const T largest = max_abs_component(q, indices<quat<T>>{});
-    if (largest == T(0)) return -detail::infinity<T>;
+    if (detail::exactly_equal(largest, T(0))) return -detail::infinity<T>;
     const quat<T> scaled = q / largest;
     return std::log(largest) + T(0.5) * std::log(dot(scaled, scaled));
 }
@@ -230,7 +231,7 @@ template <class T>
 // x * s, except that a zero x stays zero when s is infinite (exp((0, +inf)) is (0, 0, 0, +inf)).
 template <class T>
 [[nodiscard]] ROTA_FUNC T scale_keeping_zero(T x, T s) noexcept {
-    return x == T(0) ? x : x * s;
+    return detail::exactly_equal(x, T(0)) ? x : x * s;
 }
 
 }  // namespace detail
@@ -301,7 +302,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> pow(const quat<T>& q, T t) noexcept {
     if (!is_finite(q) || !detail::is_finite(t)) return detail::all_nan<quat<T>>();
-    if (t == T(0)) return {};
+    if (detail::exactly_equal(t, T(0))) return {};
     const quat<T> lt = log(q) * t;
     if (is_finite(vector_part(lt))) return exp(lt);
     return exp(quat<T>{T(0), T(0), T(0), lt.w});

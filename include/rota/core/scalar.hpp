@@ -58,19 +58,35 @@ template <class T>
 }
 }  // namespace float_bits
 
+// a == b, where an exact comparison is meant (a sentinel such as 0 or 1, a result compared with an
+// input it may have passed through unchanged): the same result as ==, without the -Wfloat-equal
+// warning a consumer may have enabled (rota's headers are clean under it). Every exact comparison
+// of floating-point values in the headers goes through it.
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr bool exactly_equal(T a, T b) noexcept {
+#if defined(__GNUC__) && !defined(__CUDACC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wfloat-equal"
+#endif
+    return a == b;
+#if defined(__GNUC__) && !defined(__CUDACC__)
+#pragma GCC diagnostic pop
+#endif
+}
+
 template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool is_nan(T x) noexcept {
     if constexpr (float_bits::bit_testable<T>)
         return float_bits::classify(x) == 2;
     else
-        return x != x;
+        return !exactly_equal(x, x);
 }
 template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool is_finite(T x) noexcept {
     if constexpr (float_bits::bit_testable<T>)
         return float_bits::classify(x) == 0;
     else
-        return x - x == T(0);
+        return exactly_equal(x - x, T(0));
 }
 
 // sqrt(epsilon<T>) as a constant: the scale of rota's precondition tolerances (2 sqrt(epsilon) on

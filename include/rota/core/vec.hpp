@@ -242,7 +242,7 @@ ROTA_FUNC constexpr V& operator/=(V& a, typename V::value_type s) noexcept {
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool operator==(const V& a, const V& b) noexcept {
     return detail::all_of(
-        a, b, [](auto p, auto q) { return p == q; }, detail::indices<V>{});
+        a, b, [](auto p, auto q) { return detail::exactly_equal(p, q); }, detail::indices<V>{});
 }
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool operator!=(const V& a, const V& b) noexcept {
@@ -341,7 +341,7 @@ template <class V>
     if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return std::sqrt(n2);
     if (is_nan(n2)) return n2;
     const T largest = max_abs_component(a, indices<V>{});
-    if (largest == T(0) || largest > detail::max_finite<T>) return largest;
+    if (detail::exactly_equal(largest, T(0)) || largest > detail::max_finite<T>) return largest;
     const V scaled = a / largest;
     return largest * std::sqrt(dot(scaled, scaled));
 }
@@ -378,7 +378,7 @@ template <class V>
     using T = typename V::value_type;
     if (detail::is_nan(dot(a, a))) return detail::all_nan<V>();
     const T largest = detail::max_abs_component(a, detail::indices<V>{});
-    if (largest == T(0)) return detail::zero<V>();
+    if (detail::exactly_equal(largest, T(0))) return detail::zero<V>();
     if (largest > detail::max_finite<T>) return detail::all_nan<V>();
     const V scaled = a / largest;  // the largest component is now +-1: its square neither under- nor overflows
     return scaled / std::sqrt(dot(scaled, scaled));

@@ -53,7 +53,7 @@ template <class T>
     const vec3<T> q = v / sigma;  // components overflow to infinity only far outside any falloff
     const T d2 = dot(v, v), s2 = sigma * sigma;
     constexpr T lo = detail::min_normal<T>, hi = detail::max_finite<T>;
-    const bool normal = s2 >= lo && s2 <= hi && (d2 == T(0) || (d2 >= lo && d2 <= hi));
+    const bool normal = s2 >= lo && s2 <= hi && (detail::exactly_equal(d2, T(0)) || (d2 >= lo && d2 <= hi));
     const T x2 = normal ? d2 / s2 : dot(q, q);  // +inf far outside, which every shape maps to weight 0
     switch (shape) {
         case falloff::smooth: {
@@ -71,7 +71,7 @@ template <class T>
         case falloff::gaussian:
         default: {
             const T w = std::exp(-x2);
-            if (w == T(0)) return {T(0), {}};
+            if (detail::exactly_equal(w, T(0))) return {T(0), {}};
             return {w, q * (T(-2) * w)};
         }
     }
@@ -87,7 +87,9 @@ template <class T>
         const T ratio = a[r] / sigma;
         for (std::size_t c = 0; c < 3; ++c) {
             const T g = wg.sigma_grad[c];
-            m(r, c) = a[r] == T(0) || g == T(0) ? T(0) : (is_finite(ratio) ? ratio * g : (a[r] * g) / sigma);
+            m(r, c) = detail::exactly_equal(a[r], T(0)) || detail::exactly_equal(g, T(0))
+                          ? T(0)
+                          : (is_finite(ratio) ? ratio * g : (a[r] * g) / sigma);
         }
     }
     return m;
@@ -185,7 +187,8 @@ struct local_rotate {
         const vec3<T> v = p - center;
         const vec3<T> a = normalize(axis);
         const T phi = angle * weight(p);
-        if (phi == T(0)) return p;  // outside the support (or angle 0): exactly p, even where |v| overflows
+        if (detail::exactly_equal(phi, T(0)))
+            return p;  // outside the support (or angle 0): exactly p, even where |v| overflows
         const T sh = std::sin(phi / 2);
         const vec3<T> av = cross(a, v);
         // (R - I) v = sin(phi) a x v + (1 - cos phi) a x (a x v)   (Rodrigues)

@@ -7,11 +7,14 @@
 // (w, x, y, z) while it stores (x, y, z, w): Eigen::Quaterniond(1, 0, 0, 0) is the identity,
 // rota::quatd{1, 0, 0, 0} is a half-turn about x. These functions never use that constructor.
 // Both libraries use column vectors and the Hamilton product, so a converted value means the same
-// transform. Any Eigen storage order is accepted (coefficients are read with operator()).
+// transform. Any Eigen storage order is accepted (coefficients are read with operator()), and
+// from_eigen takes blocks, maps and expressions as well as matrices.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
+#include <type_traits>
 
 #include "../core/mat.hpp"
 #include "../core/quat.hpp"
@@ -55,35 +58,37 @@ template <class T>
     return e;
 }
 
-template <class T, int Options, int MaxRows, int MaxCols>
-[[nodiscard]] ROTA_FUNC vec2<T> from_eigen(const Eigen::Matrix<T, 2, 1, Options, MaxRows, MaxCols>& e) noexcept {
-    return {e(0), e(1)};
-}
-template <class T, int Options, int MaxRows, int MaxCols>
-[[nodiscard]] ROTA_FUNC vec3<T> from_eigen(const Eigen::Matrix<T, 3, 1, Options, MaxRows, MaxCols>& e) noexcept {
-    return {e(0), e(1), e(2)};
-}
-template <class T, int Options, int MaxRows, int MaxCols>
-[[nodiscard]] ROTA_FUNC vec4<T> from_eigen(const Eigen::Matrix<T, 4, 1, Options, MaxRows, MaxCols>& e) noexcept {
-    return {e(0), e(1), e(2), e(3)};
-}
 template <class Derived>
 [[nodiscard]] ROTA_FUNC quat<typename Derived::Scalar> from_eigen(const Eigen::QuaternionBase<Derived>& e) noexcept {
     return {e.x(), e.y(), e.z(), e.w()};
 }
-template <class T, int Options, int MaxRows, int MaxCols>
-[[nodiscard]] ROTA_FUNC mat3<T> from_eigen(const Eigen::Matrix<T, 3, 3, Options, MaxRows, MaxCols>& e) noexcept {
-    mat3<T> m;
-    for (Eigen::Index c = 0; c < 3; ++c)
-        for (Eigen::Index r = 0; r < 3; ++r) m(std::size_t(r), std::size_t(c)) = e(r, c);
-    return m;
-}
-template <class T, int Options, int MaxRows, int MaxCols>
-[[nodiscard]] ROTA_FUNC mat4<T> from_eigen(const Eigen::Matrix<T, 4, 4, Options, MaxRows, MaxCols>& e) noexcept {
-    mat4<T> m;
-    for (Eigen::Index c = 0; c < 4; ++c)
-        for (Eigen::Index r = 0; r < 4; ++r) m(std::size_t(r), std::size_t(c)) = e(r, c);
-    return m;
+// Any fixed-size Eigen vector or matrix expression: a Matrix, a Map, a block (m.block<3, 3>(0, 0),
+// m.col(3).head<3>(), v.transpose()) or an expression (a + b, 2 * v, A * B), evaluated once. A 2-,
+// 3- or 4-vector (column or row) gives vec2/3/4, a 3x3 or 4x4 matrix mat3/mat4, element by element
+// (any storage order). Other sizes, and sizes known only at run time (VectorXd, MatrixXd, a
+// block(i, j, 3, 3)), do not compile: give the block its size as template arguments.
+template <class Derived>
+[[nodiscard]] ROTA_FUNC auto from_eigen(const Eigen::MatrixBase<Derived>& e) noexcept {
+    using T = typename Derived::Scalar;
+    constexpr int rows = Derived::RowsAtCompileTime, cols = Derived::ColsAtCompileTime;
+    constexpr bool vector = (rows == 1 || cols == 1) && rows * cols >= 2 && rows * cols <= 4;
+    static_assert(rows != Eigen::Dynamic && cols != Eigen::Dynamic,
+                  "rota::from_eigen: the size must be known at compile time (block<3, 3>(i, j), head<3>())");
+    static_assert(vector || (rows == cols && (rows == 3 || rows == 4)),
+                  "rota::from_eigen: a 2-, 3- or 4-vector, or a 3x3 or 4x4 matrix");
+    const typename Derived::PlainObject p = e;  // evaluates an expression once; copies a block
+    if constexpr (vector && rows * cols == 2) {
+        return vec2<T>{p(0), p(1)};
+    } else if constexpr (vector && rows * cols == 3) {
+        return vec3<T>{p(0), p(1), p(2)};
+    } else if constexpr (vector) {
+        return vec4<T>{p(0), p(1), p(2), p(3)};
+    } else {
+        std::conditional_t<rows == 3, mat3<T>, mat4<T>> m;
+        for (Eigen::Index c = 0; c < cols; ++c)
+            for (Eigen::Index r = 0; r < rows; ++r) m(std::size_t(r), std::size_t(c)) = p(r, c);
+        return m;
+    }
 }
 // Any Eigen::Transform (Isometry, Affine, AffineCompact, Projective) as its 4x4 matrix.
 template <class T, int Mode, int Options>

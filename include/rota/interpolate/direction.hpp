@@ -78,7 +78,7 @@ template <class T>
     ROTA_ASSERT(detail::unit_or_not_finite(u) && detail::unit_or_not_finite(v),
                 "rota::slerp(u, v, t): u or v is not a unit vector");
     if (!is_finite(u) || !is_finite(v) || !detail::is_finite(t)) return detail::all_nan<vec3<T>>();
-    if (t == T(1)) return v;
+    if (detail::exactly_equal(t, T(1))) return v;
     const detail::arc<T> a = detail::arc_between(u, v);
     return detail::along(u, a.e, t * a.angle);
 }
@@ -125,7 +125,7 @@ template <class T>
                 "rota::rotate_towards(from, to, max_angle): from or to is not a unit quaternion");
     if (!is_finite(from) || !is_finite(to) || detail::is_nan(max_angle)) return detail::all_nan<quat<T>>();
     const T theta = angle_between(from, to);
-    if (max_angle >= theta || theta == T(0)) return to;
+    if (max_angle >= theta || detail::exactly_equal(theta, T(0))) return to;
     const T step = max_angle > theta - pi<T> ? max_angle : theta - pi<T>;
     return detail::slerp_unchecked(from, to, step / theta);
 }

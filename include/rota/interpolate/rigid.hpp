@@ -75,8 +75,8 @@ template <class T>
 // handling shear and zero scales separately.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> interpolate_affine(const mat4<T>& m1, const mat4<T>& m2, T t) noexcept {
-    if (t == T(0)) return to_mat4(linear_part(m1), translation_part(m1));
-    if (t == T(1)) return to_mat4(linear_part(m2), translation_part(m2));
+    if (detail::exactly_equal(t, T(0))) return to_mat4(linear_part(m1), translation_part(m1));
+    if (detail::exactly_equal(t, T(1))) return to_mat4(linear_part(m2), translation_part(m2));
     const polar_result<T> a = polar(linear_part(m1)), b = polar(linear_part(m2));
     const mat3<T> stretch = lerp(a.sign * a.stretch, b.sign * b.stretch, t);
     const quat<T> q = slerp(to_quat(a.rotation), to_quat(b.rotation), t);

@@ -181,7 +181,7 @@ template <class T>
             finite = finite && detail::is_finite(m[r][s]);
         }
     if (!finite) return detail::all_nan<quat<T>>();
-    if (size == T(0)) return quat<T>{};
+    if (detail::exactly_equal(size, T(0))) return quat<T>{};
     const detail::sym4_eigen<T> e = detail::symmetric_eigen4(m);
     std::size_t best = 0;
     for (std::size_t i = 1; i < 4; ++i)

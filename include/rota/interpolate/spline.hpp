@@ -138,7 +138,7 @@ private:
             // Before the first or after the last key: constant angular velocity.
             p.key = t <= times_.front() ? 0 : n - 1;
             const T tau = t - times_[p.key];
-            p.theta_is_zero = tau == T(0);
+            p.theta_is_zero = detail::exactly_equal(tau, T(0));
             p.rate = rates_[p.key];
             p.theta = p.rate * tau;
             return p;
@@ -154,7 +154,7 @@ private:
         p.key = lo;
         if (tau <= -sigma) {  // the first half: from t_i
             const vec3<T>& c1 = rates_[lo];
-            p.theta_is_zero = tau == T(0);
+            p.theta_is_zero = detail::exactly_equal(tau, T(0));
             p.theta = ((s.c3 * tau + s.c2) * tau + c1) * tau;
             p.rate = (T(3) * s.c3 * tau + T(2) * s.c2) * tau + c1;
             p.acceleration = T(6) * s.c3 * tau + T(2) * s.c2;

@@ -39,7 +39,7 @@ namespace detail {
 template <class T>
 [[nodiscard]] ROTA_FUNC T nearest_turn(T x, T p) noexcept {
     const T k = std::nearbyint((p - x) / two_pi<T>);
-    return k == T(0) ? x : x + k * two_pi<T>;
+    return detail::exactly_equal(k, T(0)) ? x : x + k * two_pi<T>;
 }
 
 template <class T>

@@ -56,7 +56,7 @@ template <class T>
 // 2 atan2(p, w) on the representative with w >= 0 (w = 0: p >= 0).
 template <class T>
 [[nodiscard]] ROTA_FUNC T signed_twist_angle(T p, T w) noexcept {
-    if (w < T(0) || (w == T(0) && p < T(0))) {
+    if (w < T(0) || (detail::exactly_equal(w, T(0)) && p < T(0))) {
         p = -p;
         w = -w;
     }
@@ -74,14 +74,14 @@ template <class T>
     const T z0 = y0 / e0, z1 = y1 / e1;
     T g = z0 * z0 + z1 * z1 - T(1);
     if (!(g > T(0))) return {y0, y1};  // inside (or NaN)
-    if (y1 == T(0)) return {e0, T(0)};
-    if (y0 == T(0)) return {T(0), e1};
+    if (detail::exactly_equal(y1, T(0))) return {e0, T(0)};
+    if (detail::exactly_equal(y0, T(0))) return {T(0), e1};
     const T r0 = (e0 / e1) * (e0 / e1), n0 = r0 * z0;
     T s0 = z1 - T(1), s1 = std::hypot(n0, z1) - T(1), s = s0;
     constexpr int cap = 2 * (std::numeric_limits<T>::max_exponent + std::numeric_limits<T>::digits);
     for (int i = 0; i < cap; ++i) {
         s = (s0 + s1) / T(2);
-        if (s == s0 || s == s1) break;
+        if (detail::exactly_equal(s, s0) || detail::exactly_equal(s, s1)) break;
         const T ratio0 = n0 / (s + r0), ratio1 = z1 / (s + T(1));
         g = ratio0 * ratio0 + ratio1 * ratio1 - T(1);
         if (g > T(0))
@@ -205,7 +205,8 @@ template <class T>
     const vec3<T> r = to_rotvec(st.swing);
     const T x1 = dot(r, e2), x2 = -dot(r, e1);
     const vec2<T> y = detail::nearest_in_ellipse(l1, l2, x1, x2);
-    if (y.x == x1 && y.y == x2) return is_finite(st.swing) ? u : detail::all_nan<quat<T>>();
+    if (detail::exactly_equal(y.x, x1) && detail::exactly_equal(y.y, x2))
+        return is_finite(st.swing) ? u : detail::all_nan<quat<T>>();
     return normalize(from_rotvec(y.x * e2 - y.y * e1) * st.twist);
 }
 

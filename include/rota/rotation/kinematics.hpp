@@ -60,7 +60,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> angular_velocity(const quat<T>& q0, const quat<T>& q1, T dt,
                                                  velocity_frame frame) noexcept {
-    if (dt == T(0) || !detail::is_finite(dt)) return detail::all_nan<vec3<T>>();
+    if (detail::exactly_equal(dt, T(0)) || !detail::is_finite(dt)) return detail::all_nan<vec3<T>>();
     const quat<T> a = detail::zero_as_identity(q0), b = detail::zero_as_identity(q1);
     const quat<T> relative = frame == velocity_frame::body ? conjugate(a) * b : b * conjugate(a);
     return to_rotvec(relative) / dt;
@@ -75,7 +75,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> angular_velocity(const mat3<T>& r0, const mat3<T>& r1, T dt,
                                                  velocity_frame frame = velocity_frame::world) noexcept {
-    if (dt == T(0) || !detail::is_finite(dt)) return detail::all_nan<vec3<T>>();
+    if (detail::exactly_equal(dt, T(0)) || !detail::is_finite(dt)) return detail::all_nan<vec3<T>>();
     return angular_velocity(to_quat(r0), to_quat(r1), dt, frame);
 }
 

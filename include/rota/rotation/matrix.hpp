@@ -186,7 +186,7 @@ template <class T>
     const quat<T> xyz{case_x ? qx.x : yz.x, case_x ? qx.y : yz.y, case_x ? qx.z : yz.z, case_x ? qx.w : yz.w};
     const quat<T> q{case_w ? qw.x : xyz.x, case_w ? qw.y : xyz.y, case_w ? qw.z : xyz.z, case_w ? qw.w : xyz.w};
     const T n2 = dot(q, q);
-    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T> && q.w != T(0)) {
+    if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T> && !detail::exactly_equal(q.w, T(0))) {
         const T n = std::sqrt(n2);
         return detail::divide(q, q.w < T(0) ? -n : n);
     }

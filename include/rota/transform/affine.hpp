@@ -104,9 +104,10 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> trs_inverse(const vec3<T>& t, const mat3<T>& r, const vec3<T>& s) noexcept {
     ROTA_ASSERT(detail::rotation_or_not_finite(r), "rota::trs_inverse: r is not a rotation");
     const vec3<T> inv{T(1) / s.x, T(1) / s.y, T(1) / s.z};
-    const bool invertible = s.x != T(0) && s.y != T(0) && s.z != T(0) && detail::is_finite(s.x) &&
-                            detail::is_finite(s.y) && detail::is_finite(s.z) && detail::is_finite(inv.x) &&
-                            detail::is_finite(inv.y) && detail::is_finite(inv.z);
+    const bool invertible = !detail::exactly_equal(s.x, T(0)) && !detail::exactly_equal(s.y, T(0)) &&
+                            !detail::exactly_equal(s.z, T(0)) && detail::is_finite(s.x) && detail::is_finite(s.y) &&
+                            detail::is_finite(s.z) && detail::is_finite(inv.x) && detail::is_finite(inv.y) &&
+                            detail::is_finite(inv.z);
     if (!invertible) return to_mat4(detail::all_nan<mat3<T>>(), detail::all_nan<vec3<T>>());
     const mat3<T> linear = mat3<T>::from_rows(r.col[0] * inv.x, r.col[1] * inv.y, r.col[2] * inv.z);
     return to_mat4(linear, -(linear * t));
@@ -248,11 +249,12 @@ ROTA_FUNC void snuggle_plane(mat3<T>& v, std::size_t i, std::size_t j) noexcept 
 template <class T>
 [[nodiscard]] ROTA_FUNC affine_parts<T> decompose_affine(const mat4<T>& m) noexcept {
     const T w = m(3, 3);
-    if (!is_finite(m) || m(3, 0) != T(0) || m(3, 1) != T(0) || m(3, 2) != T(0) || w == T(0))
+    if (!is_finite(m) || !detail::exactly_equal(m(3, 0), T(0)) || !detail::exactly_equal(m(3, 1), T(0)) ||
+        !detail::exactly_equal(m(3, 2), T(0)) || detail::exactly_equal(w, T(0)))
         return detail::invalid_affine_parts<T>();
     // M / w element by element: one rounding each, and an overflow only where the map M / w itself
     // has no finite representation (M * (1 / w) overflows for every subnormal w).
-    const mat4<T> a = w == T(1) ? m : m / w;
+    const mat4<T> a = detail::exactly_equal(w, T(1)) ? m : m / w;
     if (!is_finite(a)) return detail::invalid_affine_parts<T>();
     affine_parts<T> parts;
     parts.translation = translation_part(a);

@@ -159,7 +159,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> convert_transform(const mat3<T>& basis, const mat4<T>& m,
                                                             T scale = T(1)) noexcept {
     ROTA_ASSERT(detail::orthogonal_or_not_finite(basis), "rota::convert_transform: the basis is not orthogonal");
-    if (scale == T(0) || !detail::is_finite(scale)) return detail::all_nan<mat4<T>>();
+    if (detail::exactly_equal(scale, T(0)) || !detail::is_finite(scale)) return detail::all_nan<mat4<T>>();
     const mat4<T> s = to_mat4(basis * scale), s_inverse = to_mat4(transpose(basis) / scale);
     return s * m * s_inverse;
 }

@@ -240,7 +240,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC dual_quat<T> sclerp(const dual_quat<T>& a, const dual_quat<T>& b, T t) noexcept {
     const dual_quat<T> b_short = dot(a.real, b.real) < T(0) ? -b : b;
-    if (t == T(1)) return b_short;
+    if (detail::exactly_equal(t, T(1))) return b_short;
     const dual_quat<T> relative = normalize(conjugate(a) * b_short);
     detail::dual_vector<T> v = detail::log_unit(relative.real.w < T(0) ? -relative : relative);
     v.a *= t;

@@ -21,10 +21,9 @@
 //                          exactly rounded 2x2 minors), then the lecture's unscaled step (2 / 3 / 4
 //                          for float / double / long double); branch-free with fixed trip counts
 //                          (rota/detail/polar_newton.hpp, shared with the batch kernels).
-//                          Numerically singular M goes to the SVD instead (below). ~130 ns for
-//                          double, 5.5-6.7x faster than a polar from Eigen's JacobiSVD
-//                          (docs/polar-affine.md).
-//   svd                    from svd(M), rota's own one-sided Jacobi SVD: the reference, ~3x slower.
+//                          Numerically singular M goes to the SVD instead (below). Several
+//                          times faster than a polar from Eigen's JacobiSVD (docs/bench.md).
+//   svd                    from svd(M), rota's own one-sided Jacobi SVD: the reference, slower.
 //   unscaled_newton        the lecture's unscaled R_{i+1} = (R_i + R_i^-T) / 2, run to convergence:
 //                          ~log2(kappa) + 5 steps, and less accurate for ill-conditioned M (below).
 //                          For teaching and comparison; use polar().
@@ -131,7 +130,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC svd_result<T> svd(const mat3<T>& m) noexcept {
     if (!is_finite(m)) return {detail::all_nan<mat3<T>>(), detail::all_nan<vec3<T>>(), detail::all_nan<mat3<T>>()};
     T scale = detail::max_abs_element(m);
-    if (scale == T(0)) return {};
+    if (detail::exactly_equal(scale, T(0))) return {};
     mat3<T> w = m;
     T unscale = scale;
     if (scale < detail::min_normal<T>) {                    // subnormal: 1 / scale would overflow
