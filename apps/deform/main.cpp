@@ -54,9 +54,12 @@ constexpr const char* usage_text =
     "  --taper S      scale the cross-section: 1 at the lower bound, S at the upper one\n"
     "  --bend DEG     bend by DEG in total over the bounds, about the origin, toward the next\n"
     "                 axis (z bends toward x, x toward y, y toward z; a negative DEG the other way)\n"
+    "  --pivot-bend DEG the lecture's bend: every point turns about the line through the origin\n"
+    "                 perpendicular to the axis and the bend direction, by an angle growing from 0\n"
+    "                 at the origin to DEG over the bounds (the same angles as --bend; not Barr's bend)\n"
     "  --gaussian CX,CY,CZ:TX,TY,TZ:SIGMA\n"
     "                 q = p + exp(-|p - c|^2 / sigma^2) t, sigma > 0\n"
-    "  (outside the bounds, twist, taper and bend continue rigidly)\n"
+    "  (outside the bounds, twist, taper and both bends continue rigidly)\n"
     "settings for the next operation only (before it):\n"
     "  --axis x|y|z     the deformation axis (default z)\n"
     "  --bounds LO,HI   where along the axis it acts, LO < HI (default: the mesh's extent)\n"
@@ -68,8 +71,8 @@ constexpr const char* usage_text =
     "Nothing is written when a coordinate or normal of the result is NaN or beyond what the output's\n"
     "32-bit floats hold.\n"
     "\n"
-    "--demo OUTDIR writes a subdivided 1 x 1 x 4 bar and its twist, taper, bend, Gaussian and\n"
-    "twist-then-bend deformations as OBJ files into OUTDIR.\n"
+    "--demo OUTDIR writes a subdivided 1 x 1 x 4 bar and its twist, taper, bend, pivot bend,\n"
+    "Gaussian and twist-then-bend deformations as OBJ files into OUTDIR.\n"
     "exit status: 0 success, 1 a file could not be read or written, 2 a bad command line,\n"
     "3 the result is not finite (nothing written)\n";
 
@@ -85,11 +88,11 @@ using rota_apps::parse_list;
 using rota_apps::parse_number;
 using rota_apps::parse_vec3;
 
-enum class op_kind { twist, taper, bend, gaussian };
+enum class op_kind { twist, taper, bend, pivot_bend, gaussian };
 
 struct operation {
     op_kind kind = op_kind::twist;
-    double amount = 0;  // degrees (twist, bend) or the scale (taper)
+    double amount = 0;  // degrees (twist, bends) or the scale (taper)
     rota::deform_axis axis = rota::deform_axis::z;
     std::optional<std::pair<double, double>> bounds{};
     std::optional<vec3> origin{};
@@ -138,9 +141,11 @@ std::vector<operation> parse_operations(const std::vector<std::string>& args, st
             pending.bounds = std::make_pair(b[0], b[1]);
         } else if (arg == "--origin") {
             pending.origin = parse_vec3(value(), "--origin");
-        } else if (arg == "--twist" || arg == "--taper" || arg == "--bend") {
-            operation op =
-                operation::of(arg == "--twist" ? op_kind::twist : (arg == "--taper" ? op_kind::taper : op_kind::bend));
+        } else if (arg == "--twist" || arg == "--taper" || arg == "--bend" || arg == "--pivot-bend") {
+            operation op = operation::of(arg == "--twist"        ? op_kind::twist
+                                         : arg == "--taper"      ? op_kind::taper
+                                         : arg == "--pivot-bend" ? op_kind::pivot_bend
+                                                                 : op_kind::bend);
             op.amount = parse_number(value(), arg);
             op.text = arg + " " + args[i];
             op.axis = pending.axis.value_or(rota::deform_axis::z);
@@ -305,6 +310,12 @@ void apply(mesh_t& m, const operation& op) {
             rota::deform(
                 m, rota::taper<double>{rota::ramp(lo_rel, 1.0, hi_rel, op.amount), op.axis, origin, lo_rel, hi_rel});
             break;
+        case op_kind::pivot_bend: {
+            // The same angle profile as --bend: 0 at the origin, rate * s, DEG in total over the bounds.
+            const double rate = rota::rate_from_total(rota::radians(op.amount), lo_rel, hi_rel);
+            rota::deform(m, rota::pivot_bend<double>{{0.0, rate}, op.axis, op.axis, origin, lo_rel, hi_rel});
+            break;
+        }
         default: {
             const rota::bend<double> b{rota::rate_from_total(rota::radians(op.amount), lo_rel, hi_rel),
                                        op.axis,
@@ -342,13 +353,19 @@ void run_demo(const std::string& outdir) {
     auto twist_op = [](double deg) { return operation::of(op_kind::twist, deg); };
     const operation taper_op = operation::of(op_kind::taper, 0.35);
     const operation bend_op = operation::of(op_kind::bend, 90);
+    const operation pivot_bend_op = operation::of(op_kind::pivot_bend, 90);
     operation gauss_op = operation::of(op_kind::gaussian);
     gauss_op.center = {0.5, 0, 1};
     gauss_op.translation = {0.5, 0, 0};
     gauss_op.sigma = 0.6;
     const std::vector<std::pair<std::string, std::vector<operation>>> results = {
-        {"bar", {}},         {"twist", {twist_op(180)}}, {"taper", {taper_op}},
-        {"bend", {bend_op}}, {"gaussian", {gauss_op}},   {"twist_bend", {twist_op(90), bend_op}},
+        {"bar", {}},
+        {"twist", {twist_op(180)}},
+        {"taper", {taper_op}},
+        {"bend", {bend_op}},
+        {"pivot_bend", {pivot_bend_op}},
+        {"gaussian", {gauss_op}},
+        {"twist_bend", {twist_op(90), bend_op}},
     };
     for (const auto& [name, ops] : results) {
         mesh_t m = bar;

@@ -126,7 +126,7 @@ void report_faces(const char* what, const face_stats& s) {
 TEST_CASE_TEMPLATE("normals: deform_normal(J, n) against the normals of deformed faces of fine patches", T, float,
                    double) {
     rng g(0xd6);
-    face_stats stw, sta, sbe, str, sro, ssc, sch;
+    face_stats stw, sta, sbe, spb, str, sro, ssc, sch;
     for (int set = 0; set < 6; ++set) {
         const deform_axis a = axis_of(g.next());
         const vec3<T> o = g.vec3_in(T(-0.5), T(0.5));
@@ -155,6 +155,17 @@ TEST_CASE_TEMPLATE("normals: deform_normal(J, n) against the normals of deformed
                 return std::fabs(ld(kb)) * (std::fabs(1 - ld(kb) * l.z) + 1);
             },
             sbe);
+        const T kp = g.uniform(T(-0.6), T(0.6));
+        const pivot_bend<T> pb{{T(0), kp}, a, axis_of(g.next()), o};
+        // The lecture's bend, R(k y)(y, z): second derivative along a unit e: k^2 rho R'' + 2 |k| R' (1, 0).
+        check_face_normals(
+            pb, g,
+            [&](const vec3<T>& p) {
+                const vec3<long double> l = bend_local(pb.axis, pb.toward, p - o);
+                const long double kk = std::fabs(ld(kp));
+                return kk * kk * std::hypot(l.y, l.z) + 2 * kk;
+            },
+            spb);
         const T sigma = g.uniform(T(0.6), T(1.2));
         const local_translate<T> tr{o, g.vec3_in(T(-0.6), T(0.6)), sigma};
         const long double s = ld(sigma);
@@ -191,6 +202,7 @@ TEST_CASE_TEMPLATE("normals: deform_normal(J, n) against the normals of deformed
     report_faces<T>("twist", stw);
     report_faces<T>("taper", sta);
     report_faces<T>("bend", sbe);
+    report_faces<T>("pivot_bend", spb);
     report_faces<T>("local_translate", str);
     report_faces<T>("local_rotate", sro);
     report_faces<T>("local_scale", ssc);

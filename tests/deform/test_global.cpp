@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Tests of rota/deform/global.hpp: the Jacobians of twist, taper and bend against central finite
-// differences (float and double), their invariants, the bend as rate -> 0 and its inverse, and
+// differences (float and double), their invariants, the bend as rate -> 0 and its inverse, the
+// lecture's bend (pivot_bend) beside Barr's, and
 // Blender's and Maya's formulas.
 #include <rota/rota.hpp>
 
@@ -332,4 +333,129 @@ TEST_CASE_TEMPLATE("Maya-style twist: ramp from startAngle at the low bound to e
     CHECK(approx_equal(tw.apply(vec3<T>{0, 5, 1}), vec3<T>{1, 5, 0}, 8 * epsilon<T>));
     CHECK(total_from_rate(r.slope, lo, hi) == r.slope * T(4));
     CHECK(std::fabs(ld(rate_from_total(radians(T(80)), lo, hi)) - ld(r.slope)) <= 4 * rota_test::eps<T>);
+}
+
+// ---- the lecture's bend (pivot_bend) ---------------------------------------------------------------
+
+// pivot_bend in long double from its definition: (y, z) turned by theta(clamp(y)) about x_b.
+template <class T>
+vec3<long double> pivot_bend_ld(const pivot_bend<T>& b, const vec3<T>& p) {
+    const vec3<long double> l = bend_local(b.axis, b.toward, p - b.origin);
+    const long double y_hat = std::fmin(std::fmax(l.y, ld(b.lo)), ld(b.hi));
+    const long double th = ld(b.angle.at_origin) + ld(b.angle.slope) * y_hat, c = std::cos(th), s = std::sin(th);
+    return {l.x, c * l.y - s * l.z, s * l.y + c * l.z};
+}
+
+TEST_CASE_TEMPLATE("pivot_bend: Jacobian against central differences (linear rate and a sine profile)", T, float,
+                   double) {
+    rng g(0xdb);
+    const T h = fd_step<T>;
+    fd_stats linear, profiled;
+    for (int set = 0; set < 36; ++set) {
+        const deform_axis a = axis_of(g.next());
+        const deform_axis toward = axis_of(g.next());  // sometimes equal to the axis: the next axis
+        const vec3<T> o = g.vec3_in(T(-0.5), T(0.5));
+        const T lo = g.uniform(T(-1.5), T(-0.2)), hi = g.uniform(T(0.2), T(1.5));
+        const T k = g.uniform(T(-1), T(1));
+        const pivot_bend<T> b{{T(0), k}, a, toward, o, lo, hi};
+        const T amp = g.uniform(T(-1), T(1)), freq = g.uniform(T(-2), T(2));
+        const auto prof = make_profile([amp, freq](T s) { return amp * std::sin(freq * s); },
+                                       [amp, freq](T s) { return amp * freq * std::cos(freq * s); });
+        const pivot_bend<T, decltype(prof)> bp{prof, a, toward, o, lo, hi};
+        for (int i = 0; i < 100; ++i) {
+            const vec3<T> p = g.vec3_in(T(-2), T(2));
+            const vec3<long double> l = bend_local(a, toward, p - o);
+            if (near_bounds(T(l.y), lo, hi, 2 * h)) continue;  // the profile has a kink at the bounds
+            const long double rho = std::hypot(l.y, l.z) + 3 * ld(h);
+            // F = R(theta(y)) (y, z): d^3/dy^3 = (R o theta)''' (y, z) + 3 (R o theta)'' (1, 0); linear in
+            // z, constant in x. Linear theta = k y: |k|^3 rho + 3 k^2.
+            const long double kk = std::fabs(ld(k));
+            check_fd(
+                b, p, o, [&](const vec3<T>&) { return kk * kk * kk * rho + 3 * kk * kk; }, linear);
+            const long double d1 = std::fabs(ld(amp) * ld(freq)), d2 = d1 * std::fabs(ld(freq)),
+                              d3 = d2 * std::fabs(ld(freq));
+            check_fd(
+                bp, p, o, [&](const vec3<T>&) { return rho * (d1 * d1 * d1 + 3 * d1 * d2 + d3) + 3 * (d1 * d1 + d2); },
+                profiled);
+        }
+    }
+    CHECK(linear.points >= 1000);
+    CHECK(profiled.points >= 1000);
+    report<T>("pivot_bend (linear)", linear);
+    report<T>("pivot_bend (sine profile)", profiled);
+}
+
+TEST_CASE_TEMPLATE(
+    "pivot_bend: the lecture's formula in long double, det J = 1 - k z_b, normals by the "
+    "inverse transpose, the identity at rate 0",
+    T, ROTA_TEST_SCALARS) {
+    rng g(0xdc);
+    for (int i = 0; i < 10000; ++i) {
+        const deform_axis a = axis_of(g.next()), toward = axis_of(g.next());
+        const vec3<T> o = g.vec3_in(T(-1), T(1));
+        const T k = g.uniform(T(-1), T(1)), lo = g.uniform(T(-2), T(0)), hi = g.uniform(T(0), T(2));
+        const pivot_bend<T> b{{T(0), k}, a, toward, o, lo, hi};
+        const vec3<T> p = g.vec3_in(T(-3), T(3));
+        // The point: its x_b kept exactly, (y_b, z_b) turned, to a few ulps of |p - o| (+ o's rounding).
+        const vec3<T> q = b.apply(p);
+        const vec3<long double> lq = bend_local(a, toward, q - o), expected = pivot_bend_ld(b, p);
+        const long double scale = norm_ld(p - o) + norm_ld(o);
+        CHECK(std::fabs(lq.x - expected.x) <= gamma<T>(4) * scale);
+        CHECK(std::fabs(lq.y - expected.y) <= gamma<T>(16) * scale);
+        CHECK(std::fabs(lq.z - expected.z) <= gamma<T>(16) * scale);
+        // It turns about x_b: the distance to that axis is kept (inside and outside the bounds).
+        const vec3<long double> lp = bend_local(a, toward, p - o);
+        CHECK(std::fabs(std::hypot(lq.y, lq.z) - std::hypot(lp.y, lp.z)) <= gamma<T>(16) * scale);
+        // det J = 1 - k z_b inside the bounds, 1 outside.
+        const mat3<T> j = b.jacobian(p);
+        const bool inside = lp.y > ld(lo) && lp.y < ld(hi);
+        const long double det = inside ? 1 - ld(k) * lp.z : 1;
+        CHECK(std::fabs(ld(determinant(j)) - det) <= gamma<T>(32) * (1 + std::fabs(ld(k)) * scale));
+        // The normal, cof(J) n, against det(J) J^-T n from the long double Jacobian.
+        const pivot_bend<long double> bl{{0, ld(k)}, a, toward, to_ld(o), ld(lo), ld(hi)};
+        const mat3<long double> jl = bl.jacobian(to_ld(p));
+        const vec3<T> n = g.unit_vec3<T>();
+        const vec3<long double> by_inverse = determinant(jl) * (transpose(inverse(jl)) * to_ld(n));
+        if (std::fabs(determinant(jl)) > 0.1L) {
+            CHECK(angle_ld(to_ld(deform_normal(j, n)), by_inverse) <= gamma<T>(64) * (1 + max_abs(jl)));
+        }
+    }
+    // Exactly the identity at rate 0 and -0, and the Jacobian exactly I.
+    for (int i = 0; i < 1000; ++i) {
+        const vec3<T> o = g.vec3_in(T(-1), T(1)), r = g.vec3_in(T(-3), T(3));
+        const pivot_bend<T> zero{{T(0), T(0)},           axis_of(g.next()),    axis_of(g.next()), o,
+                                 g.uniform(T(-1), T(0)), g.uniform(T(0), T(1))};
+        const pivot_bend<T> minus_zero{{T(0), -T(0)}, zero.axis, zero.toward, o};
+        CHECK(zero.apply(r) == r);
+        CHECK(minus_zero.apply(r) == r);
+        CHECK(zero.jacobian(r) == mat3<T>::identity());
+    }
+    // Bad input: NaN in, NaN out.
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    CHECK(!is_finite(pivot_bend<T>{{T(0), nan}}.apply(vec3<T>{1, 2, 3})));
+    CHECK(!is_finite(pivot_bend<T>{{T(0), T(0.5)}}.apply(vec3<T>{nan, 0, 0})));
+    CHECK(!is_finite(pivot_bend<T>{{T(0), T(0.5)}}.jacobian(vec3<T>{0, 0, nan})));
+}
+
+TEST_CASE("pivot_bend and Barr's bend with the same angles: the neutral line a spiral, not a circle") {
+    // rota-deform's demo bar (1 x 1 x 4 about the origin, z from -2 to 2) bent by 90 degrees in total
+    // over its length toward x, about its centre, both ways; the lecture's pivot_bend and Barr's bend
+    // agree at the origin only.
+    const double k = radians(90.0) / 4;
+    const bend<double> barr{k, deform_axis::z, deform_axis::x, {}, -2, 2};
+    const pivot_bend<double> lecture{{0, k}, deform_axis::z, deform_axis::x, {}, -2, 2};
+    double worst = 0, worst_axis = 0;
+    for (int i = 0; i <= 40; ++i)
+        for (int u = -1; u <= 1; u += 2)
+            for (int v = -1; v <= 1; v += 2) {
+                const vec3d corner{0.5 * u, 0.5 * v, -2 + 0.1 * i};
+                worst = std::fmax(worst, length(barr.apply(corner) - lecture.apply(corner)));
+                const vec3d on_axis{0, 0, corner.z};
+                worst_axis = std::fmax(worst_axis, length(barr.apply(on_axis) - lecture.apply(on_axis)));
+            }
+    CHECK(barr.apply(vec3d{0.3, 0.2, 0}) == lecture.apply(vec3d{0.3, 0.2, 0}));
+    // Barr keeps the neutral line's length (an arc of radius 1/k); the pivot bend moves z = 2 to
+    // (2 sin(pi/4), 0, 2 cos(pi/4)): the same distance from the centre, a different point.
+    CHECK(worst_axis > 0.3);
+    MESSAGE("demo bar, 90 degrees in total: the bends differ by up to ", worst, " (", worst_axis, " on the axis)");
 }

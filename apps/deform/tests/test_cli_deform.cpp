@@ -106,7 +106,7 @@ v3 normal(const mesh_t& m, int i) {
 // Axis a, cross-section (a+1, a+2) (right-handed), bounds [lo, hi] as absolute coordinates along a,
 // origin o: the CLI's documented semantics.
 struct global_op {
-    enum kind_t { twist, taper, bend } kind;
+    enum kind_t { twist, taper, bend, pivot_bend } kind;
     long double amount;  // degrees or scale
     int axis;
     long double lo, hi;
@@ -157,6 +157,16 @@ point_and_jacobian apply(const global_op& op, const v3& p) {
         at(r.q, u) = at(op.origin, u) + rr * x;
         at(r.q, w) = at(op.origin, w) + rr * y;
         set(u, u, rr), set(u, s, dr * x), set(w, w, rr), set(w, s, dr * y);
+    } else if (op.kind == global_op::pivot_bend) {
+        // The lecture's bend: (length, toward) turned about w through the origin by theta = k y^.
+        const long double k = op.amount * pi / 180 / len;
+        const long double yb = z - at(op.origin, s), zb = x;
+        const long double yh = clamp_ld(yb, op.lo - at(op.origin, s), op.hi - at(op.origin, s));
+        const long double th = k * yh, c = std::cos(th), sn = std::sin(th), kh = inside ? k : 0;
+        const long double Y = c * yb - sn * zb, Z = sn * yb + c * zb;
+        at(r.q, s) = at(op.origin, s) + Y;
+        at(r.q, u) = at(op.origin, u) + Z;
+        set(s, s, c - Z * kh), set(s, u, -sn), set(u, s, sn + Y * kh), set(u, u, c);
     } else {
         // Barr's bend along s toward u, about w, centre y0 = origin, rate = total / (hi - lo).
         const long double k = op.amount * pi / 180 / len;
@@ -250,7 +260,7 @@ TEST_CASE("--demo writes the bar and one result per deformer; --help prints the 
     const result r = run({"--demo", path("demo")});
     CHECK(r.status == 0);
     CHECK(r.err.empty());
-    for (const char* name : {"bar", "twist", "taper", "bend", "gaussian", "twist_bend"}) {
+    for (const char* name : {"bar", "twist", "taper", "bend", "pivot_bend", "gaussian", "twist_bend"}) {
         const std::string file = path(std::string("demo/") + name + ".obj");
         CHECK_MESSAGE(fs::exists(file), file);
         CHECK(r.out.find(file) != std::string::npos);
@@ -295,6 +305,11 @@ TEST_CASE("every operation in every format, exact against the formulas") {
             const std::string output = path("bend." + ext);
             REQUIRE(run({input, output, "--bend", "-75"}).status == 0);
             check_against_formulas(input, output, {op({global_op::bend, -75, 2, zlo, zhi, centre})}, normals);
+        }
+        {
+            const std::string output = path("pivot_bend." + ext);
+            REQUIRE(run({input, output, "--pivot-bend", "60"}).status == 0);
+            check_against_formulas(input, output, {op({global_op::pivot_bend, 60, 2, zlo, zhi, centre})}, normals);
         }
         {
             const std::string output = path("gaussian." + ext);

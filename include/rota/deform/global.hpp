@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // rota/deform/global.hpp: Barr's global deformers, twist, taper and bend (and the bend's inverse),
+// the lecture's bend about a fixed axis (pivot_bend) beside them,
 // with exact Jacobians (lecture, "Shape Deformation": parametric deformation q = f(p) after A. H.
 // Barr, "Global and Local Deformations of Solid Primitives", SIGGRAPH 1984). docs/deformers.md has
 // every formula and the parameters of Blender's Simple Deform and Maya's nonlinear deformers side
@@ -94,7 +95,7 @@ template <class Value, class Derivative>
 // s0 == s1 gives the constant v0; a non-finite s0 or s1 gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr linear_profile<T> ramp(T s0, T v0, T s1, T v1) noexcept {
-    const T slope = s1 == s0 ? T(0) : (v1 - v0) / (s1 - s0);
+    const T slope = detail::exactly_equal(s1, s0) ? T(0) : (v1 - v0) / (s1 - s0);
     return {v0 - slope * s0, slope};
 }
 
@@ -103,7 +104,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T rate_from_total(T total, T lo, T hi) noexcept {
     const T length = hi > lo ? hi - lo : lo - hi;
-    return length == T(0) ? T(0) * total : total / length;
+    return detail::exactly_equal(length, T(0)) ? T(0) * total : total / length;
 }
 // The inverse: rate * |hi - lo|.
 template <class T>
@@ -309,7 +310,7 @@ struct bend {
 // z_b = 1 / rate, and the material beyond folds.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T bend_radius(const bend<T>& b) noexcept {
-    return b.rate == T(0) ? detail::infinity<T> : T(1) / b.rate;
+    return detail::exactly_equal(b.rate, T(0)) ? detail::infinity<T> : T(1) / b.rate;
 }
 
 // The inverse of a bend (Barr 1984, solved for the undeformed point, in a form without 1/rate): with a = rate Y,
@@ -327,7 +328,7 @@ struct bend_inverse {
     bend<T> forward{};
 
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& q) const noexcept {
-        if (forward.rate == T(0)) return q;
+        if (detail::exactly_equal(forward.rate, T(0))) return q;
         const auto frame = detail::bend_frame<T>(forward.axis, forward.toward);
         const vec3<T> l = frame.to_local(q - forward.origin);
         const vec3<T> local = unbend(l);
@@ -338,7 +339,8 @@ struct bend_inverse {
         const auto frame = detail::bend_frame<T>(forward.axis, forward.toward);
         const auto range = detail::make_deform_span(forward.lo, forward.hi);
         const T k = forward.rate;
-        const vec3<T> l = k == T(0) ? frame.to_local(q - forward.origin) : unbend(frame.to_local(q - forward.origin));
+        const vec3<T> l = detail::exactly_equal(k, T(0)) ? frame.to_local(q - forward.origin)
+                                                         : unbend(frame.to_local(q - forward.origin));
         const T theta = k * range.clamp(l.y);
         const T c = std::cos(theta), s = std::sin(theta);
         const T f = range.inside(l.y) ? T(1) - k * l.z : T(1);
@@ -378,5 +380,53 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bend<T> inverse(const bend_inverse<T>& b) noexcept {
     return b.forward;
 }
+
+// The lecture's bend (docs/lecture.md, section 10; docs/deformers.md, "pivot_bend"): every point
+// turns about one fixed line, the rotation axis x_b through the origin, by theta(y_b), the angle
+// profile at its coordinate along the length axis. In the bend coordinates of `bend`
+// (x_b, y_b, z_b) = (rotation axis, length, toward), relative to the origin:
+//   y^ = clamp(y_b, lo, hi), theta = angle(y^), C = cos theta, S = sin theta
+//   Y = C y_b - S z_b,   Z = S y_b + C z_b,   x_b unchanged.
+// J = [[1, 0, 0], [0, C - Z t', -S], [0, S + Y t', C]] with t' = angle.derivative(y^) inside the
+// bounds and 0 outside; det J = 1 - t' z_b. Unlike Barr's bend it does not keep lengths along the
+// neutral line z_b = 0: with theta = k y_b that line becomes the spiral (y cos ky, y sin ky), not a
+// circle of radius 1/k (docs/deformers.md compares the two).
+// Outside the bounds the angle is frozen: the rest of the shape turns rigidly about the axis.
+// rate 0 (a zero profile) is exactly the identity; det J <= 0 where t' z_b >= 1 (the material
+// folds, deform_normal flips); NaN in or out as for the other global deformers.
+template <class T, class Profile = linear_profile<T>>
+struct pivot_bend {
+    using value_type = T;
+    Profile angle = Profile{T(0), T(0)};  // radians, as a function of y_b; linear: {0, rate}
+    deform_axis axis = deform_axis::z;
+    deform_axis toward = deform_axis::x;
+    vec3<T> origin{};
+    T lo = -detail::infinity<T>;
+    T hi = detail::infinity<T>;
+
+    [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
+        const auto frame = detail::bend_frame<T>(axis, toward);
+        const vec3<T> l = frame.to_local(p - origin);
+        const T theta = static_cast<T>(angle(detail::make_deform_span(lo, hi).clamp(l.y)));
+        if (!is_finite(l) || !detail::is_finite(theta)) return detail::all_nan<vec3<T>>();
+        const T sh = std::sin(theta / 2), s = std::sin(theta);
+        const T c1 = -2 * sh * sh;  // cos - 1 without cancellation
+        return p + frame.to_world(vec3<T>{T(0), c1 * l.y - s * l.z, s * l.y + c1 * l.z});
+    }
+
+    [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
+        const auto frame = detail::bend_frame<T>(axis, toward);
+        const auto range = detail::make_deform_span(lo, hi);
+        const vec3<T> l = frame.to_local(p - origin);
+        const T y_hat = range.clamp(l.y);
+        const T theta = static_cast<T>(angle(y_hat));
+        if (!is_finite(l) || !detail::is_finite(theta)) return detail::all_nan<mat3<T>>();
+        const T rate = range.inside(l.y) ? static_cast<T>(angle.derivative(y_hat)) : T(0);
+        const T c = std::cos(theta), s = std::sin(theta);
+        const T y = c * l.y - s * l.z, z = s * l.y + c * l.z;
+        return frame.to_world(
+            mat3<T>::from_rows({T(1), T(0), T(0)}, {T(0), c - z * rate, -s}, {T(0), s + y * rate, c}));
+    }
+};
 
 }  // namespace rota
