@@ -45,7 +45,7 @@ ROTA_FUNC void one_sided_jacobi(mat3<T>& w, mat3<T>& v) noexcept {
             // tan of the angle that zeroes the new w_p . w_q, the smaller root (|angle| <= pi/4).
             const T zeta = (beta - alpha) / (T(2) * gamma);
             const T t = (zeta >= T(0) ? T(1) : T(-1)) / (detail::abs(zeta) + std::sqrt(T(1) + zeta * zeta));
-            if (t == T(0)) continue;  // zeta^2 overflowed: the rotation is below rounding
+            if (exactly_equal(t, T(0))) continue;  // zeta^2 overflowed: the rotation is below rounding
             const T c = T(1) / std::sqrt(T(1) + t * t), s = c * t;
             rotate_columns(wp, wq, c, s);
             rotate_columns(v.col[pq[0]], v.col[pq[1]], c, s);

@@ -21,6 +21,7 @@
 
 #include "../config.hpp"
 #include "../core/quat.hpp"
+#include "../core/scalar.hpp"
 #include "lanes.hpp"
 
 // Passing 32- and 64-byte vectors between functions that are always inlined changes no ABI; g++
@@ -97,6 +98,11 @@ template <class T, std::size_t N>
 ROTA_KERNEL vequal<T, N> operator==(const vlanes<T, N>& a, const vlanes<T, N>& b) noexcept {
     return {a, b};
 }
+// exactly_equal (core/scalar.hpp) of lanes: the lane-wise comparison, for snap_where.
+template <class T, std::size_t N>
+ROTA_KERNEL vequal<T, N> exactly_equal(const vlanes<T, N>& a, const vlanes<T, N>& b) noexcept {
+    return {a, b};
+}
 // The lane helpers of lanes.hpp. No folding to guard against in explicit vector code
 // (opaque_constant); a < b ? a : b keeps the scalar form's NaN rule (the second argument wins).
 template <class T, std::size_t N>
@@ -164,7 +170,7 @@ ROTA_KERNEL unsigned lanes_outside(const vlanes<T, N>& x, T lo, T hi) noexcept {
     R clamped = x.v < low ? low : x.v;
     clamped = clamped > high ? high : clamped;
     const R flags = clamped != x.v ? one : zero;
-    return sum_fold<N / 2, N>(flags)[0] != T(0) ? 1u : 0u;
+    return exactly_equal(sum_fold<N / 2, N>(flags)[0], T(0)) ? 0u : 1u;
 }
 template <class T, std::size_t N>
 ROTA_KERNEL unsigned lanes_outside_unit_interval(const vlanes<T, N>& t) noexcept {
@@ -173,7 +179,7 @@ ROTA_KERNEL unsigned lanes_outside_unit_interval(const vlanes<T, N>& t) noexcept
     R clamped = t.v < zero ? zero : t.v;
     clamped = clamped > one ? one : clamped;
     const R flags = clamped != t.v ? one : zero;
-    return sum_fold<N / 2, N>(flags)[0] != T(0) ? 1u : 0u;
+    return exactly_equal(sum_fold<N / 2, N>(flags)[0], T(0)) ? 0u : 1u;
 }
 
 // 1 / sqrt(x) for x > 0 (normal, finite), to ~3 u: the bit-pattern seed and Newton steps of

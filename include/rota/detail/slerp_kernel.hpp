@@ -219,8 +219,8 @@ ROTA_KERNEL void slerp_weights(const T& w2, const T& t, T& wa, T& wb) noexcept {
 template <class T>
 ROTA_KERNEL void slerp_exact_ends(const T& t, T& wa, T& wb) noexcept {
     using S = typename lane_scalar<T>::type;
-    wa = snap_where(t == T(S(0)), T(S(1)), wa);
-    wb = snap_where(t == T(S(1)), T(S(1)), wb);
+    wa = snap_where(exactly_equal(t, T(S(0))), T(S(1)), wa);
+    wb = snap_where(exactly_equal(t, T(S(1))), T(S(1)), wb);
 }
 
 // The exact kernel for quaternions of lanes Q (quat<T>, lanes4<L>, packed4<T>) with lane type L,
@@ -255,8 +255,8 @@ template <class T>
 // arithmetic they cost 15% of the call). Callers route t outside [0, 1] to slerp_arc.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_kernel(const quat<T>& a, const quat<T>& b, T d, T t) noexcept {
-    if (t == T(0)) return a;
-    if (t == T(1)) return flip4(b, d);
+    if (exactly_equal(t, T(0))) return a;
+    if (exactly_equal(t, T(1))) return flip4(b, d);
     return slerp_single(a, b, d, t);
 }
 
@@ -306,7 +306,7 @@ template <class T>
     const T minus = length(a - b), plus = length(a + b);
     const T s = T(1) - t;
     if (plus <= epsilon<T> * minus) {
-        if (t == T(1)) return b;
+        if (exactly_equal(t, T(1))) return b;
         const quat<T> a_k{a.y, -a.x, a.w, -a.z};  // a * (0, 0, 1, 0)
         return std::cos(pi<T> * t) * a + std::sin(pi<T> * t) * a_k;
     }

@@ -42,7 +42,7 @@ template <class T>
         if (!(off2 > tolerance2)) break;  // also stops on NaN
         for (std::size_t p = 0; p < 4; ++p) {
             for (std::size_t q = p + 1; q < 4; ++q) {
-                if (a[p][q] == T(0)) continue;
+                if (exactly_equal(a[p][q], T(0))) continue;
                 // The rotation that zeroes a[p][q] (Golub & Van Loan Algorithm 8.5.1): t = tan of
                 // the smaller of the two solutions, computed without cancellation or overflow.
                 const T theta = (a[q][q] - a[p][p]) / (T(2) * a[p][q]);

@@ -75,7 +75,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC plane<T> normalized_plane(const vec4<T>& k) noexcept {
     const vec3<T> n = xyz(k);
     const T length = length_robust(n);
-    if (length == T(0)) return {vec3<T>{0, 0, 0}, k.w > T(0) ? T(1) : (k.w < T(0) ? T(-1) : T(0))};
+    if (detail::exactly_equal(length, T(0))) return {vec3<T>{0, 0, 0}, k.w > T(0) ? T(1) : (k.w < T(0) ? T(-1) : T(0))};
     return {n / length, k.w / length};
 }
 }  // namespace detail

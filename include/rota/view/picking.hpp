@@ -31,7 +31,7 @@ namespace detail {
 // into it or out of it.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool is_empty_viewport(const vec4<T>& viewport) noexcept {
-    return !is_finite(viewport) || viewport.z == T(0) || viewport.w == T(0);
+    return !is_finite(viewport) || detail::exactly_equal(viewport.z, T(0)) || detail::exactly_equal(viewport.w, T(0));
 }
 }  // namespace detail
 
@@ -115,7 +115,7 @@ template <class T>
     vec3<T> d = a.w * xyz(b) - b.w * xyz(a);
     if (d.z * forward_z < T(0)) d = -d;  // into the scene: toward the view direction
     vec3<T> origin{};
-    if (b.w != T(0)) {
+    if (!detail::exactly_equal(b.w, T(0))) {
         origin = xyz(b) / b.w;  // the centre of projection (the eye, 0, for the standard matrices)
     } else {
         const vec3<T> p = xyz(a) / a.w;
@@ -164,10 +164,10 @@ template <class T>
     const T dx = T(2) * (pixel_to.x - pixel_from.x) / viewport.z;
     const T dy = -(T(2) * (pixel_to.y - pixel_from.y) / viewport.w);
     vec3<T> t{};
-    if (proj(3, 0) == T(0) && proj(3, 1) == T(0)) {
+    if (detail::exactly_equal(proj(3, 0), T(0)) && detail::exactly_equal(proj(3, 1), T(0))) {
         // Cramer's rule on [P00 P01; P10 P11] (tx, ty) = w (dx, dy).
         const T det = proj(0, 0) * proj(1, 1) - proj(0, 1) * proj(1, 0);
-        if (!(det != T(0))) return detail::all_nan<vec3<T>>();
+        if (detail::exactly_equal(det, T(0))) return detail::all_nan<vec3<T>>();
         const T rx = clip.w * dx, ry = clip.w * dy;
         t = {(proj(1, 1) * rx - proj(0, 1) * ry) / det, (proj(0, 0) * ry - proj(1, 0) * rx) / det, T(0)};
     } else {

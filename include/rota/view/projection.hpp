@@ -76,7 +76,7 @@ template <class T>
 
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool valid_depth(T n, T f) noexcept {
-    return n > T(0) && is_finite(n) && f > T(0) && f != n && !is_nan(f);  // f may be +inf
+    return n > T(0) && is_finite(n) && f > T(0) && !exactly_equal(f, n) && !is_nan(f);  // f may be +inf
 }
 
 // The frustum projection (l, r, b, t on the near plane n), glFrustum / glm::frustumRH: rows
@@ -87,7 +87,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> frustum_matrix(T l, T r, T b, T t, T n, T f, clip_depth range,
                                                          handedness hand) noexcept {
     if (!(is_valid(range) && is_valid(hand) && valid_depth(n, f) && is_finite(l) && is_finite(r) && is_finite(b) &&
-          is_finite(t) && l != r && b != t))
+          is_finite(t) && !exactly_equal(l, r) && !exactly_equal(b, t)))
         return all_nan<mat4<T>>();
     const bool lh = hand == handedness::left;
     const vec2<T> ab = perspective_depth(n, f, range, lh);
@@ -125,7 +125,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> ortho_matrix(T l, T r, T b, T t, T n, T f, clip_depth range,
                                                        handedness hand) noexcept {
     if (!(is_valid(range) && is_valid(hand) && is_finite(l) && is_finite(r) && is_finite(b) && is_finite(t) &&
-          is_finite(n) && is_finite(f) && l != r && b != t && n != f))
+          is_finite(n) && is_finite(f) && !exactly_equal(l, r) && !exactly_equal(b, t) && !exactly_equal(n, f)))
         return all_nan<mat4<T>>();
     const bool lh = hand == handedness::left;
     vec2<T> ab{};

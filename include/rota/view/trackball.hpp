@@ -49,7 +49,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC ball_ratios<T> ball_ratios_of(const vec2<T>& p, T radius) noexcept {
     const T ax = abs(p.x), ay = abs(p.y);
     const T m = ax > ay ? ax : ay;
-    if (m == T(0)) return {T(0), detail::infinity<T>, T(0), T(1)};
+    if (detail::exactly_equal(m, T(0))) return {T(0), detail::infinity<T>, T(0), T(1)};
     const T k = std::sqrt(square(ax / m) + square(ay / m));
     return {k * (m / radius), (radius / m) / k, m, k};
 }
