@@ -43,19 +43,23 @@ template <class T>
     e.w() = q.w;
     return e;
 }
+namespace detail {
+// The N x N Eigen matrix of a mat3 or mat4, element by element.
+template <int N, class M>
+[[nodiscard]] ROTA_FUNC Eigen::Matrix<typename M::value_type, N, N> to_eigen_square(const M& m) noexcept {
+    Eigen::Matrix<typename M::value_type, N, N> e;
+    for (Eigen::Index c = 0; c < N; ++c)
+        for (Eigen::Index r = 0; r < N; ++r) e(r, c) = m(std::size_t(r), std::size_t(c));
+    return e;
+}
+}  // namespace detail
 template <class T>
 [[nodiscard]] ROTA_FUNC Eigen::Matrix<T, 3, 3> to_eigen(const mat3<T>& m) noexcept {
-    Eigen::Matrix<T, 3, 3> e;
-    for (Eigen::Index c = 0; c < 3; ++c)
-        for (Eigen::Index r = 0; r < 3; ++r) e(r, c) = m(std::size_t(r), std::size_t(c));
-    return e;
+    return detail::to_eigen_square<3>(m);
 }
 template <class T>
 [[nodiscard]] ROTA_FUNC Eigen::Matrix<T, 4, 4> to_eigen(const mat4<T>& m) noexcept {
-    Eigen::Matrix<T, 4, 4> e;
-    for (Eigen::Index c = 0; c < 4; ++c)
-        for (Eigen::Index r = 0; r < 4; ++r) e(r, c) = m(std::size_t(r), std::size_t(c));
-    return e;
+    return detail::to_eigen_square<4>(m);
 }
 
 template <class Derived>
