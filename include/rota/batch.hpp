@@ -76,45 +76,45 @@ namespace batch {
 
 // ---- the instruction set ----------------------------------------------------------------------------
 
-// The instruction sets the batch functions have kernels for, in increasing order (docs/bench.md).
-//   portable  plain loops, vectorised by the compiler for the translation unit's own target
-//   sse2      4 floats or 2 doubles per register (every x86-64)
-//   neon      4 floats or 2 doubles per register (aarch64)
-//   avx2      8 floats or 4 doubles, with FMA (x86-64-v3)
-//   avx512    16 floats or 8 doubles (AVX-512 F, DQ, VL, BW: x86-64-v4)
+/// The instruction sets the batch functions have kernels for, in increasing order (docs/bench.md).
+///   portable  plain loops, vectorised by the compiler for the translation unit's own target
+///   sse2      4 floats or 2 doubles per register (every x86-64)
+///   neon      4 floats or 2 doubles per register (aarch64)
+///   avx2      8 floats or 4 doubles, with FMA (x86-64-v3)
+///   avx512    16 floats or 8 doubles (AVX-512 F, DQ, VL, BW: x86-64-v4)
 using level = detail::batch_level;
 
-// The best level the running CPU supports, checked once (on x86-64 with g++ or clang++ the batch
-// functions are compiled for AVX2 and AVX-512 as well, whatever the build's flags, and run the best
-// one; elsewhere, and in unoptimised -O0 builds, the level the build targets).
+/// The best level the running CPU supports, checked once (on x86-64 with g++ or clang++ the batch
+/// functions are compiled for AVX2 and AVX-512 as well, whatever the build's flags, and run the best
+/// one; elsewhere, and in unoptimised -O0 builds, the level the build targets).
 [[nodiscard]] inline level supported_level() noexcept {
     return detail::cpu_level();
 }
-// The level the batch functions run at now: supported_level(), lowered by the environment variable
-// ROTA_BATCH_LEVEL (portable, sse2, neon, avx2 or avx512, read at the first call, lowered as by
-// force_level) or by force_level.
+/// The level the batch functions run at now: supported_level(), lowered by the environment variable
+/// ROTA_BATCH_LEVEL (portable, sse2, neon, avx2 or avx512, read at the first call, lowered as by
+/// force_level) or by force_level.
 [[nodiscard]] inline level active_level() noexcept {
     return detail::active_batch_level();
 }
-// Runs the batch functions at `l`, for tests and benchmarks of each level on one machine: at the
-// best level at most `l` that this machine has (a level above supported_level() is lowered; neon
-// on x86-64 runs sse2, sse2 or avx2 on ARM run the level below). Thread-safe; affects every thread.
+/// Runs the batch functions at `l`, for tests and benchmarks of each level on one machine: at the
+/// best level at most `l` that this machine has (a level above supported_level() is lowered; neon
+/// on x86-64 runs sse2, sse2 or avx2 on ARM run the level below). Thread-safe; affects every thread.
 inline void force_level(level l) noexcept {
     detail::forced_batch_level().store(static_cast<int>(detail::usable_batch_level(l)), std::memory_order_relaxed);
 }
-// Back to the default (ROTA_BATCH_LEVEL or supported_level()).
+/// Back to the default (ROTA_BATCH_LEVEL or supported_level()).
 inline void reset_level() noexcept {
     detail::forced_batch_level().store(-1, std::memory_order_relaxed);
 }
-// "portable", "sse2", "neon", "avx2" or "avx512".
+/// "portable", "sse2", "neon", "avx2" or "avx512".
 [[nodiscard]] inline const char* level_name(level l) noexcept {
     return detail::batch_level_name(l);
 }
 
 // ---- the operations -----------------------------------------------------------------------------------
 
-// out[i] = slerp(a[i], b[i], t[i]) for i < n (interpolate.hpp: shortest path, exact ends, t outside
-// [0, 1] extrapolates, NaN in gives NaN out; the same error bounds). In place: out may be a or b.
+/// out[i] = slerp(a[i], b[i], t[i]) for i < n (interpolate.hpp: shortest path, exact ends, t outside
+/// [0, 1] extrapolates, NaN in gives NaN out; the same error bounds). In place: out may be a or b.
 template <class T>
 inline void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::size_t n) noexcept {
     if constexpr (detail::batch_vectorised<T>) {
@@ -124,8 +124,8 @@ inline void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, 
     }
 }
 
-// out[i] = slerp(a[i], b[i], t) for i < n: one t for every pair (e.g. sampling two poses at one
-// time). In place: out may be a or b.
+/// out[i] = slerp(a[i], b[i], t) for i < n: one t for every pair (e.g. sampling two poses at one
+/// time). In place: out may be a or b.
 template <class T>
 inline void slerp(const quat<T>* a, const quat<T>* b, T t, quat<T>* out, std::size_t n) noexcept {
     if constexpr (detail::batch_vectorised<T>) {
@@ -137,8 +137,8 @@ inline void slerp(const quat<T>* a, const quat<T>* b, T t, quat<T>* out, std::si
     for (std::size_t i = 0; i < n; ++i) out[i] = detail::slerp_unchecked(a[i], b[i], t);
 }
 
-// out[i] = polar(m[i]) for i < n (polar.hpp: M = sign * rotation * stretch, the same error bounds
-// and degenerate cases). out must not overlap m.
+/// out[i] = polar(m[i]) for i < n (polar.hpp: M = sign * rotation * stretch, the same error bounds
+/// and degenerate cases). out must not overlap m.
 template <class T>
 inline void polar(const mat3<T>* m, polar_result<T>* out, std::size_t n) noexcept {
     if constexpr (detail::batch_vectorised<T>) {
@@ -153,16 +153,16 @@ inline void polar(const mat3<T>* m, polar_result<T>* out, std::size_t n) noexcep
 // one register per field at the active level, the scalar function where the fast form does not
 // hold); NaN in gives NaN out. In place: out may be the input array (exactly the same pointer).
 
-// out[i] = rotate(q[i], v[i]) for i < n (quat.hpp's v + 2w (s x v) + 2 s x (s x v)); q[i] should
-// be unit (not checked: another q gives that formula evaluated on it, as rotate with assertions off).
+/// out[i] = rotate(q[i], v[i]) for i < n (quat.hpp's v + 2w (s x v) + 2 s x (s x v)); q[i] should
+/// be unit (not checked: another q gives that formula evaluated on it, as rotate with assertions off).
 template <class T>
 inline void rotate(const quat<T>* q, const vec3<T>* v, vec3<T>* out, std::size_t n) noexcept {
     detail::batch_ops_run(detail::batch_rotate_each<T>{}, detail::values<T>(q), detail::values<T>(v),
                           detail::values<T>(out), static_cast<T*>(nullptr), n);
 }
 
-// out[i] = rotate(q, v[i]) for i < n: one quaternion for every vector, through its matrix (the
-// same polynomial in q: to_mat3_unit(q) v, to within rotate's bound).
+/// out[i] = rotate(q, v[i]) for i < n: one quaternion for every vector, through its matrix (the
+/// same polynomial in q: to_mat3_unit(q) v, to within rotate's bound).
 template <class T>
 inline void rotate(const quat<T>& q, const vec3<T>* v, vec3<T>* out, std::size_t n) noexcept {
     const auto op = detail::make_batch_matrix_times<T, false>(detail::scaled_rotation_matrix(q, T(2)), vec3<T>{});
@@ -170,7 +170,7 @@ inline void rotate(const quat<T>& q, const vec3<T>* v, vec3<T>* out, std::size_t
                           static_cast<T*>(nullptr), n);
 }
 
-// out[i] = transform_point(m, p[i]) for i < n: m (p, 1) without the last row (mat.hpp).
+/// out[i] = transform_point(m, p[i]) for i < n: m (p, 1) without the last row (mat.hpp).
 template <class T>
 inline void transform_points(const mat4<T>& m, const vec3<T>* p, vec3<T>* out, std::size_t n) noexcept {
     const auto op = detail::make_batch_matrix_times<T, true>(linear_part(m), translation_part(m));
@@ -178,9 +178,9 @@ inline void transform_points(const mat4<T>& m, const vec3<T>* p, vec3<T>* out, s
                           static_cast<T*>(nullptr), n);
 }
 
-// out[i] = transform_normal(m, normal[i]) for i < n: normalize(cof(L) n) with L m's linear part
-// (affine.hpp: the normals of the surface m maps, unit, flipped with the orientation when
-// det L < 0; a zero normal, or one that L collapses, gives the zero vector).
+/// out[i] = transform_normal(m, normal[i]) for i < n: normalize(cof(L) n) with L m's linear part
+/// (affine.hpp: the normals of the surface m maps, unit, flipped with the orientation when
+/// det L < 0; a zero normal, or one that L collapses, gives the zero vector).
 template <class T>
 inline void transform_normals(const mat4<T>& m, const vec3<T>* normal, vec3<T>* out, std::size_t n) noexcept {
     const detail::batch_normal_transform<T> op{
@@ -189,17 +189,17 @@ inline void transform_normals(const mat4<T>& m, const vec3<T>* normal, vec3<T>* 
                           static_cast<T*>(nullptr), n);
 }
 
-// out[i] = to_mat3(q[i]) for i < n (matrix.hpp: any non-zero q gives the rotation of q / |q|, zero
-// the identity). out must not overlap q.
+/// out[i] = to_mat3(q[i]) for i < n (matrix.hpp: any non-zero q gives the rotation of q / |q|, zero
+/// the identity). out must not overlap q.
 template <class T>
 inline void to_mat3(const quat<T>* q, mat3<T>* out, std::size_t n) noexcept {
     detail::batch_ops_run(detail::batch_quat_to_mat3<T>{}, detail::values<T>(q), static_cast<const T*>(nullptr),
                           detail::values(out), static_cast<T*>(nullptr), n);
 }
 
-// out[i] = to_quat(angles[i], order) for i < n (euler.hpp: any of the 24 orders, the product of
-// the three elementary quaternions as it comes; a non-finite angle gives NaN). out must not
-// overlap angles.
+/// out[i] = to_quat(angles[i], order) for i < n (euler.hpp: any of the 24 orders, the product of
+/// the three elementary quaternions as it comes; a non-finite angle gives NaN). out must not
+/// overlap angles.
 template <class T>
 inline void to_quat(const vec3<T>* angles, euler_order order, quat<T>* out, std::size_t n) noexcept {
     const detail::batch_euler_to_quat<T> op{detail::euler_frame_of(order), order};
@@ -214,8 +214,8 @@ inline void to_quat(const vec3<T>* angles, euler_order order, quat<T>* out, std:
 // apply and jacobian element by element; a composition (then, chain) part by part, each part its
 // own way. NaN in gives NaN out, as the scalar deformer documents.
 
-// out_points[i] = d.apply(points[i]) and out_normals[i] = deform_normal(d, points[i], normals[i])
-// (Barr's normalize(cof(J) n)) for i < n. In place: out_points may be points, out_normals normals.
+/// out_points[i] = d.apply(points[i]) and out_normals[i] = deform_normal(d, points[i], normals[i])
+/// (Barr's normalize(cof(J) n)) for i < n. In place: out_points may be points, out_normals normals.
 template <class D, class T>
 inline void deform(const D& d, const vec3<T>* points, const vec3<T>* normals, vec3<T>* out_points, vec3<T>* out_normals,
                    std::size_t n) noexcept {
@@ -223,16 +223,16 @@ inline void deform(const D& d, const vec3<T>* points, const vec3<T>* normals, ve
     detail::batch_deform_run(d, detail::values<T>(points), detail::values<T>(normals), detail::values<T>(out_points),
                              detail::values<T>(out_normals), n);
 }
-// Points only.
+/// Points only.
 template <class D, class T>
 inline void deform(const D& d, const vec3<T>* points, vec3<T>* out_points, std::size_t n) noexcept {
     static_assert(std::is_same_v<typename D::value_type, T>, "rota::batch::deform: the deformer's scalar type");
     detail::batch_deform_run(d, detail::values<T>(points), static_cast<const T*>(nullptr),
                              detail::values<T>(out_points), static_cast<T*>(nullptr), n);
 }
-// out[i] = deform_normal(d, points[i], normals[i]) for i < n: the normals of a surface at points
-// that do not move here (face normals at face centroids, corner normals at their vertices). In
-// place: out may be normals.
+/// out[i] = deform_normal(d, points[i], normals[i]) for i < n: the normals of a surface at points
+/// that do not move here (face normals at face centroids, corner normals at their vertices). In
+/// place: out may be normals.
 template <class D, class T>
 inline void deform_normals(const D& d, const vec3<T>* points, const vec3<T>* normals, vec3<T>* out,
                            std::size_t n) noexcept {

@@ -12,7 +12,7 @@ struct version_info {
     int major, minor, patch;
 };
 
-// The version of the headers this translation unit was compiled against.
+/// The version of the headers this translation unit was compiled against.
 inline constexpr version_info version{ROTA_VERSION_MAJOR, ROTA_VERSION_MINOR, ROTA_VERSION_PATCH};
 
 }  // namespace rota

@@ -27,7 +27,7 @@ inline constexpr bool is_scalar_v = std::is_floating_point_v<T>;
 // constexpr either way (std::isnan is not constexpr in C++17). Formats without a bit test here
 // (long double as binary128 or double-double) and compilers without the builtin compare values.
 namespace float_bits {
-// The x87 80-bit format: 64-bit significand with an explicit integer bit, then sign and exponent.
+/// The x87 80-bit format: 64-bit significand with an explicit integer bit, then sign and exponent.
 struct x87_extended {
     std::uint64_t significand;
     std::uint16_t sign_exponent;
@@ -37,7 +37,7 @@ inline constexpr bool bit_testable = ROTA_HAS_BIT_CAST&& std::numeric_limits<T>:
                                      ((std::numeric_limits<T>::digits == 24 && sizeof(T) == 4) ||
                                       (std::numeric_limits<T>::digits == 53 && sizeof(T) == 8) ||
                                       (std::numeric_limits<T>::digits == 64 && sizeof(T) == sizeof(x87_extended)));
-// 0: finite, 1: infinite, 2: NaN (only where bit_testable<T>).
+/// 0: finite, 1: infinite, 2: NaN (only where bit_testable<T>).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr int classify(T x) noexcept {
 #if ROTA_HAS_BIT_CAST
@@ -58,10 +58,10 @@ template <class T>
 }
 }  // namespace float_bits
 
-// a == b, where an exact comparison is meant (a sentinel such as 0 or 1, a result compared with an
-// input it may have passed through unchanged): the same result as ==, without the -Wfloat-equal
-// warning a consumer may have enabled (rota's headers are clean under it). Every exact comparison
-// of floating-point values in the headers goes through it.
+/// a == b, where an exact comparison is meant (a sentinel such as 0 or 1, a result compared with an
+/// input it may have passed through unchanged): the same result as ==, without the -Wfloat-equal
+/// warning a consumer may have enabled (rota's headers are clean under it). Every exact comparison
+/// of floating-point values in the headers goes through it.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool exactly_equal(T a, T b) noexcept {
 #if defined(__GNUC__) && !defined(__CUDACC__)
@@ -89,20 +89,20 @@ template <class T, std::enable_if_t<std::is_floating_point_v<T>, int> = 0>
         return exactly_equal(x - x, T(0));
 }
 
-// sqrt(epsilon<T>) as a constant: the scale of rota's precondition tolerances (2 sqrt(epsilon) on
-// |q|^2 - 1 for "unit" inputs, about 7e-4 in float and 3e-8 in double).
+/// sqrt(epsilon<T>) as a constant: the scale of rota's precondition tolerances (2 sqrt(epsilon) on
+/// |q|^2 - 1 for "unit" inputs, about 7e-4 in float and 3e-8 in double).
 template <class T>
 inline constexpr T sqrt_epsilon = std::numeric_limits<T>::digits <= 24   ? T(3.4526698300124390840e-4L)
                                   : std::numeric_limits<T>::digits <= 53 ? T(1.4901161193847656250e-8L)
                                   : std::numeric_limits<T>::digits <= 64 ? T(3.2927225399135962334e-10L)
                                                                          : T(1.3877787807814456755e-17L);
 
-// The quiet NaN of T: every "no answer" result of rota is made of it (all_nan in vec.hpp, mat.hpp).
+/// The quiet NaN of T: every "no answer" result of rota is made of it (all_nan in vec.hpp, mat.hpp).
 template <class T>
 inline constexpr T nan = std::numeric_limits<T>::quiet_NaN();
 
-// numeric_limits<T>'s infinity(), max() and min() as constants: device code (CUDA, HIP) reads a
-// constant but cannot call those constexpr host functions (docs/cuda.md).
+/// numeric_limits<T>'s infinity(), max() and min() as constants: device code (CUDA, HIP) reads a
+/// constant but cannot call those constexpr host functions (docs/cuda.md).
 template <class T>
 inline constexpr T infinity = std::numeric_limits<T>::infinity();
 template <class T>
@@ -110,8 +110,8 @@ inline constexpr T max_finite = std::numeric_limits<T>::max();
 template <class T>
 inline constexpr T min_normal = std::numeric_limits<T>::min();
 
-// A parameter type that does not take part in template argument deduction, so that
-// f(vec2f{...}, 0.8) takes the 0.8 as a float.
+/// A parameter type that does not take part in template argument deduction, so that
+/// f(vec2f{...}, 0.8) takes the 0.8 as a float.
 template <class T>
 struct non_deduced {
     using type = T;
@@ -120,8 +120,8 @@ template <class T>
 using non_deduced_t = typename non_deduced<T>::type;
 }  // namespace detail
 
-// The result of a `_checked` function (docs/design.md, bad-input policy): the plain function's
-// value, and whether a documented fallback had to be used for degenerate input.
+/// The result of a `_checked` function (docs/design.md, bad-input policy): the plain function's
+/// value, and whether a documented fallback had to be used for degenerate input.
 template <class V>
 struct checked {
     V value{};
@@ -139,7 +139,7 @@ inline constexpr T sqrt2 = T(1.414213562373095048801688724209698079L);
 template <class T>
 inline constexpr T inv_sqrt2 = T(0.707106781186547524400844362104849039L);
 
-// Machine epsilon: the distance from 1 to the next larger T.
+/// Machine epsilon: the distance from 1 to the next larger T.
 template <class T>
 inline constexpr T epsilon = std::numeric_limits<T>::epsilon();
 
@@ -160,14 +160,14 @@ template <class T>
     return x * x;
 }
 
-// clamp(x, lo, hi); NaN stays NaN (both comparisons are false), unlike std::clamp's contract.
+/// clamp(x, lo, hi); NaN stays NaN (both comparisons are false), unlike std::clamp's contract.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T clamp(T x, T lo, T hi) noexcept {
     return x < lo ? lo : (x > hi ? hi : x);
 }
 
-// acos and asin with the argument clamped to [-1, 1]: rounding never turns them into NaN.
-// They lose precision near |x| = 1 (acos(1 - e) ~ sqrt(2e)); rota's own code uses atan2 there.
+/// acos and asin with the argument clamped to [-1, 1]: rounding never turns them into NaN.
+/// They lose precision near |x| = 1 (acos(1 - e) ~ sqrt(2e)); rota's own code uses atan2 there.
 template <class T>
 [[nodiscard]] ROTA_FUNC T safe_acos(T x) noexcept {
     return std::acos(clamp(x, T(-1), T(1)));
@@ -178,14 +178,14 @@ template <class T>
     return std::asin(clamp(x, T(-1), T(1)));
 }
 
-// sqrt of max(x, 0): for quantities that are >= 0 in exact arithmetic but may round below.
+/// sqrt of max(x, 0): for quantities that are >= 0 in exact arithmetic but may round below.
 template <class T>
 [[nodiscard]] ROTA_FUNC T safe_sqrt(T x) noexcept {
     return std::sqrt(x > T(0) ? x : T(0));
 }
 
-// sin(x) / x, equal to 1 at 0. sin(x) / x is accurate for every x != 0; for x^2 < epsilon the
-// series 1 - x^2/6 is used instead, whose first dropped term x^4/120 is far below an ulp.
+/// sin(x) / x, equal to 1 at 0. sin(x) / x is accurate for every x != 0; for x^2 < epsilon the
+/// series 1 - x^2/6 is used instead, whose first dropped term x^4/120 is far below an ulp.
 template <class T>
 [[nodiscard]] ROTA_FUNC T sinc(T x) noexcept {
     const T x2 = x * x;
@@ -193,7 +193,7 @@ template <class T>
     return std::sin(x) / x;
 }
 
-// The angle in (-pi, pi] equal to `angle` modulo 2 pi.
+/// The angle in (-pi, pi] equal to `angle` modulo 2 pi.
 template <class T>
 [[nodiscard]] ROTA_FUNC T wrap_angle(T angle) noexcept {
     const T wrapped = std::remainder(angle, two_pi<T>);

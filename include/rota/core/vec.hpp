@@ -28,7 +28,7 @@ struct vec2 {
 
     T x{0}, y{0};
 
-    // Component by index: 0 -> x, 1 -> y (i must be < 2; checked by ROTA_ASSERT).
+    /// Component by index: 0 -> x, 1 -> y (i must be < 2; checked by ROTA_ASSERT).
     [[nodiscard]] ROTA_FUNC constexpr T& operator[](std::size_t i) noexcept {
         ROTA_ASSERT(i < 2, "rota::vec2::operator[]: index out of range");
         return i == 0 ? x : y;
@@ -84,8 +84,8 @@ using vec4d = vec4<double>;
 
 namespace detail {
 
-// Vectors get the component-wise algebra; "linear" types (vectors and quaternions) share the
-// vector-space operations. quat.hpp adds quat<T> to is_linear.
+/// Vectors get the component-wise algebra; "linear" types (vectors and quaternions) share the
+/// vector-space operations. quat.hpp adds quat<T> to is_linear.
 template <class V>
 struct is_vector : std::false_type {};
 template <class T>
@@ -101,7 +101,7 @@ struct is_linear : is_vector<V> {};
 template <class V>
 using enable_if_vector = std::enable_if_t<is_vector<V>::value, int>;
 
-// The same kind of value with another scalar type: rebind<vec3<float>, double>::type is vec3<double>.
+/// The same kind of value with another scalar type: rebind<vec3<float>, double>::type is vec3<double>.
 template <class V, class U>
 struct rebind;
 template <template <class> class Kind, class T, class U>
@@ -111,7 +111,7 @@ struct rebind<Kind<T>, U> {
 template <class V>
 using enable_if_linear = std::enable_if_t<is_linear<V>::value, int>;
 
-// Component I of a vector or quaternion, known at compile time.
+/// Component I of a vector or quaternion, known at compile time.
 template <std::size_t I, class V>
 [[nodiscard]] ROTA_FUNC constexpr auto& get(V& v) noexcept {
     static_assert(I < 4, "rota: component index out of range");
@@ -141,7 +141,7 @@ template <class V, class F, std::size_t... I>
 [[nodiscard]] ROTA_FUNC constexpr bool all_of(const V& a, const V& b, F f, std::index_sequence<I...>) noexcept {
     return (f(get<I>(a), get<I>(b)) && ...);
 }
-// Left-to-right sum of f(a_i, b_i): the same evaluation order as GLM's dot product.
+/// Left-to-right sum of f(a_i, b_i): the same evaluation order as GLM's dot product.
 template <class V, class F, std::size_t... I>
 [[nodiscard]] ROTA_FUNC constexpr auto sum(const V& a, const V& b, F f, std::index_sequence<I...>) noexcept {
     return (... + f(get<I>(a), get<I>(b)));
@@ -165,13 +165,13 @@ template <class V, class F>
     return zip(a, b, f, indices<V>{});
 }
 
-// The all-NaN value: the documented result of every function whose input has no answer
-// (docs/design.md, bad-input policy). all_nan<vec3<T>>() is (NaN, NaN, NaN); mat.hpp adds matrices.
+/// The all-NaN value: the documented result of every function whose input has no answer
+/// (docs/design.md, bad-input policy). all_nan<vec3<T>>() is (NaN, NaN, NaN); mat.hpp adds matrices.
 template <class V, enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V all_nan() noexcept {
     return map(V{}, [](auto) { return nan<typename V::value_type>; });
 }
-// The zero value (a quaternion's default is the identity, not zero).
+/// The zero value (a quaternion's default is the identity, not zero).
 template <class V, enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V zero() noexcept {
     return map(V{}, [](auto) { return typename V::value_type(0); });
@@ -182,7 +182,7 @@ template <class T>
     return x < T(0) ? -x : x;
 }
 
-// The largest |component| (for inputs without NaN).
+/// The largest |component| (for inputs without NaN).
 template <class V, std::size_t... I>
 [[nodiscard]] ROTA_FUNC constexpr typename V::value_type max_abs_component(const V& a,
                                                                            std::index_sequence<I...>) noexcept {
@@ -215,7 +215,7 @@ template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V operator*(typename V::value_type s, const V& a) noexcept {
     return detail::map(a, [s](auto p) { return s * p; });
 }
-// Division by a scalar divides each component (not a multiplication by 1/s: that rounds twice).
+/// Division by a scalar divides each component (not a multiplication by 1/s: that rounds twice).
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V operator/(const V& a, typename V::value_type s) noexcept {
     return detail::map(a, [s](auto p) { return p / s; });
@@ -238,7 +238,7 @@ ROTA_FUNC constexpr V& operator/=(V& a, typename V::value_type s) noexcept {
     return a = a / s;
 }
 
-// Exact component-wise equality (NaN is unequal to everything). For a tolerance, see approx_equal.
+/// Exact component-wise equality (NaN is unequal to everything). For a tolerance, see approx_equal.
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool operator==(const V& a, const V& b) noexcept {
     return detail::all_of(
@@ -249,14 +249,14 @@ template <class V, detail::enable_if_linear<V> = 0>
     return !(a == b);
 }
 
-// True when every component differs by at most `tolerance` (false if any is NaN).
+/// True when every component differs by at most `tolerance` (false if any is NaN).
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool approx_equal(const V& a, const V& b, typename V::value_type tolerance) noexcept {
     return detail::all_of(
         a, b, [tolerance](auto p, auto q) { return detail::abs(p - q) <= tolerance; }, detail::indices<V>{});
 }
 
-// True when no component is NaN or infinite.
+/// True when no component is NaN or infinite.
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool is_finite(const V& a) noexcept {
     return detail::all_of(
@@ -269,13 +269,13 @@ template <class V, detail::enable_if_linear<V> = 0>
         a, b, [](auto p, auto q) { return p * q; }, detail::indices<V>{});
 }
 
-// The same value with scalar type U: cast<double>(vec3f{...}) is a vec3d.
+/// The same value with scalar type U: cast<double>(vec3f{...}) is a vec3d.
 template <class U, class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr typename detail::rebind<V, U>::type cast(const V& a) noexcept {
     return detail::cast_components<U>(a, detail::indices<V>{});
 }
 
-// (1 - t) a + t b: exactly a at t = 0 and exactly b at t = 1; t outside [0, 1] extrapolates.
+/// (1 - t) a + t b: exactly a at t = 0 and exactly b at t = 1; t outside [0, 1] extrapolates.
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V lerp(const V& a, const V& b, typename V::value_type t) noexcept {
     using T = typename V::value_type;
@@ -305,7 +305,7 @@ template <class V, detail::enable_if_vector<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V abs(const V& a) noexcept {
     return detail::map(a, [](auto p) { return detail::abs(p); });
 }
-// Component-wise min / max (the second argument wins a NaN comparison).
+/// Component-wise min / max (the second argument wins a NaN comparison).
 template <class V, detail::enable_if_vector<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V min(const V& a, const V& b) noexcept {
     return detail::zip(a, b, [](auto p, auto q) { return p < q ? p : q; });
@@ -315,13 +315,13 @@ template <class V, detail::enable_if_vector<V> = 0>
     return detail::zip(a, b, [](auto p, auto q) { return p > q ? p : q; });
 }
 
-// The squared Euclidean length dot(a, a) of a vector or quaternion (|q|^2 = q q*).
+/// The squared Euclidean length dot(a, a) of a vector or quaternion (|q|^2 = q q*).
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr typename V::value_type length_squared(const V& a) noexcept {
     return dot(a, a);
 }
-// sqrt(dot(a, a)), the Euclidean length of a vector or quaternion (|q| = sqrt(q q*)): fast;
-// overflows for components beyond ~1e19 (float) / 1e154 (double) (detail::length_robust does not).
+/// sqrt(dot(a, a)), the Euclidean length of a vector or quaternion (|q| = sqrt(q q*)): fast;
+/// overflows for components beyond ~1e19 (float) / 1e154 (double) (detail::length_robust does not).
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC typename V::value_type length(const V& a) noexcept {
     return std::sqrt(dot(a, a));
@@ -332,8 +332,8 @@ template <class V, detail::enable_if_vector<V> = 0>
 }
 
 namespace detail {
-// |a| without overflow or underflow of the squares: sqrt(dot(a, a)) when that is a normal number,
-// otherwise the rescaled form. Zero gives 0, an infinite component +inf, NaN gives NaN.
+/// |a| without overflow or underflow of the squares: sqrt(dot(a, a)) when that is a normal number,
+/// otherwise the rescaled form. Zero gives 0, an infinite component +inf, NaN gives NaN.
 template <class V>
 [[nodiscard]] ROTA_FUNC typename V::value_type length_robust(const V& a) noexcept {
     using T = typename V::value_type;
@@ -348,16 +348,16 @@ template <class V>
 }  // namespace detail
 
 namespace detail {
-// How far |v|^2 may be from 1 for a vector or quaternion a function requires to be unit (checked
-// by ROTA_ASSERT): 2 sqrt(epsilon), about 7e-4 for float and 3e-8 for double, well above the drift
-// of a normalised quaternion carried through a few hundred products. NaN and Inf are not unit.
+/// How far |v|^2 may be from 1 for a vector or quaternion a function requires to be unit (checked
+/// by ROTA_ASSERT): 2 sqrt(epsilon), about 7e-4 for float and 3e-8 for double, well above the drift
+/// of a normalised quaternion carried through a few hundred products. NaN and Inf are not unit.
 template <class V, enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool is_unit(const V& v) noexcept {
     using T = typename V::value_type;
     return detail::abs(dot(v, v) - T(1)) <= T(2) * sqrt_epsilon<T>;
 }
-// The "unit input" precondition of rota's functions (docs/design.md, bad-input policy): unit to
-// 2 sqrt(epsilon), or not finite, which is not a misuse but has its own documented result (NaN).
+/// The "unit input" precondition of rota's functions (docs/design.md, bad-input policy): unit to
+/// 2 sqrt(epsilon), or not finite, which is not a misuse but has its own documented result (NaN).
 template <class V, enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool unit_or_not_finite(const V& v) noexcept {
     return is_unit(v) || !is_finite(v);
@@ -370,9 +370,9 @@ template <class V, enable_if_linear<V> = 0>
 //     give a unit result;
 //   - a NaN or infinite component gives all-NaN components.
 namespace detail {
-// normalize's rare cases: zero, squares that underflow or overflow, and non-finite input. Out of
-// line (ROTA_NOINLINE), so that the common case inlines into the caller's loop as a few
-// instructions (issue 19: the whole function out of line cost more than the arithmetic).
+/// normalize's rare cases: zero, squares that underflow or overflow, and non-finite input. Out of
+/// line (ROTA_NOINLINE), so that the common case inlines into the caller's loop as a few
+/// instructions (issue 19: the whole function out of line cost more than the arithmetic).
 template <class V>
 [[nodiscard]] ROTA_NOINLINE V normalize_rare(const V& a) noexcept {
     using T = typename V::value_type;
@@ -383,8 +383,8 @@ template <class V>
     const V scaled = a / largest;  // the largest component is now +-1: its square neither under- nor overflows
     return scaled / std::sqrt(dot(scaled, scaled));
 }
-// a / s component by component; four floats (vec4f, quatf) in one register where the build has
-// vector extensions (the same bits: each lane is one IEEE division).
+/// a / s component by component; four floats (vec4f, quatf) in one register where the build has
+/// vector extensions (the same bits: each lane is one IEEE division).
 template <class V>
 [[nodiscard]] ROTA_KERNEL V divide(const V& a, typename V::value_type s) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
@@ -410,16 +410,16 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) noexcept {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-// The 2-D cross product a.x b.y - a.y b.x (the z of the 3-D cross product of (a, 0) and (b, 0)).
+/// The 2-D cross product a.x b.y - a.y b.x (the z of the 3-D cross product of (a, 0) and (b, 0)).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T cross(const vec2<T>& a, const vec2<T>& b) noexcept {
     return a.x * b.y - a.y * b.x;
 }
 
-// A unit vector perpendicular to v: normalize(v x e) with e the basis axis along which v has its
-// smallest |component| (x on ties, then y), so the cross product is never small relative to |v|.
-// Examples: z -> (0, 1, 0), x -> (0, 0, 1), y -> (0, 0, -1). Every direction is perpendicular to
-// the zero vector: it gives (1, 0, 0). NaN gives NaN.
+/// A unit vector perpendicular to v: normalize(v x e) with e the basis axis along which v has its
+/// smallest |component| (x on ties, then y), so the cross product is never small relative to |v|.
+/// Examples: z -> (0, 1, 0), x -> (0, 0, 1), y -> (0, 0, -1). Every direction is perpendicular to
+/// the zero vector: it gives (1, 0, 0). NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> any_perpendicular(const vec3<T>& v) noexcept {
     const vec3<T> a = abs(v);
@@ -429,7 +429,7 @@ template <class T>
     return p == vec3<T>{} ? vec3<T>{1, 0, 0} : p;
 }
 
-// Swizzles and homogeneous coordinates.
+/// Swizzles and homogeneous coordinates.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec2<T> xy(const vec3<T>& a) noexcept {
     return {a.x, a.y};

@@ -16,16 +16,16 @@
 
 namespace rota {
 
-// A point and the Jacobian of the deformation there (apply_with_jacobian).
+/// A point and the Jacobian of the deformation there (apply_with_jacobian).
 template <class T>
 struct deformed_point {
     vec3<T> point{};
     mat3<T> jacobian{};
 };
 
-// Barr's normal rule: n' = cof(J) n, normalised (cof(J) = det(J) J^-T; Barr 1984, section 2).
-// Defined through det J = 0 while J has rank 2; where det J < 0 the normal flips with the
-// orientation. Rank < 2 (a collapsed surface) gives the zero vector; NaN gives NaN.
+/// Barr's normal rule: n' = cof(J) n, normalised (cof(J) = det(J) J^-T; Barr 1984, section 2).
+/// Defined through det J = 0 while J has rank 2; where det J < 0 the normal flips with the
+/// orientation. Rank < 2 (a collapsed surface) gives the zero vector; NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> deform_normal(const mat3<T>& jacobian, const vec3<T>& normal) noexcept {
     return normalize(cofactor(jacobian) * normal);
@@ -51,8 +51,8 @@ struct affine_deformer {
 
 // ---- composition ------------------------------------------------------------------------------------
 
-// `first`, then `second`: q = second(first(p)), J = J_second(first(p)) J_first(p) (the chain rule;
-// normals: cof(J2 J1) = cof(J2) cof(J1), Barr's "one more matrix multiply per level").
+/// `first`, then `second`: q = second(first(p)), J = J_second(first(p)) J_first(p) (the chain rule;
+/// normals: cof(J2 J1) = cof(J2) cof(J1), Barr's "one more matrix multiply per level").
 template <class First, class Second>
 struct composed {
     static_assert(std::is_same_v<typename First::value_type, typename Second::value_type>,
@@ -76,7 +76,7 @@ template <class First, class Second>
     return {first, second};
 }
 
-// chain(a, b, c) = then(then(a, b), c): a first. chain(a) is a.
+/// chain(a, b, c) = then(then(a, b), c): a first. chain(a) is a.
 template <class D>
 [[nodiscard]] ROTA_FUNC constexpr D chain(const D& d) noexcept {
     return d;

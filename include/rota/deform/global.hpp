@@ -52,8 +52,8 @@ enum class deform_axis : unsigned char { x = 0, y = 1, z = 2 };
 
 // ---- profiles ---------------------------------------------------------------------------------------
 
-// f(s) = at_origin + slope * s, Barr's linear profile a0 + a1 z. The default profile of twist
-// (angle, {0, rate}) and taper (scale, {1, rate}).
+/// f(s) = at_origin + slope * s, Barr's linear profile a0 + a1 z. The default profile of twist
+/// (angle, {0, rate}) and taper (scale, {1, rate}).
 template <class T>
 struct linear_profile {
     using value_type = T;
@@ -64,9 +64,9 @@ struct linear_profile {
     [[nodiscard]] ROTA_FUNC constexpr T derivative(T) const noexcept { return slope; }
 };
 
-// Any profile from two callables: value(s) and its derivative(s) (used by the Jacobian; it is the
-// caller's job that it is the derivative). make_profile([](double s) { return s * s; },
-//                                                      [](double s) { return 2 * s; }).
+/// Any profile from two callables: value(s) and its derivative(s) (used by the Jacobian; it is the
+/// caller's job that it is the derivative). make_profile([](double s) { return s * s; },
+///                                                      [](double s) { return 2 * s; }).
 template <class Value, class Derivative>
 struct function_profile {
     Value f;
@@ -90,23 +90,23 @@ template <class Value, class Derivative>
     return {value, derivative};
 }
 
-// The linear profile through (s0, v0) and (s1, v1): Maya's twist (startAngle at lowBound, endAngle
-// at highBound) and flare, and rota-deform's --twist / --taper (0 or 1 at the lower bound).
-// s0 == s1 gives the constant v0; a non-finite s0 or s1 gives NaN.
+/// The linear profile through (s0, v0) and (s1, v1): Maya's twist (startAngle at lowBound, endAngle
+/// at highBound) and flare, and rota-deform's --twist / --taper (0 or 1 at the lower bound).
+/// s0 == s1 gives the constant v0; a non-finite s0 or s1 gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr linear_profile<T> ramp(T s0, T v0, T s1, T v1) noexcept {
     const T slope = detail::exactly_equal(s1, s0) ? T(0) : (v1 - v0) / (s1 - s0);
     return {v0 - slope * s0, slope};
 }
 
-// Blender-style total (angle or factor over [lo, hi]) to Barr-style rate per unit length:
-// total / (hi - lo) (MOD_simpledeform.cc: factor / (hi - lo)). An empty or unbounded range gives 0.
+/// Blender-style total (angle or factor over [lo, hi]) to Barr-style rate per unit length:
+/// total / (hi - lo) (MOD_simpledeform.cc: factor / (hi - lo)). An empty or unbounded range gives 0.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T rate_from_total(T total, T lo, T hi) noexcept {
     const T length = hi > lo ? hi - lo : lo - hi;
     return detail::exactly_equal(length, T(0)) ? T(0) * total : total / length;
 }
-// The inverse: rate * |hi - lo|.
+/// The inverse: rate * |hi - lo|.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T total_from_rate(T rate, T lo, T hi) noexcept {
     return rate * (hi > lo ? hi - lo : lo - hi);
@@ -118,8 +118,8 @@ namespace detail {
     return a == deform_axis::x ? 0 : (a == deform_axis::y ? 1 : 2);
 }
 
-// A signed permutation of the coordinates: local[k] = sign[k] * world[index[k]]. Exact (no
-// products with 0, so infinities do not turn into NaN in other coordinates).
+/// A signed permutation of the coordinates: local[k] = sign[k] * world[index[k]]. Exact (no
+/// products with 0, so infinities do not turn into NaN in other coordinates).
 template <class T>
 struct deform_frame {
     std::size_t index[3];
@@ -133,7 +133,7 @@ struct deform_frame {
         for (std::size_t k = 0; k < 3; ++k) w[index[k]] = sign[k] * l[k];
         return w;
     }
-    // Q^T J Q for the permutation matrix Q of this frame.
+    /// Q^T J Q for the permutation matrix Q of this frame.
     [[nodiscard]] ROTA_FUNC constexpr mat3<T> to_world(const mat3<T>& j) const noexcept {
         mat3<T> w{};
         for (std::size_t r = 0; r < 3; ++r)
@@ -142,15 +142,15 @@ struct deform_frame {
     }
 };
 
-// (u, v, s): s along the axis, (u, v, s) right-handed: z -> (x, y, z), x -> (y, z, x), y -> (z, x, y).
+/// (u, v, s): s along the axis, (u, v, s) right-handed: z -> (x, y, z), x -> (y, z, x), y -> (z, x, y).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr deform_frame<T> cross_section_frame(deform_axis a) noexcept {
     const std::size_t s = deform_axis_index(a);
     return {{(s + 1) % 3, (s + 2) % 3, s}, {T(1), T(1), T(1)}};
 }
 
-// Barr's bend coordinates (x_b, y_b, z_b) = (rotation axis, length axis, toward axis): the bend
-// turns y_b toward z_b about x_b = y_b x z_b. `toward` equal to `length` means the next axis.
+/// Barr's bend coordinates (x_b, y_b, z_b) = (rotation axis, length axis, toward axis): the bend
+/// turns y_b toward z_b about x_b = y_b x z_b. `toward` equal to `length` means the next axis.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr deform_frame<T> bend_frame(deform_axis length, deform_axis toward) noexcept {
     const std::size_t l = deform_axis_index(length);
@@ -160,13 +160,13 @@ template <class T>
     return {{(l + 1) % 3, l, b}, {T(-1), T(1), T(1)}};                       // e_l x e_(l+2) = -e_(l+1)
 }
 
-// The bounds [lo, hi] in order; NaN in either makes both NaN.
+/// The bounds [lo, hi] in order; NaN in either makes both NaN.
 template <class T>
 struct deform_span {
     T lo, hi;
 
     [[nodiscard]] ROTA_FUNC constexpr T clamp(T s) const noexcept { return is_nan(lo) ? lo : rota::clamp(s, lo, hi); }
-    // True where the profile varies (the derivative counts): inside a non-empty range, ends included.
+    /// True where the profile varies (the derivative counts): inside a non-empty range, ends included.
     [[nodiscard]] ROTA_FUNC constexpr bool inside(T s) const noexcept { return lo < hi && lo <= s && s <= hi; }
 };
 template <class T>
@@ -175,7 +175,7 @@ template <class T>
     return lo > hi ? deform_span<T>{hi, lo} : deform_span<T>{lo, hi};
 }
 
-// atan(x) / x, 1 at 0 (the series 1 - x^2/3 where its next term x^4/5 is below an ulp).
+/// atan(x) / x, 1 at 0 (the series 1 - x^2/3 where its next term x^4/5 is below an ulp).
 template <class T>
 [[nodiscard]] ROTA_FUNC T deform_atanc(T x) noexcept {
     const T x2 = x * x;
@@ -187,11 +187,11 @@ template <class T>
 
 // ---- Barr's global deformers --------------------------------------------------------------------------
 
-// Twist about the axis: the cross-section at s turns by theta(s) (Barr 1984, section 3.2):
-//   (u, v) -> (u cos t - v sin t, u sin t + v cos t),  t = angle(clamp(s, lo, hi)),  s unchanged.
-// J = [[C, -S, -(u S + v C) t'], [S, C, (u C - v S) t'], [0, 0, 1]] with t' = angle.derivative(s)
-// inside the bounds and 0 outside; det J = 1 (volume preserving). The axis coordinate is kept
-// exactly and the distance to the axis up to rounding.
+/// Twist about the axis: the cross-section at s turns by theta(s) (Barr 1984, section 3.2):
+///   (u, v) -> (u cos t - v sin t, u sin t + v cos t),  t = angle(clamp(s, lo, hi)),  s unchanged.
+/// J = [[C, -S, -(u S + v C) t'], [S, C, (u C - v S) t'], [0, 0, 1]] with t' = angle.derivative(s)
+/// inside the bounds and 0 outside; det J = 1 (volume preserving). The axis coordinate is kept
+/// exactly and the distance to the axis up to rounding.
 template <class T, class Profile = linear_profile<T>>
 struct twist {
     using value_type = T;
@@ -225,10 +225,10 @@ struct twist {
     }
 };
 
-// Taper: the cross-section at s is scaled by r(s) about the axis (Barr 1984, section 3.1):
-//   (u, v) -> r (u, v),  r = scale(clamp(s, lo, hi)),  s unchanged.
-// J = [[r, 0, r' u], [0, r, r' v], [0, 0, 1]], det J = r^2. The axis coordinate is kept exactly and
-// the angle around the axis up to rounding (for r > 0).
+/// Taper: the cross-section at s is scaled by r(s) about the axis (Barr 1984, section 3.1):
+///   (u, v) -> r (u, v),  r = scale(clamp(s, lo, hi)),  s unchanged.
+/// J = [[r, 0, r' u], [0, r, r' v], [0, 0, 1]], det J = r^2. The axis coordinate is kept exactly and
+/// the angle around the axis up to rounding (for r > 0).
 template <class T, class Profile = linear_profile<T>>
 struct taper {
     using value_type = T;
@@ -258,18 +258,18 @@ struct taper {
     }
 };
 
-// Barr's global linear bend (Barr 1984, section 3.3), with the length axis `axis`, bending toward
-// `toward` (the bend turns the axis toward it about axis x toward; `toward` == `axis` means the
-// next axis: z -> x, x -> y, y -> z). In Barr's coordinates (x_b, y_b, z_b) = (rotation axis,
-// length, toward), relative to the origin (Barr's bend centre y0 and the neutral line z_b = 0):
-//   y^ = clamp(y_b, lo, hi), theta = rate y^, C = cos theta, S = sin theta, e = y_b - y^
-//   Y = y^ sinc(theta) - S z_b + C e                     (= -S (z_b - 1/rate) + C e)
-//   Z = y^ sin(theta/2) sinc(theta/2) + C z_b + S e     (= C (z_b - 1/rate) + 1/rate + S e)
-//   x_b unchanged.
-// The sinc form has no 1/rate: it keeps full precision as rate -> 0 and is the identity at 0
-// (Barr's form loses ~|z|/rate ulps; Blender fixed the same in MOD_simpledeform.cc, #85470).
-// J = [[1, 0, 0], [0, C f, -S], [0, S f, C]] with f = 1 - rate z_b inside the bounds and 1 outside;
-// det J = f. The centre of curvature is at z_b = 1 / rate (bend_radius); material beyond it folds.
+/// Barr's global linear bend (Barr 1984, section 3.3), with the length axis `axis`, bending toward
+/// `toward` (the bend turns the axis toward it about axis x toward; `toward` == `axis` means the
+/// next axis: z -> x, x -> y, y -> z). In Barr's coordinates (x_b, y_b, z_b) = (rotation axis,
+/// length, toward), relative to the origin (Barr's bend centre y0 and the neutral line z_b = 0):
+///   y^ = clamp(y_b, lo, hi), theta = rate y^, C = cos theta, S = sin theta, e = y_b - y^
+///   Y = y^ sinc(theta) - S z_b + C e                     (= -S (z_b - 1/rate) + C e)
+///   Z = y^ sin(theta/2) sinc(theta/2) + C z_b + S e     (= C (z_b - 1/rate) + 1/rate + S e)
+///   x_b unchanged.
+/// The sinc form has no 1/rate: it keeps full precision as rate -> 0 and is the identity at 0
+/// (Barr's form loses ~|z|/rate ulps; Blender fixed the same in MOD_simpledeform.cc, #85470).
+/// J = [[1, 0, 0], [0, C f, -S], [0, S f, C]] with f = 1 - rate z_b inside the bounds and 1 outside;
+/// det J = f. The centre of curvature is at z_b = 1 / rate (bend_radius); material beyond it folds.
 template <class T>
 struct bend {
     using value_type = T;
@@ -306,22 +306,22 @@ struct bend {
     }
 };
 
-// The radius of curvature 1 / rate of a bend's neutral line (+-infinity at rate 0): det J = 0 at
-// z_b = 1 / rate, and the material beyond folds.
+/// The radius of curvature 1 / rate of a bend's neutral line (+-infinity at rate 0): det J = 0 at
+/// z_b = 1 / rate, and the material beyond folds.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T bend_radius(const bend<T>& b) noexcept {
     return detail::exactly_equal(b.rate, T(0)) ? detail::infinity<T> : T(1) / b.rate;
 }
 
-// The inverse of a bend (Barr 1984, solved for the undeformed point, in a form without 1/rate): with a = rate Y,
-// b = 1 - rate Z, the angle about the centre of curvature is atan2(a, b); inside the bend
-//   y_b = (Y / b) deform_atanc(a / b)   (= atan2(a, b) / rate when b <= 0)
-//   z_b = (2 Z - rate (Y^2 + Z^2)) / (1 + hypot(a, b))     (= (1 - hypot(a, b)) / rate)
-// and beyond the ends the rigid continuation is undone. Exact (to rounding) on the image of the
-// fold-free part (1 - rate z_b > 0) when the bend angles rate*lo, rate*hi lie in (-pi, pi] and the
-// straight continuations do not overlap the bent part, i.e. where the bend is one-to-one;
-// elsewhere it returns one of the preimages. Its Jacobian is J(preimage)^-1 (infinite at the
-// centre of curvature). rate 0: exactly the identity.
+/// The inverse of a bend (Barr 1984, solved for the undeformed point, in a form without 1/rate): with a = rate Y,
+/// b = 1 - rate Z, the angle about the centre of curvature is atan2(a, b); inside the bend
+///   y_b = (Y / b) deform_atanc(a / b)   (= atan2(a, b) / rate when b <= 0)
+///   z_b = (2 Z - rate (Y^2 + Z^2)) / (1 + hypot(a, b))     (= (1 - hypot(a, b)) / rate)
+/// and beyond the ends the rigid continuation is undone. Exact (to rounding) on the image of the
+/// fold-free part (1 - rate z_b > 0) when the bend angles rate*lo, rate*hi lie in (-pi, pi] and the
+/// straight continuations do not overlap the bent part, i.e. where the bend is one-to-one;
+/// elsewhere it returns one of the preimages. Its Jacobian is J(preimage)^-1 (infinite at the
+/// centre of curvature). rate 0: exactly the identity.
 template <class T>
 struct bend_inverse {
     using value_type = T;
@@ -381,19 +381,19 @@ template <class T>
     return b.forward;
 }
 
-// The lecture's bend (docs/lecture.md, section 10; docs/deformers.md, "pivot_bend"): every point
-// turns about one fixed line, the rotation axis x_b through the origin, by theta(y_b), the angle
-// profile at its coordinate along the length axis. In the bend coordinates of `bend`
-// (x_b, y_b, z_b) = (rotation axis, length, toward), relative to the origin:
-//   y^ = clamp(y_b, lo, hi), theta = angle(y^), C = cos theta, S = sin theta
-//   Y = C y_b - S z_b,   Z = S y_b + C z_b,   x_b unchanged.
-// J = [[1, 0, 0], [0, C - Z t', -S], [0, S + Y t', C]] with t' = angle.derivative(y^) inside the
-// bounds and 0 outside; det J = 1 - t' z_b. Unlike Barr's bend it does not keep lengths along the
-// neutral line z_b = 0: with theta = k y_b that line becomes the spiral (y cos ky, y sin ky), not a
-// circle of radius 1/k (docs/deformers.md compares the two).
-// Outside the bounds the angle is frozen: the rest of the shape turns rigidly about the axis.
-// rate 0 (a zero profile) is exactly the identity; det J <= 0 where t' z_b >= 1 (the material
-// folds, deform_normal flips); NaN in or out as for the other global deformers.
+/// The lecture's bend (docs/lecture.md, section 10; docs/deformers.md, "pivot_bend"): every point
+/// turns about one fixed line, the rotation axis x_b through the origin, by theta(y_b), the angle
+/// profile at its coordinate along the length axis. In the bend coordinates of `bend`
+/// (x_b, y_b, z_b) = (rotation axis, length, toward), relative to the origin:
+///   y^ = clamp(y_b, lo, hi), theta = angle(y^), C = cos theta, S = sin theta
+///   Y = C y_b - S z_b,   Z = S y_b + C z_b,   x_b unchanged.
+/// J = [[1, 0, 0], [0, C - Z t', -S], [0, S + Y t', C]] with t' = angle.derivative(y^) inside the
+/// bounds and 0 outside; det J = 1 - t' z_b. Unlike Barr's bend it does not keep lengths along the
+/// neutral line z_b = 0: with theta = k y_b that line becomes the spiral (y cos ky, y sin ky), not a
+/// circle of radius 1/k (docs/deformers.md compares the two).
+/// Outside the bounds the angle is frozen: the rest of the shape turns rigidly about the axis.
+/// rate 0 (a zero profile) is exactly the identity; det J <= 0 where t' z_b >= 1 (the material
+/// folds, deform_normal flips); NaN in or out as for the other global deformers.
 template <class T, class Profile = linear_profile<T>>
 struct pivot_bend {
     using value_type = T;

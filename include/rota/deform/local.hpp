@@ -22,30 +22,30 @@ namespace rota {
 
 // ---- local deformers ------------------------------------------------------------------------------------
 
-// The weight w(p) of a local deformer as a function of d = |p - c| and its size sigma:
-//   gaussian  exp(-d^2 / sigma^2)                      the lecture's formula; never exactly 0
-//   smooth    (1 - d^2/sigma^2)^3 for d < sigma, else 0   C^2, exactly 0 outside the radius sigma
-//   linear    1 - d/sigma for d < sigma, else 0          a cone; its gradient at d = 0 is taken as 0
-//   constant  1 for d < sigma, else 0                    moves a ball rigidly: the surface tears at d = sigma
-// (Blender's proportional-editing falloffs Smooth, Linear and Constant are the same shapes.)
+/// The weight w(p) of a local deformer as a function of d = |p - c| and its size sigma:
+///   gaussian  exp(-d^2 / sigma^2)                      the lecture's formula; never exactly 0
+///   smooth    (1 - d^2/sigma^2)^3 for d < sigma, else 0   C^2, exactly 0 outside the radius sigma
+///   linear    1 - d/sigma for d < sigma, else 0          a cone; its gradient at d = 0 is taken as 0
+///   constant  1 for d < sigma, else 0                    moves a ball rigidly: the surface tears at d = sigma
+/// (Blender's proportional-editing falloffs Smooth, Linear and Constant are the same shapes.)
 enum class falloff : unsigned char { gaussian, smooth, linear, constant };
 
 namespace detail {
 
-// w(p) and sigma grad w(p): the gradient times sigma, a quantity of size ~1 (the gradient itself is
-// ~1 / sigma and overflows for subnormal sigma even where the Jacobians it enters do not).
+/// w(p) and sigma grad w(p): the gradient times sigma, a quantity of size ~1 (the gradient itself is
+/// ~1 / sigma and overflows for subnormal sigma even where the Jacobians it enters do not).
 template <class T>
 struct weight_gradient {
     T w;
     vec3<T> sigma_grad;
 };
 
-// w(p) and sigma grad w for the offset v = p - c (sigma <= 0: 0; NaN sigma, NaN or infinite offset:
-// NaN). x^2 = |v|^2 / sigma^2 is the lecture's quotient where both squares are normal numbers (the
-// weight is then the lecture's formula bit for bit), else dot(q, q) with q = v / sigma; the gradient
-// is always written in q, sigma grad w = (d w / d x) q / x. So no square under- or overflows for any
-// sigma > 0: the weight at the centre is exactly 1, far away exactly 0, and sigma grad w is 0
-// wherever w is 0.
+/// w(p) and sigma grad w for the offset v = p - c (sigma <= 0: 0; NaN sigma, NaN or infinite offset:
+/// NaN). x^2 = |v|^2 / sigma^2 is the lecture's quotient where both squares are normal numbers (the
+/// weight is then the lecture's formula bit for bit), else dot(q, q) with q = v / sigma; the gradient
+/// is always written in q, sigma grad w = (d w / d x) q / x. So no square under- or overflows for any
+/// sigma > 0: the weight at the centre is exactly 1, far away exactly 0, and sigma grad w is 0
+/// wherever w is 0.
 template <class T>
 [[nodiscard]] ROTA_FUNC weight_gradient<T> falloff_weight(falloff shape, T sigma, const vec3<T>& v) noexcept {
     if (is_nan(sigma) || !is_finite(v)) return {nan<T>, {nan<T>, nan<T>, nan<T>}};
@@ -77,9 +77,9 @@ template <class T>
     }
 }
 
-// a (sigma grad w)^T / sigma = a grad(w)^T, element by element as (a_i / sigma) g_j (two roundings,
-// and no subnormal intermediate when a and sigma are both tiny), or (a_i g_j) / sigma where
-// a_i / sigma overflows; 0 wherever a_i or g_j is 0. It overflows only where the exact element does.
+/// a (sigma grad w)^T / sigma = a grad(w)^T, element by element as (a_i / sigma) g_j (two roundings,
+/// and no subnormal intermediate when a and sigma are both tiny), or (a_i g_j) / sigma where
+/// a_i / sigma overflows; 0 wherever a_i or g_j is 0. It overflows only where the exact element does.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> outer_gradient(const vec3<T>& a, const weight_gradient<T>& wg, T sigma) noexcept {
     mat3<T> m = mat3<T>::zero();
@@ -97,9 +97,9 @@ template <class T>
 
 }  // namespace detail
 
-// The lecture's local translation q = p + w(p) t around `center` (w from `shape` and `sigma`).
-// J = I + t grad(w)^T, det J = 1 + grad(w) . t; normals by cof(J) n = (1 + grad w . t) n - grad w (t . n).
-// It folds over (det J <= 0 somewhere) unless |t| < fold_free_limit(*this).
+/// The lecture's local translation q = p + w(p) t around `center` (w from `shape` and `sigma`).
+/// J = I + t grad(w)^T, det J = 1 + grad(w) . t; normals by cof(J) n = (1 + grad w . t) n - grad w (t . n).
+/// It folds over (det J <= 0 somewhere) unless |t| < fold_free_limit(*this).
 template <class T>
 struct local_translate {
     using value_type = T;
@@ -118,21 +118,21 @@ struct local_translate {
     }
 };
 
-// The lecture's formula: q = p + exp(-|p - c|^2 / sigma^2) t.
+/// The lecture's formula: q = p + exp(-|p - c|^2 / sigma^2) t.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr local_translate<T> gaussian_translate(const vec3<T>& center, const vec3<T>& t,
                                                                         T sigma) noexcept {
     return {center, t, sigma, falloff::gaussian};
 }
 
-// The supremum of |t| for which a local translation does not fold over: det J > 0 everywhere iff
-// |t| max|grad w| < 1 (det J = 1 + t . grad w > 0 then). The map is then also one-to-one, because every
-// point moves along the same direction t.
-//   gaussian  sigma sqrt(e/2) ~ 1.1658 sigma   (max |grad w| = sqrt(2/e) / sigma at d = sigma/sqrt2)
-//   smooth    sigma 25 sqrt5 / 96 ~ 0.5823 sigma (max |grad w| = 96 / (25 sqrt5 sigma) at d = sigma/sqrt5)
-//   linear    sigma                          (|grad w| = 1/sigma inside the radius)
-//   constant  +infinity: det J = 1 wherever J exists, but the map is discontinuous at d = sigma.
-// sigma <= 0 (the identity) gives +infinity; NaN gives NaN.
+/// The supremum of |t| for which a local translation does not fold over: det J > 0 everywhere iff
+/// |t| max|grad w| < 1 (det J = 1 + t . grad w > 0 then). The map is then also one-to-one, because every
+/// point moves along the same direction t.
+///   gaussian  sigma sqrt(e/2) ~ 1.1658 sigma   (max |grad w| = sqrt(2/e) / sigma at d = sigma/sqrt2)
+///   smooth    sigma 25 sqrt5 / 96 ~ 0.5823 sigma (max |grad w| = 96 / (25 sqrt5 sigma) at d = sigma/sqrt5)
+///   linear    sigma                          (|grad w| = 1/sigma inside the radius)
+///   constant  +infinity: det J = 1 wherever J exists, but the map is discontinuous at d = sigma.
+/// sigma <= 0 (the identity) gives +infinity; NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC T fold_free_limit(falloff shape, T sigma) noexcept {
     if (detail::is_nan(sigma)) return sigma;
@@ -151,14 +151,14 @@ template <class T>
 [[nodiscard]] ROTA_FUNC T fold_free_limit(const local_translate<T>& d) noexcept {
     return fold_free_limit(d.shape, d.sigma);
 }
-// |t| < fold_free_limit: det J > 0 everywhere (false for NaN).
+/// |t| < fold_free_limit: det J > 0 everywhere (false for NaN).
 template <class T>
 [[nodiscard]] ROTA_FUNC bool is_fold_free(const local_translate<T>& d) noexcept {
     return detail::length_robust(d.translation) < fold_free_limit(d);
 }
 
-// The same deformer with |t| limited to `fraction` of the fold-free limit (0.99 by default): a drag
-// never folds the surface over. Directions are kept; a NaN t or sigma is returned unchanged.
+/// The same deformer with |t| limited to `fraction` of the fold-free limit (0.99 by default): a drag
+/// never folds the surface over. Directions are kept; a NaN t or sigma is returned unchanged.
 template <class T>
 [[nodiscard]] ROTA_FUNC local_translate<T> clamp_fold_free(const local_translate<T>& d, T fraction = T(0.99)) noexcept {
     const T limit = fold_free_limit(d) * fraction;
@@ -168,9 +168,9 @@ template <class T>
     return r;
 }
 
-// Local rotation: q = c + R(w(p) angle) (p - c), R about the unit direction of `axis` through
-// `center` (right-handed; a zero axis gives the identity). With v = p - c, phi = w angle:
-// J = R(phi) + angle (a x R(phi) v) grad(w)^T.
+/// Local rotation: q = c + R(w(p) angle) (p - c), R about the unit direction of `axis` through
+/// `center` (right-handed; a zero axis gives the identity). With v = p - c, phi = w angle:
+/// J = R(phi) + angle (a x R(phi) v) grad(w)^T.
 template <class T>
 struct local_rotate {
     using value_type = T;
@@ -206,8 +206,8 @@ struct local_rotate {
     }
 };
 
-// Local scale: q = c + (1 + w(p) (s - 1)) * (p - c), per axis. With v = p - c:
-// J = diag(1 + w (s - 1)) + ((s - 1) * v) grad(w)^T.
+/// Local scale: q = c + (1 + w(p) (s - 1)) * (p - c), per axis. With v = p - c:
+/// J = diag(1 + w (s - 1)) + ((s - 1) * v) grad(w)^T.
 template <class T>
 struct local_scale {
     using value_type = T;

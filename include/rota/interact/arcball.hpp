@@ -19,13 +19,13 @@ namespace rota {
 
 // ---- the arcball controller ---------------------------------------------------------------------------
 
-// Which projection and rotation rule the controller uses.
+/// Which projection and rotation rule the controller uses.
 enum class arcball_style {
     trackball,  // the lecture's ArcBallProjection and arcball_rotation (rotation by the arc angle)
     shoemake,   // Shoemake's rim-clamped arcball_point and shoemake_rotation (twice the arc angle)
 };
 
-// Shoemake's constraint sets: the drag turns about the axis of the set nearest to the press point.
+/// Shoemake's constraint sets: the drag turns about the axis of the set nearest to the press point.
 enum class arcball_constraint {
     none,
     camera_axes,  // view x, y, z
@@ -33,47 +33,47 @@ enum class arcball_constraint {
     custom_axes,  // custom_axes[0 .. custom_axis_count)
 };
 
-// A value-type arcball (Shoemake's Ball_*): begin(p) at the press, drag(p) at every mouse move,
-// end() at the release; p in ball coordinates (pixel_to_ball). The rotation is camera-space (see the
-// header comment for objects and cameras) and is current() = drag_rotation * orientation, where
-// orientation is the rotation committed by the previous end() (Shoemake's qDown) and drag_rotation
-// the rotation from the press point to the current point (qDrag).
-//
-// Path independence: drag_rotation depends only on the press point and the current point, so a
-// closed mouse loop returns exactly to the orientation at the press. With incremental = true the
-// controller instead composes the rotations between successive mouse samples (the lecture's "works
-// in incrementing rotations", Bell's and three.js TrackballControls' way). With the trackball style
-// that is path dependent: a mouse loop (going out and back by different ways) leaves a net rotation
-// about the start point equal to the area the loop encloses on the ball (Gauss-Bonnet; a circle of
-// radius 0.5 leaves 0.85 rad), the lecture's "drift of twist". With the Shoemake style the steps
-// telescope (see shoemake_rotation) and only rounding accumulates. The mode is here to show the
-// effect (tests/test_arcball.cpp measures it); prefer the default.
-//
-// Degenerate input: a NaN or infinite p is ignored (begin does nothing; drag returns current()
-// unchanged); drag or end without begin do nothing; press point == current point gives the identity
-// drag; a constraint axis parallel to the press point is handled by constrain_to_axis.
+/// A value-type arcball (Shoemake's Ball_*): begin(p) at the press, drag(p) at every mouse move,
+/// end() at the release; p in ball coordinates (pixel_to_ball). The rotation is camera-space (see the
+/// header comment for objects and cameras) and is current() = drag_rotation * orientation, where
+/// orientation is the rotation committed by the previous end() (Shoemake's qDown) and drag_rotation
+/// the rotation from the press point to the current point (qDrag).
+///
+/// Path independence: drag_rotation depends only on the press point and the current point, so a
+/// closed mouse loop returns exactly to the orientation at the press. With incremental = true the
+/// controller instead composes the rotations between successive mouse samples (the lecture's "works
+/// in incrementing rotations", Bell's and three.js TrackballControls' way). With the trackball style
+/// that is path dependent: a mouse loop (going out and back by different ways) leaves a net rotation
+/// about the start point equal to the area the loop encloses on the ball (Gauss-Bonnet; a circle of
+/// radius 0.5 leaves 0.85 rad), the lecture's "drift of twist". With the Shoemake style the steps
+/// telescope (see shoemake_rotation) and only rounding accumulates. The mode is here to show the
+/// effect (tests/test_arcball.cpp measures it); prefer the default.
+///
+/// Degenerate input: a NaN or infinite p is ignored (begin does nothing; drag returns current()
+/// unchanged); drag or end without begin do nothing; press point == current point gives the identity
+/// drag; a constraint axis parallel to the press point is handled by constrain_to_axis.
 template <class T>
 struct arcball {
-    // settings
+    /// settings
     arcball_style style{arcball_style::trackball};
     T radius{1};
     bool incremental{false};
     arcball_constraint constraint{arcball_constraint::none};
     vec3<T> custom_axes[3]{{T(1), T(0), T(0)}, {T(0), T(1), T(0)}, {T(0), T(0), T(1)}};
     std::size_t custom_axis_count{0};
-    // state
+    /// state
     quat<T> orientation{};    // committed by the last end()
     quat<T> drag_rotation{};  // of the current drag; identity when not dragging
     vec2<T> press{}, last{};  // the press point and the last sample
     vec3<T> axis{};           // the constraint axis of the current drag (zero: unconstrained)
     bool dragging{false};
 
-    // The ball point of p for this style (on the sphere of radius `radius` or its hyperbola).
+    /// The ball point of p for this style (on the sphere of radius `radius` or its hyperbola).
     [[nodiscard]] ROTA_FUNC vec3<T> ball_point(const vec2<T>& p) const noexcept {
         return style == arcball_style::shoemake ? arcball_point(p, radius) : trackball_point(p, radius);
     }
 
-    // The rotation of this style from p1 to p2, constrained to `axis` when it is set.
+    /// The rotation of this style from p1 to p2, constrained to `axis` when it is set.
     [[nodiscard]] ROTA_FUNC quat<T> rotation_from(const vec2<T>& p1, const vec2<T>& p2) const noexcept {
         vec3<T> a = ball_point(p1), b = ball_point(p2);
         if (axis != vec3<T>{}) {
@@ -117,7 +117,7 @@ struct arcball {
         }
     }
 
-    // Moves the drag to p and returns current().
+    /// Moves the drag to p and returns current().
     ROTA_FUNC quat<T> drag(const vec2<T>& p) noexcept {
         if (!dragging || !is_finite(p)) return current();
         if (incremental) {
@@ -136,7 +136,7 @@ struct arcball {
         dragging = false;
     }
 
-    // The rotation to show now: drag_rotation * orientation (Shoemake's qNow = qDrag qDown).
+    /// The rotation to show now: drag_rotation * orientation (Shoemake's qNow = qDrag qDown).
     [[nodiscard]] ROTA_FUNC quat<T> current() const noexcept { return normalize(drag_rotation * orientation); }
 };
 

@@ -12,20 +12,20 @@ namespace rota {
 
 // ---- the interactive drag deformer ---------------------------------------------------------------------
 
-// The lecture's interactive deformer ("Deformers example cases": c a selected surface position,
-// t_2D the mouse displacement while dragging, r the circle radius; for all positions p of the
-// surface, q = p + w(p) t). It holds the rest state of one drag: the picked point, the radius, the
-// camera and the pixel where the button went down. Every mouse move recomputes
-//   t = drag_to_world(view, projection, viewport, center, pressed, mouse)
-// (camera.hpp: the displacement in the plane through c parallel to the screen that keeps c under the
-// cursor) and the deformer to apply to the REST positions, so the shape depends only on the current
-// mouse position, never on the path the mouse took (applying increments would drift):
-//   const auto drag = begin_drag(c, r, view, proj, viewport, mouse_down);
-//   on every move:  deform_from(rest_mesh, mesh, drag.at(mouse));   // interop/openmesh.hpp
-// radius is sigma of the falloff, in world units (drag_radius_from_pixels converts a circle drawn on
-// the screen); fold_free limits |t| with clamp_fold_free. A degenerate camera (zero-size viewport,
-// singular projection, NaN) makes drag_to_world NaN: displacement() returns it, and at() returns the
-// identity (t = 0) instead, so one bad frame never destroys a mesh.
+/// The lecture's interactive deformer ("Deformers example cases": c a selected surface position,
+/// t_2D the mouse displacement while dragging, r the circle radius; for all positions p of the
+/// surface, q = p + w(p) t). It holds the rest state of one drag: the picked point, the radius, the
+/// camera and the pixel where the button went down. Every mouse move recomputes
+///   t = drag_to_world(view, projection, viewport, center, pressed, mouse)
+/// (camera.hpp: the displacement in the plane through c parallel to the screen that keeps c under the
+/// cursor) and the deformer to apply to the REST positions, so the shape depends only on the current
+/// mouse position, never on the path the mouse took (applying increments would drift):
+///   const auto drag = begin_drag(c, r, view, proj, viewport, mouse_down);
+///   on every move:  deform_from(rest_mesh, mesh, drag.at(mouse));   // interop/openmesh.hpp
+/// radius is sigma of the falloff, in world units (drag_radius_from_pixels converts a circle drawn on
+/// the screen); fold_free limits |t| with clamp_fold_free. A degenerate camera (zero-size viewport,
+/// singular projection, NaN) makes drag_to_world NaN: displacement() returns it, and at() returns the
+/// identity (t = 0) instead, so one bad frame never destroys a mesh.
 template <class T>
 struct drag_deformer {
     using value_type = T;
@@ -38,11 +38,11 @@ struct drag_deformer {
     vec2<T> pressed{};
     bool fold_free = false;
 
-    // The world displacement for the mouse at `mouse` (y down).
+    /// The world displacement for the mouse at `mouse` (y down).
     [[nodiscard]] ROTA_FUNC vec3<T> displacement(const vec2<T>& mouse) const noexcept {
         return drag_to_world(view, projection, viewport, center, pressed, mouse);
     }
-    // The deformer for the mouse at `mouse`, to be applied to the rest positions.
+    /// The deformer for the mouse at `mouse`, to be applied to the rest positions.
     [[nodiscard]] ROTA_FUNC local_translate<T> at(const vec2<T>& mouse) const noexcept {
         const vec3<T> t = displacement(mouse);
         const local_translate<T> d{center, is_finite(t) ? t : vec3<T>{}, radius, shape};
@@ -58,10 +58,10 @@ template <class T>
     return {center, radius, shape, view, projection, viewport, pressed, false};
 }
 
-// The world length at `anchor`'s depth of `pixels` pixels on the screen (for a radius drawn as a
-// circle around the picked point): |drag_to_world| of a horizontal drag of that many pixels. For a
-// perspective it is 2 d tan(fovy/2) pixels / viewport height at view depth d. NaN for a degenerate
-// camera.
+/// The world length at `anchor`'s depth of `pixels` pixels on the screen (for a radius drawn as a
+/// circle around the picked point): |drag_to_world| of a horizontal drag of that many pixels. For a
+/// perspective it is 2 d tan(fovy/2) pixels / viewport height at view depth d. NaN for a degenerate
+/// camera.
 template <class T>
 [[nodiscard]] ROTA_FUNC T drag_radius_from_pixels(const mat4<T>& view, const mat4<T>& projection,
                                                   const vec4<T>& viewport, const vec3<T>& anchor, T pixels) noexcept {

@@ -44,7 +44,7 @@ template <class T>
     return e;
 }
 namespace detail {
-// The N x N Eigen matrix of a mat3 or mat4, element by element.
+/// The N x N Eigen matrix of a mat3 or mat4, element by element.
 template <int N, class M>
 [[nodiscard]] ROTA_FUNC Eigen::Matrix<typename M::value_type, N, N> to_eigen_square(const M& m) noexcept {
     Eigen::Matrix<typename M::value_type, N, N> e;
@@ -66,11 +66,11 @@ template <class Derived>
 [[nodiscard]] ROTA_FUNC quat<typename Derived::Scalar> from_eigen(const Eigen::QuaternionBase<Derived>& e) noexcept {
     return {e.x(), e.y(), e.z(), e.w()};
 }
-// Any fixed-size Eigen vector or matrix expression: a Matrix, a Map, a block (m.block<3, 3>(0, 0),
-// m.col(3).head<3>(), v.transpose()) or an expression (a + b, 2 * v, A * B), evaluated once. A 2-,
-// 3- or 4-vector (column or row) gives vec2/3/4, a 3x3 or 4x4 matrix mat3/mat4, element by element
-// (any storage order). Other sizes, and sizes known only at run time (VectorXd, MatrixXd, a
-// block(i, j, 3, 3)), do not compile: give the block its size as template arguments.
+/// Any fixed-size Eigen vector or matrix expression: a Matrix, a Map, a block (m.block<3, 3>(0, 0),
+/// m.col(3).head<3>(), v.transpose()) or an expression (a + b, 2 * v, A * B), evaluated once. A 2-,
+/// 3- or 4-vector (column or row) gives vec2/3/4, a 3x3 or 4x4 matrix mat3/mat4, element by element
+/// (any storage order). Other sizes, and sizes known only at run time (VectorXd, MatrixXd, a
+/// block(i, j, 3, 3)), do not compile: give the block its size as template arguments.
 template <class Derived>
 [[nodiscard]] ROTA_FUNC auto from_eigen(const Eigen::MatrixBase<Derived>& e) noexcept {
     using T = typename Derived::Scalar;
@@ -94,7 +94,7 @@ template <class Derived>
         return m;
     }
 }
-// Any Eigen::Transform (Isometry, Affine, AffineCompact, Projective) as its 4x4 matrix.
+/// Any Eigen::Transform (Isometry, Affine, AffineCompact, Projective) as its 4x4 matrix.
 template <class T, int Mode, int Options>
 [[nodiscard]] ROTA_FUNC mat4<T> from_eigen(const Eigen::Transform<T, 3, Mode, Options>& e) noexcept {
     const Eigen::Matrix<T, 4, 4> m = Eigen::Transform<T, 3, Eigen::Projective>(e).matrix();

@@ -50,7 +50,7 @@ template <class T>
 
 namespace detail {
 
-// A 3-vector of OpenMesh (point or normal type V) as vec3<T>, and back, coordinate by coordinate.
+/// A 3-vector of OpenMesh (point or normal type V) as vec3<T>, and back, coordinate by coordinate.
 template <class T, class V>
 [[nodiscard]] ROTA_FUNC vec3<T> openmesh_to(const V& v) noexcept {
     return {static_cast<T>(v[0]), static_cast<T>(v[1]), static_cast<T>(v[2])};
@@ -61,10 +61,10 @@ template <class V, class T>
     return V(static_cast<S>(v.x), static_cast<S>(v.y), static_cast<S>(v.z));
 }
 
-// Deforms the points and normals of `source` into `target` (the same object, or a mesh with the same
-// connectivity). Everything is read before anything is written. The arrays go through
-// batch::deform and batch::deform_normals (rota/batch.hpp: register kernels for twist, taper and
-// bend, the deformer's own functions for the others).
+/// Deforms the points and normals of `source` into `target` (the same object, or a mesh with the same
+/// connectivity). Everything is read before anything is written. The arrays go through
+/// batch::deform and batch::deform_normals (rota/batch.hpp: register kernels for twist, taper and
+/// bend, the deformer's own functions for the others).
 template <class Mesh, class D>
 void deform_mesh(const Mesh& source, Mesh& target, const D& d) {
     using T = typename D::value_type;
@@ -121,13 +121,13 @@ void deform_mesh(const Mesh& source, Mesh& target, const D& d) {
 
 // ---- deformation ----------------------------------------------------------------------------------------
 
-// Deforms the mesh in place: every point p becomes d.apply(p), normals follow cof(J).
+/// Deforms the mesh in place: every point p becomes d.apply(p), normals follow cof(J).
 template <class Mesh, class D>
 void deform(Mesh& mesh, const D& d) {
     detail::deform_mesh(mesh, mesh, d);
 }
 
-// A deformed copy; `mesh` is not changed.
+/// A deformed copy; `mesh` is not changed.
 template <class Mesh, class D>
 [[nodiscard]] Mesh deformed(const Mesh& mesh, const D& d) {
     Mesh copy = mesh;
@@ -135,9 +135,9 @@ template <class Mesh, class D>
     return copy;
 }
 
-// Writes the deformation of `rest` into `target`, which must have the same connectivity (a copy of
-// `rest`, deformed before): the interactive way, where every drag update restarts from the rest
-// shape. Returns false and changes nothing when the vertex, halfedge or face counts differ.
+/// Writes the deformation of `rest` into `target`, which must have the same connectivity (a copy of
+/// `rest`, deformed before): the interactive way, where every drag update restarts from the rest
+/// shape. Returns false and changes nothing when the vertex, halfedge or face counts differ.
 template <class Mesh, class D>
 bool deform_from(const Mesh& rest, Mesh& target, const D& d) {
     if (rest.n_vertices() != target.n_vertices() || rest.n_faces() != target.n_faces() ||
@@ -149,8 +149,8 @@ bool deform_from(const Mesh& rest, Mesh& target, const D& d) {
 
 // ---- rigid and affine transforms ---------------------------------------------------------------------------
 
-// The mean of the vertex positions (accumulated in at least double precision); (0, 0, 0) for a mesh
-// without vertices.
+/// The mean of the vertex positions (accumulated in at least double precision); (0, 0, 0) for a mesh
+/// without vertices.
 template <class T = double, class Mesh>
 [[nodiscard]] vec3<T> barycenter(const Mesh& mesh) {
     using A = std::common_type_t<T, double>;
@@ -163,21 +163,21 @@ template <class T = double, class Mesh>
     return count == 0 ? vec3<T>{} : cast<T>(sum / static_cast<A>(count));
 }
 
-// Moves points by the affine M (p -> M (p, 1), last row ignored) and normals by cof of its 3x3 block.
+/// Moves points by the affine M (p -> M (p, 1), last row ignored) and normals by cof of its 3x3 block.
 template <class Mesh, class T>
 void transform(Mesh& mesh, const mat4<T>& m) {
     deform(mesh, affine_deformer<T>{m});
 }
 
-// Rotates the mesh about its barycenter c: p -> c + R (p - c); normals by cof(R) (= R for a rotation).
-// R is used as given (no orthonormalisation). Returns c.
+/// Rotates the mesh about its barycenter c: p -> c + R (p - c); normals by cof(R) (= R for a rotation).
+/// R is used as given (no orthonormalisation). Returns c.
 template <class Mesh, class T>
 vec3<T> rotate_about_barycenter(Mesh& mesh, const mat3<T>& r) {
     const vec3<T> c = barycenter<T>(mesh);
     transform(mesh, to_mat4(r, c - r * c));
     return c;
 }
-// The same with a unit quaternion.
+/// The same with a unit quaternion.
 template <class Mesh, class T>
 vec3<T> rotate_about_barycenter(Mesh& mesh, const quat<T>& q) {
     return rotate_about_barycenter(mesh, to_mat3(q));

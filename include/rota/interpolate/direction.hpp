@@ -29,14 +29,14 @@
 namespace rota {
 
 namespace detail {
-// The angle in [0, pi] between unit vectors u and v, 2 atan2(|u - v|, |u + v|) (Kahan, "How Futile
-// are Mindless Assessments of Roundoff in Floating-Point Computation?", 2006: accurate at every
-// angle, where acos(u . v) loses half the digits near 0 and pi), and the unit e perpendicular to u
-// in the plane of the arc from u toward v: e = n x u with n the direction of u x v, computed as
-// u x (v - u) when |v - u| < |v + u| and as u x (u + v) otherwise (both equal u x v; the difference
-// and the sum are exact where they are small, so neither form cancels, where u x v itself loses
-// every digit for nearly parallel or antiparallel inputs); n = any_perpendicular(u) when u and v
-// are exactly (anti)parallel.
+/// The angle in [0, pi] between unit vectors u and v, 2 atan2(|u - v|, |u + v|) (Kahan, "How Futile
+/// are Mindless Assessments of Roundoff in Floating-Point Computation?", 2006: accurate at every
+/// angle, where acos(u . v) loses half the digits near 0 and pi), and the unit e perpendicular to u
+/// in the plane of the arc from u toward v: e = n x u with n the direction of u x v, computed as
+/// u x (v - u) when |v - u| < |v + u| and as u x (u + v) otherwise (both equal u x v; the difference
+/// and the sum are exact where they are small, so neither form cancels, where u x v itself loses
+/// every digit for nearly parallel or antiparallel inputs); n = any_perpendicular(u) when u and v
+/// are exactly (anti)parallel.
 template <class T>
 struct arc {
     T angle;
@@ -51,28 +51,28 @@ template <class T>
     if (n == vec3<T>{}) n = any_perpendicular(u);
     return {angle, cross(n, u)};
 }
-// The point at `angle` along the great circle from u in the direction e: cos(angle) u + sin(angle) e.
+/// The point at `angle` along the great circle from u in the direction e: cos(angle) u + sin(angle) e.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> along(const vec3<T>& u, const vec3<T>& e, T angle) noexcept {
     return std::cos(angle) * u + std::sin(angle) * e;
 }
 }  // namespace detail
 
-// Spherical linear interpolation of unit directions: the point at the fraction t of the short great
-// arc from u to v, moving at constant angular speed (Shoemake, "Animating Rotation with Quaternion
-// Curves", SIGGRAPH 1985, on S^2; the SLERP of docs/lecture.md): cos(t theta) u + sin(t theta) e, theta the
-// angle between u and v and e the unit tangent at u toward v (detail::arc_between), equal to
-// sin((1 - t) theta) / sin(theta) u + sin(t theta) / sin(theta) v without the division.
-//   - exactly u at t = 0 and exactly v at t = 1; the angle from u is t theta to a few ulps;
-//   - u = v gives u for every t; u = -v (antiparallel) turns about any_perpendicular(u), and a
-//     nearly antiparallel pair turns in the plane u and v define, however close to pi (the plane
-//     is then ill-conditioned: it moves by ~|dv| / sin(theta) when v moves by dv);
-//   - t outside [0, 1] extrapolates along the same great circle (t = 2 turns u by 2 theta);
-//   - error: within (12 + |t| (6 + theta)) u per component of Shoemake's formula evaluated exactly
-//     on the given inputs (u = epsilon / 2; theta within 6u, e within 6u, the rest rounding;
-//     tests/interpolate/test_direction.cpp measures it against long double);
-//   - NaN or infinite components or t give NaN. Precondition: unit u and v (ROTA_ASSERT); with
-//     assertions off other lengths give the formula's value (|result| ~ |u|, not unit).
+/// Spherical linear interpolation of unit directions: the point at the fraction t of the short great
+/// arc from u to v, moving at constant angular speed (Shoemake, "Animating Rotation with Quaternion
+/// Curves", SIGGRAPH 1985, on S^2; the SLERP of docs/lecture.md): cos(t theta) u + sin(t theta) e, theta the
+/// angle between u and v and e the unit tangent at u toward v (detail::arc_between), equal to
+/// sin((1 - t) theta) / sin(theta) u + sin(t theta) / sin(theta) v without the division.
+///   - exactly u at t = 0 and exactly v at t = 1; the angle from u is t theta to a few ulps;
+///   - u = v gives u for every t; u = -v (antiparallel) turns about any_perpendicular(u), and a
+///     nearly antiparallel pair turns in the plane u and v define, however close to pi (the plane
+///     is then ill-conditioned: it moves by ~|dv| / sin(theta) when v moves by dv);
+///   - t outside [0, 1] extrapolates along the same great circle (t = 2 turns u by 2 theta);
+///   - error: within (12 + |t| (6 + theta)) u per component of Shoemake's formula evaluated exactly
+///     on the given inputs (u = epsilon / 2; theta within 6u, e within 6u, the rest rounding;
+///     tests/interpolate/test_direction.cpp measures it against long double);
+///   - NaN or infinite components or t give NaN. Precondition: unit u and v (ROTA_ASSERT); with
+///     assertions off other lengths give the formula's value (|result| ~ |u|, not unit).
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> slerp(const vec3<T>& u, const vec3<T>& v, T t) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(u) && detail::unit_or_not_finite(v),
@@ -83,18 +83,18 @@ template <class T>
     return detail::along(u, a.e, t * a.angle);
 }
 
-// The direction `from` turned toward `to` along the short great arc by `max_angle` radians, or
-// exactly `to` when the angle between them is at most max_angle (Unity's Vector3.RotateTowards for
-// unit vectors; three.js#14444 and godot#82926 ask for it):
-//   - max_angle >= angle(from, to): `to`, exactly (also for from = to);
-//   - 0 <= max_angle < angle: cos(max_angle) from + sin(max_angle) e (e as in slerp), whose angle to
-//     `to` is angle - max_angle;
-//   - max_angle < 0 turns away from `to`, and stops at -to, exactly, once the angle reaches pi (as
-//     Unity does); from = to turns away about any_perpendicular(from);
-//   - max_angle = +infinity is "no limit" (`to`), -infinity "all the way back" (-to); NaN in any
-//     argument gives NaN; antiparallel inputs turn about any_perpendicular(from).
-// Precondition: unit from and to (ROTA_ASSERT); with assertions off other lengths give the formula's
-// value. Error: within (12 + 2 |max_angle|) u per component (slerp's, with the exact step).
+/// The direction `from` turned toward `to` along the short great arc by `max_angle` radians, or
+/// exactly `to` when the angle between them is at most max_angle (Unity's Vector3.RotateTowards for
+/// unit vectors; three.js#14444 and godot#82926 ask for it):
+///   - max_angle >= angle(from, to): `to`, exactly (also for from = to);
+///   - 0 <= max_angle < angle: cos(max_angle) from + sin(max_angle) e (e as in slerp), whose angle to
+///     `to` is angle - max_angle;
+///   - max_angle < 0 turns away from `to`, and stops at -to, exactly, once the angle reaches pi (as
+///     Unity does); from = to turns away about any_perpendicular(from);
+///   - max_angle = +infinity is "no limit" (`to`), -infinity "all the way back" (-to); NaN in any
+///     argument gives NaN; antiparallel inputs turn about any_perpendicular(from).
+/// Precondition: unit from and to (ROTA_ASSERT); with assertions off other lengths give the formula's
+/// value. Error: within (12 + 2 |max_angle|) u per component (slerp's, with the exact step).
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> rotate_towards(const vec3<T>& from, const vec3<T>& to, T max_angle) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(from) && detail::unit_or_not_finite(to),
@@ -106,19 +106,19 @@ template <class T>
     return detail::along(from, a.e, max_angle);
 }
 
-// The orientation `from` turned toward `to` by at most `max_angle` radians of rotation along the
-// shortest path, or exactly `to` when angle_between(from, to) <= max_angle (Unity's
-// Quaternion.RotateTowards, which takes degrees): slerp(from, to, max_angle / theta) with theta =
-// angle_between(from, to) (interpolate/rotation.hpp), so the step keeps slerp's constant angular
-// speed, its error (float ~3e-7 rad, double ~5e-16) and its shortest-path choice (to and -to give the
-// same result up to sign).
-//   - max_angle >= theta: `to`, exactly (also for from = +-to);
-//   - max_angle < 0 turns away from `to` along the same great circle, and stops at the rotation a
-//     half-turn from `to` (slerp at t = (theta - pi) / theta), as Unity does; from = +-to has no
-//     direction to turn away in and gives `to`;
-//   - max_angle = +infinity is "no limit" (`to`), -infinity "all the way back"; NaN in any argument
-//     gives NaN.
-// Precondition: unit from and to (slerp's ROTA_ASSERT).
+/// The orientation `from` turned toward `to` by at most `max_angle` radians of rotation along the
+/// shortest path, or exactly `to` when angle_between(from, to) <= max_angle (Unity's
+/// Quaternion.RotateTowards, which takes degrees): slerp(from, to, max_angle / theta) with theta =
+/// angle_between(from, to) (interpolate/rotation.hpp), so the step keeps slerp's constant angular
+/// speed, its error (float ~3e-7 rad, double ~5e-16) and its shortest-path choice (to and -to give the
+/// same result up to sign).
+///   - max_angle >= theta: `to`, exactly (also for from = +-to);
+///   - max_angle < 0 turns away from `to` along the same great circle, and stops at the rotation a
+///     half-turn from `to` (slerp at t = (theta - pi) / theta), as Unity does; from = +-to has no
+///     direction to turn away in and gives `to`;
+///   - max_angle = +infinity is "no limit" (`to`), -infinity "all the way back"; NaN in any argument
+///     gives NaN.
+/// Precondition: unit from and to (slerp's ROTA_ASSERT).
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> rotate_towards(const quat<T>& from, const quat<T>& to, T max_angle) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(from) && detail::unit_or_not_finite(to),

@@ -44,15 +44,15 @@ namespace rota {
 
 // ---- two-key quaternion interpolation -------------------------------------------------------------
 
-// Normalised lerp on the shortest path: normalize((1 - t) q1 + t q2'), q2' = +-q2 on q1's side
-// (lecture, "Interpolation of Quaternion - LERP"). The path is the same great arc as slerp's but
-// the angular speed is not constant (up to 8 degrees off at the worst t between opposite
-// rotations); it is exact to rounding for nearby keys. The result is unit (all-zero input gives
-// the zero quaternion, as normalize does); normalize(q1) at t = 0 and normalize(+-q2) at t = 1 (to
-// the bit, or within 1 u per component where the compiler contracts multiply-adds); t
-// outside [0, 1] extrapolates along the same great circle (t keeps its sign: q2' is flipped, not
-// t). glm::fastMix has no shortest-path flip; Unity's Quaternion.Lerp is this function with t
-// clamped.
+/// Normalised lerp on the shortest path: normalize((1 - t) q1 + t q2'), q2' = +-q2 on q1's side
+/// (lecture, "Interpolation of Quaternion - LERP"). The path is the same great arc as slerp's but
+/// the angular speed is not constant (up to 8 degrees off at the worst t between opposite
+/// rotations); it is exact to rounding for nearby keys. The result is unit (all-zero input gives
+/// the zero quaternion, as normalize does); normalize(q1) at t = 0 and normalize(+-q2) at t = 1 (to
+/// the bit, or within 1 u per component where the compiler contracts multiply-adds); t
+/// outside [0, 1] extrapolates along the same great circle (t keeps its sign: q2' is flipped, not
+/// t). glm::fastMix has no shortest-path flip; Unity's Quaternion.Lerp is this function with t
+/// clamped.
 template <class T>
 [[nodiscard]] ROTA_KERNEL quat<T> nlerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
@@ -88,8 +88,8 @@ template <class T>
 // glm::slerp's speed in float and 2.4x in double at -O2 -march=x86-64-v3, docs/interpolation.md);
 // long double uses atan2/sin from libm.
 namespace detail {
-// slerp without its precondition check (batch.hpp's lanes: the batch functions check nothing
-// per element).
+/// slerp without its precondition check (batch.hpp's lanes: the batch functions check nothing
+/// per element).
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_unchecked(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     const T d = dot4(q1, q2);
@@ -106,15 +106,15 @@ template <class T>
     return detail::slerp_unchecked(q1, q2, t);
 }
 
-// slerp for t in [0, 1] without a branch: t is clamped to [0, 1] (no extrapolation; NaN or
-// infinite t gives NaN), the angle comes from 1 - |q1 . q2| (which changes the result only at
-// second order), the polynomials are shorter and one reciprocal replaces two divisions. The same
-// shortest path at the same constant speed. Per call about as fast as slerp (measured 0.91-1.13x
-// slerp's speed in float, g++ and clang++ at -O2 and -O2 -march=x86-64-v3, docs/bench.md); its use
-// is in loops: because it has no branch at all, a loop calling it vectorises (GCC -O3 on AVX2: 2.3 ns per float slerp
-// and 6.4 ns per double one, against glm::slerp's 19 and 33 ns, docs/interpolation.md). Maximum error on unit inputs
-// (checked by the tests): float 5e-7 per component, double 2e-15 per component; t = 0 and t = 1 give q1 and +-q2 to
-// within that error, not exactly. long double: slerp with t clamped.
+/// slerp for t in [0, 1] without a branch: t is clamped to [0, 1] (no extrapolation; NaN or
+/// infinite t gives NaN), the angle comes from 1 - |q1 . q2| (which changes the result only at
+/// second order), the polynomials are shorter and one reciprocal replaces two divisions. The same
+/// shortest path at the same constant speed. Per call about as fast as slerp (measured 0.91-1.13x
+/// slerp's speed in float, g++ and clang++ at -O2 and -O2 -march=x86-64-v3, docs/bench.md); its use
+/// is in loops: because it has no branch at all, a loop calling it vectorises (GCC -O3 on AVX2: 2.3 ns per float slerp
+/// and 6.4 ns per double one, against glm::slerp's 19 and 33 ns, docs/interpolation.md). Maximum error on unit inputs
+/// (checked by the tests): float 5e-7 per component, double 2e-15 per component; t = 0 and t = 1 give q1 and +-q2 to
+/// within that error, not exactly. long double: slerp with t clamped.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_fast(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q1) && detail::unit_or_not_finite(q2),
@@ -127,13 +127,13 @@ template <class T>
     }
 }
 
-// Spherical interpolation along the great arc from q1 to q2 exactly as given, without the
-// shortest-path flip: when q1 . q2 < 0 this turns the long way round (more than 180 degrees of
-// rotation). It is what glm::mix(q1, q2, t) computes (and Magnum's slerp); use it only when the
-// long way is intended (for instance keys already made hemisphere-consistent, or spins).
-// Exactly q1 at t = 0 and q2 at t = 1; t outside [0, 1] extrapolates. When q2 = -q1 (up to
-// rounding) the great circle is not unique; rota turns about q1's own z axis:
-// q(t) = cos(pi t) q1 + sin(pi t) q1 k (glm::mix returns garbage there, GLM issue #901).
+/// Spherical interpolation along the great arc from q1 to q2 exactly as given, without the
+/// shortest-path flip: when q1 . q2 < 0 this turns the long way round (more than 180 degrees of
+/// rotation). It is what glm::mix(q1, q2, t) computes (and Magnum's slerp); use it only when the
+/// long way is intended (for instance keys already made hemisphere-consistent, or spins).
+/// Exactly q1 at t = 0 and q2 at t = 1; t outside [0, 1] extrapolates. When q2 = -q1 (up to
+/// rounding) the great circle is not unique; rota turns about q1's own z axis:
+/// q(t) = cos(pi t) q1 + sin(pi t) q1 k (glm::mix returns garbage there, GLM issue #901).
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp_no_flip(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q1) && detail::unit_or_not_finite(q2),
@@ -152,18 +152,18 @@ template <class T>
 
 // ---- means of many rotations ----------------------------------------------------------------------
 
-// The weighted chordal L2 mean of n rotations (Markley, Cheng, Crassidis, Oshman, "Averaging
-// Quaternions", J. Guidance, Control, and Dynamics 30(4), 2007): the unit quaternion m maximising
-// sum w_i (q_i . m)^2, i.e. the eigenvector of the largest eigenvalue of M = sum w_i q_i q_i^T.
-//   - invariant to each input's sign (q_i and -q_i give the same M, bit for bit);
-//   - the result is canonical (w >= 0) and unit;
-//   - n = 0 or all weights zero: the identity;
-//   - ties have no unique mean (two rotations 180 degrees apart, or a symmetric set): the result is
-//     one of the maximisers, deterministic for given inputs;
-//   - a non-unit q_i counts with weight w_i |q_i|^2; negative weights are accepted (they push the
-//     mean away); NaN or infinite input gives NaN.
-// Accuracy: about epsilon / (relative gap between the two largest eigenvalues), excellent for any
-// cluster of keys; unlike normalize(sum q_i), it does not depend on the inputs' signs or order.
+/// The weighted chordal L2 mean of n rotations (Markley, Cheng, Crassidis, Oshman, "Averaging
+/// Quaternions", J. Guidance, Control, and Dynamics 30(4), 2007): the unit quaternion m maximising
+/// sum w_i (q_i . m)^2, i.e. the eigenvector of the largest eigenvalue of M = sum w_i q_i q_i^T.
+///   - invariant to each input's sign (q_i and -q_i give the same M, bit for bit);
+///   - the result is canonical (w >= 0) and unit;
+///   - n = 0 or all weights zero: the identity;
+///   - ties have no unique mean (two rotations 180 degrees apart, or a symmetric set): the result is
+///     one of the maximisers, deterministic for given inputs;
+///   - a non-unit q_i counts with weight w_i |q_i|^2; negative weights are accepted (they push the
+///     mean away); NaN or infinite input gives NaN.
+/// Accuracy: about epsilon / (relative gap between the two largest eigenvalues), excellent for any
+/// cluster of keys; unlike normalize(sum q_i), it does not depend on the inputs' signs or order.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> mean(const quat<T>* q, const T* weights, std::size_t n) noexcept {
     T m[4][4] = {};
@@ -190,7 +190,7 @@ template <class T>
     return canonical(normalize(quat<T>{v[0], v[1], v[2], v[3]}));
 }
 
-// The unweighted chordal L2 mean (every weight 1).
+/// The unweighted chordal L2 mean (every weight 1).
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> mean(const quat<T>* q, std::size_t n) noexcept {
     return mean(q, static_cast<const T*>(nullptr), n);
@@ -198,13 +198,13 @@ template <class T>
 
 // ---- beyond two keys: squad -----------------------------------------------------------------------------
 
-// Shoemake's intermediate control point of key q between its neighbours ("Animating rotation with
-// quaternion curves", SIGGRAPH 1985; "Quaternion calculus and fast animation", 1987):
-//   s = q exp(-(log(q^-1 next) + log(q^-1 prev)) / 4),
-// with prev and next first brought to q's side (q . x >= 0), so that each log is the short
-// rotation between neighbours; without that step (glm::intermediate) a key whose neighbour has the
-// opposite sign gets a control point on the long way round. The result is on q's side. With these
-// points squad is C1 at the keys for evenly spaced keys. Keys should be unit.
+/// Shoemake's intermediate control point of key q between its neighbours ("Animating rotation with
+/// quaternion curves", SIGGRAPH 1985; "Quaternion calculus and fast animation", 1987):
+///   s = q exp(-(log(q^-1 next) + log(q^-1 prev)) / 4),
+/// with prev and next first brought to q's side (q . x >= 0), so that each log is the short
+/// rotation between neighbours; without that step (glm::intermediate) a key whose neighbour has the
+/// opposite sign gets a control point on the long way round. The result is on q's side. With these
+/// points squad is C1 at the keys for evenly spaced keys. Keys should be unit.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> squad_control(const quat<T>& prev, const quat<T>& q, const quat<T>& next) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(prev) && detail::unit_or_not_finite(q) && detail::unit_or_not_finite(next),
@@ -216,15 +216,15 @@ template <class T>
     return q * exp(pure_quat(tangent * T(-0.25)));
 }
 
-// Spherical quadrangle interpolation between keys q1 and q2 with control points s1 and s2
-// (Shoemake 1987; GLM's argument order):
-//   squad(q1, q2, s1, s2, t) = slerp(slerp(q1, q2, t), slerp(s1, s2, t), 2 t (1 - t)),
-// the inner and outer slerps without the shortest-path flip, as Shoemake defines it; if
-// q1 . q2 < 0, q2 and s2 are negated together first, so the segment takes the short way.
-// Exactly q1 at t = 0 and (+-)q2 at t = 1; t outside [0, 1] extrapolates the formula. With
-// s_i = squad_control(q_{i-1}, q_i, q_{i+1}) consecutive segments join with a continuous angular
-// velocity (C1) for evenly spaced keys; the angular acceleration jumps at the keys (use
-// rotation_spline for C2 and uneven key times).
+/// Spherical quadrangle interpolation between keys q1 and q2 with control points s1 and s2
+/// (Shoemake 1987; GLM's argument order):
+///   squad(q1, q2, s1, s2, t) = slerp(slerp(q1, q2, t), slerp(s1, s2, t), 2 t (1 - t)),
+/// the inner and outer slerps without the shortest-path flip, as Shoemake defines it; if
+/// q1 . q2 < 0, q2 and s2 are negated together first, so the segment takes the short way.
+/// Exactly q1 at t = 0 and (+-)q2 at t = 1; t outside [0, 1] extrapolates the formula. With
+/// s_i = squad_control(q_{i-1}, q_i, q_{i+1}) consecutive segments join with a continuous angular
+/// velocity (C1) for evenly spaced keys; the angular acceleration jumps at the keys (use
+/// rotation_spline for C2 and uneven key times).
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> squad(const quat<T>& q1, const quat<T>& q2, const quat<T>& s1, const quat<T>& s2,
                                       T t) noexcept {

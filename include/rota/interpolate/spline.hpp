@@ -19,31 +19,31 @@
 
 namespace rota {
 
-// A C2-continuous rotation spline through keys q_i at strictly increasing times t_i: between
-// consecutive keys the rotation is
-//     R(t) = R_i exp(theta_i(t - t_i)),    theta_i a cubic polynomial of the rotation vector,
-// with theta_i(0) = 0 and theta_i(t_{i+1} - t_i) = log(R_i^-1 R_{i+1}) (the short rotation), and
-// the angular velocities at the keys solved for so that the angular velocity and the angular
-// acceleration are continuous everywhere (the construction of SciPy's RotationSpline: a cubic
-// spline in each segment's rotation vector, C2 on SO(3); the end conditions are "natural": zero
-// angular acceleration at the first and last key). So the spline
-//   - interpolates its keys: at t = t_i it returns q_i exactly (up to the sign, chosen so that the
-//     quaternion is continuous: +-q_i);
-//   - is C2: rotation, angular velocity and angular acceleration are continuous, at the keys too;
-//   - with two keys, or keys on one great circle at even steps, is slerp at constant speed;
-//   - is invariant: rotating every key by the same rotation (left or right) rotates the spline;
-//   - handles uneven times, and any angle below 180 degrees between neighbours (a pair exactly
-//     180 degrees apart has no unique short rotation: one of the two is taken).
-// The angular-rate equations are a block-tridiagonal linear system with a term quadratic in the
-// rates; Newton's method solves it (each step a block Thomas solve), to full precision in a handful
-// of steps, at most 64 (see solve()).
-// Outside [t_0, t_{n-1}] the spline continues at the end's angular velocity (a constant-speed
-// rotation, which keeps it C2 there: the acceleration is zero at both ends). Clamp t to hold the
-// end keys instead. With one key it is that key; with none, the identity.
-// Bad input: keys are normalised (a zero key is the identity); times that are not finite and
-// strictly increasing make the spline invalid (valid() is false) and every evaluation NaN; NaN
-// keys give NaN. Building allocates (std::vector) and may throw std::bad_alloc; evaluating does
-// not allocate and is noexcept.
+/// A C2-continuous rotation spline through keys q_i at strictly increasing times t_i: between
+/// consecutive keys the rotation is
+///     R(t) = R_i exp(theta_i(t - t_i)),    theta_i a cubic polynomial of the rotation vector,
+/// with theta_i(0) = 0 and theta_i(t_{i+1} - t_i) = log(R_i^-1 R_{i+1}) (the short rotation), and
+/// the angular velocities at the keys solved for so that the angular velocity and the angular
+/// acceleration are continuous everywhere (the construction of SciPy's RotationSpline: a cubic
+/// spline in each segment's rotation vector, C2 on SO(3); the end conditions are "natural": zero
+/// angular acceleration at the first and last key). So the spline
+///   - interpolates its keys: at t = t_i it returns q_i exactly (up to the sign, chosen so that the
+///     quaternion is continuous: +-q_i);
+///   - is C2: rotation, angular velocity and angular acceleration are continuous, at the keys too;
+///   - with two keys, or keys on one great circle at even steps, is slerp at constant speed;
+///   - is invariant: rotating every key by the same rotation (left or right) rotates the spline;
+///   - handles uneven times, and any angle below 180 degrees between neighbours (a pair exactly
+///     180 degrees apart has no unique short rotation: one of the two is taken).
+/// The angular-rate equations are a block-tridiagonal linear system with a term quadratic in the
+/// rates; Newton's method solves it (each step a block Thomas solve), to full precision in a handful
+/// of steps, at most 64 (see solve()).
+/// Outside [t_0, t_{n-1}] the spline continues at the end's angular velocity (a constant-speed
+/// rotation, which keeps it C2 there: the acceleration is zero at both ends). Clamp t to hold the
+/// end keys instead. With one key it is that key; with none, the identity.
+/// Bad input: keys are normalised (a zero key is the identity); times that are not finite and
+/// strictly increasing make the spline invalid (valid() is false) and every evaluation NaN; NaN
+/// keys give NaN. Building allocates (std::vector) and may throw std::bad_alloc; evaluating does
+/// not allocate and is noexcept.
 template <class T>
 class rotation_spline {
 public:
@@ -64,18 +64,18 @@ public:
     }
 
     [[nodiscard]] bool valid() const noexcept { return valid_; }
-    // True when the angular-rate equations were solved, so that the angular acceleration is
-    // continuous at the knots (C2). False when no solution was found, for extreme keys (turns near
-    // 180 degrees over gaps a hundred times shorter than their neighbours'): the spline is then C1,
-    // from the rates of smallest residual, and its acceleration jumps at some knots. True for 0, 1
-    // and 2 keys; false when not valid().
+    /// True when the angular-rate equations were solved, so that the angular acceleration is
+    /// continuous at the knots (C2). False when no solution was found, for extreme keys (turns near
+    /// 180 degrees over gaps a hundred times shorter than their neighbours'): the spline is then C1,
+    /// from the rates of smallest residual, and its acceleration jumps at some knots. True for 0, 1
+    /// and 2 keys; false when not valid().
     [[nodiscard]] bool is_c2() const noexcept { return valid_ && c2_; }
     [[nodiscard]] std::size_t size() const noexcept { return keys_.size(); }
     [[nodiscard]] const std::vector<T>& times() const noexcept { return times_; }
-    // The keys as the spline passes through them (normalised, signs made continuous).
+    /// The keys as the spline passes through them (normalised, signs made continuous).
     [[nodiscard]] const std::vector<quat<T>>& keys() const noexcept { return keys_; }
 
-    // The rotation at time t.
+    /// The rotation at time t.
     [[nodiscard]] quat<T> operator()(T t) const noexcept {
         if (keys_.empty()) return valid_ ? quat<T>{} : nan_quat();
         const point p = locate(t);
@@ -84,7 +84,7 @@ public:
         return keys_[p.key] * from_rotvec(p.theta);
     }
 
-    // The angular velocity at time t, in the fixed (world) frame: dR/dt R^T = [omega]x.
+    /// The angular velocity at time t, in the fixed (world) frame: dR/dt R^T = [omega]x.
     [[nodiscard]] vec3<T> angular_velocity(T t) const noexcept {
         if (keys_.empty()) return valid_ ? vec3<T>{} : nan_vec();
         const point p = locate(t);
@@ -93,7 +93,7 @@ public:
         return rotate((*this)(t), detail::right_jacobian_times(p.theta, k, p.rate));
     }
 
-    // The angular acceleration at time t, in the fixed frame (the derivative of angular_velocity).
+    /// The angular acceleration at time t, in the fixed frame (the derivative of angular_velocity).
     [[nodiscard]] vec3<T> angular_acceleration(T t) const noexcept {
         if (keys_.empty()) return valid_ ? vec3<T>{} : nan_vec();
         const point p = locate(t);
@@ -113,7 +113,7 @@ private:
     struct segment {
         vec3<T> c2, c3, c2_end, end_rate, end;
     };
-    // Where t falls: the key to start from and the rotation vector (and its derivatives) to apply.
+    /// Where t falls: the key to start from and the rotation vector (and its derivatives) to apply.
     struct point {
         std::size_t key = 0;
         vec3<T> theta{}, rate{}, acceleration{};
@@ -166,21 +166,21 @@ private:
         return p;
     }
 
-    // Solves the knot rates w_i (body frame, the derivative of theta at the start of each segment)
-    // from the acceleration continuity at interior knots and zero acceleration at the ends. With
-    // D_i = t_{i+1} - t_i, theta_i the segment's rotation vector, J_i = J_r(theta_i), the cubic of
-    // segment i has theta(0) = 0, theta'(0) = w_i, theta(D_i) = theta_i, theta'(D_i) = J_i^-1 w_{i+1},
-    // and continuity of J_r(theta) theta'' + N(theta, theta') at knot i gives F_i(w) = 0 with
-    //   F_i = (2/D_{i-1}) J_{i-1} w_{i-1} + 4 (1/D_{i-1} + 1/D_i) w_i + (2/D_i) J_i^-1 w_{i+1}
-    //         + N(theta_{i-1}, J_{i-1}^-1 w_i) - 6 theta_{i-1} / D_{i-1}^2 - 6 theta_i / D_i^2
-    // (J theta = theta), the ends dropping the missing side. N is quadratic in w_i, so F is a linear
-    // block-tridiagonal part plus a term on the diagonal blocks only. Newton's method solves it:
-    // each step a block Thomas solve with the diagonal blocks 4 (1/D_{i-1} + 1/D_i) I + dN_i/dw_i,
-    // damped by halving until |F| decreases (Dennis and Schnabel, "Numerical Methods for
-    // Unconstrained Optimization and Nonlinear Equations", 1983, sec. 6.3), continued in N's weight
-    // where it stalls (below). It converges quadratically where the lagged iteration (N moved to the
-    // right-hand side, SciPy's) diverges, and stops when its correction falls below 16 epsilon of
-    // the rates' size.
+    /// Solves the knot rates w_i (body frame, the derivative of theta at the start of each segment)
+    /// from the acceleration continuity at interior knots and zero acceleration at the ends. With
+    /// D_i = t_{i+1} - t_i, theta_i the segment's rotation vector, J_i = J_r(theta_i), the cubic of
+    /// segment i has theta(0) = 0, theta'(0) = w_i, theta(D_i) = theta_i, theta'(D_i) = J_i^-1 w_{i+1},
+    /// and continuity of J_r(theta) theta'' + N(theta, theta') at knot i gives F_i(w) = 0 with
+    ///   F_i = (2/D_{i-1}) J_{i-1} w_{i-1} + 4 (1/D_{i-1} + 1/D_i) w_i + (2/D_i) J_i^-1 w_{i+1}
+    ///         + N(theta_{i-1}, J_{i-1}^-1 w_i) - 6 theta_{i-1} / D_{i-1}^2 - 6 theta_i / D_i^2
+    /// (J theta = theta), the ends dropping the missing side. N is quadratic in w_i, so F is a linear
+    /// block-tridiagonal part plus a term on the diagonal blocks only. Newton's method solves it:
+    /// each step a block Thomas solve with the diagonal blocks 4 (1/D_{i-1} + 1/D_i) I + dN_i/dw_i,
+    /// damped by halving until |F| decreases (Dennis and Schnabel, "Numerical Methods for
+    /// Unconstrained Optimization and Nonlinear Equations", 1983, sec. 6.3), continued in N's weight
+    /// where it stalls (below). It converges quadratically where the lagged iteration (N moved to the
+    /// right-hand side, SciPy's) diverges, and stops when its correction falls below 16 epsilon of
+    /// the rates' size.
     void solve() {
         const std::size_t n = keys_.size(), m = n - 1;
         std::vector<vec3<T>> theta(m);
@@ -315,10 +315,10 @@ private:
         }
     }
 
-    // d/dw N(theta, J_r(theta)^-1 w) = (dN/dr) J_r^-1 for N of so3.hpp's jacobian_rate_term
-    // (quadratic in r): dN/dr delta = (theta . delta) (k1 theta x r + k2 theta x (theta x r))
-    //   + (theta . r) (k1 theta x delta + k2 theta x (theta x delta)) + beta (delta x (theta x r) + r x (theta x
-    //   delta)).
+    /// d/dw N(theta, J_r(theta)^-1 w) = (dN/dr) J_r^-1 for N of so3.hpp's jacobian_rate_term
+    /// (quadratic in r): dN/dr delta = (theta . delta) (k1 theta x r + k2 theta x (theta x r))
+    ///   + (theta . r) (k1 theta x delta + k2 theta x (theta x delta)) + beta (delta x (theta x r) + r x (theta x
+    ///   delta)).
     static mat3<T> rate_term_derivative(const vec3<T>& theta, const detail::so3_jacobian_coefficients<T>& k,
                                         const vec3<T>& w) noexcept {
         const vec3<T> r = detail::right_jacobian_inverse_times(theta, k, w);

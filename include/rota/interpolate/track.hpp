@@ -47,7 +47,7 @@
 
 namespace rota {
 
-// How a track interpolates between keys: glTF's STEP, LINEAR and CUBICSPLINE.
+/// How a track interpolates between keys: glTF's STEP, LINEAR and CUBICSPLINE.
 enum class track_interpolation { step, linear, cubic_spline };
 
 namespace detail {
@@ -61,9 +61,9 @@ struct track_scalar<V, std::enable_if_t<std::is_floating_point_v<V>>> {
 };
 }  // namespace detail
 
-// A keyframe track over arrays the caller owns (nothing is copied): `count` key times and count
-// values, or 3 count values for cubic_spline (see the header comment). V is a scalar (T), a vector
-// (vec2, vec3, vec4) or a rotation (quat).
+/// A keyframe track over arrays the caller owns (nothing is copied): `count` key times and count
+/// values, or 3 count values for cubic_spline (see the header comment). V is a scalar (T), a vector
+/// (vec2, vec3, vec4) or a rotation (quat).
 template <class V>
 struct track {
     using scalar_type = typename detail::track_scalar<V>::type;
@@ -73,15 +73,15 @@ struct track {
     track_interpolation interpolation = track_interpolation::linear;
 };
 
-// Kochanek-Bartels parameters: tension (1 tightens to zero tangents, -1 loosens), continuity (-1
-// makes a corner, +1 an overshoot), bias (-1 leans toward the next key, +1 toward the previous one);
-// all zero is Catmull-Rom.
+/// Kochanek-Bartels parameters: tension (1 tightens to zero tangents, -1 loosens), continuity (-1
+/// makes a corner, +1 an overshoot), bias (-1 leans toward the next key, +1 toward the previous one);
+/// all zero is Catmull-Rom.
 template <class T>
 struct tcb_parameters {
     T tension{0}, continuity{0}, bias{0};
 };
 
-// The in- and out-tangents of one key, per unit time (glTF's a_k and b_k).
+/// The in- and out-tangents of one key, per unit time (glTF's a_k and b_k).
 template <class V>
 struct hermite_tangents {
     V in{}, out{};
@@ -102,7 +102,7 @@ template <class T>
     return slerp(a, b, s);
 }
 
-// The value a cubic segment ends with: vectors as they are, quaternions normalised (zero: identity).
+/// The value a cubic segment ends with: vectors as they are, quaternions normalised (zero: identity).
 template <class V>
 [[nodiscard]] ROTA_FUNC constexpr V finish(const V& v) noexcept {
     return v;
@@ -123,13 +123,13 @@ template <class V>
 
 }  // namespace detail
 
-// The value of the track at time t (see the header comment for the three interpolations and the held
-// ends). Degenerate input: an empty track (count 0) or NaN t has no answer: all-NaN; one key gives
-// its value at every t; equal consecutive times make a jump (the later key from that time on).
-// Preconditions (ROTA_ASSERT; with assertions off the results below): non-null arrays when count >
-// 0 (all-NaN), times non-decreasing around t (the binary search finds some interval, and a
-// decreasing one gives its first key's value), unit quaternion keys for linear (slerp's check).
-// O(log count), no allocation.
+/// The value of the track at time t (see the header comment for the three interpolations and the held
+/// ends). Degenerate input: an empty track (count 0) or NaN t has no answer: all-NaN; one key gives
+/// its value at every t; equal consecutive times make a jump (the later key from that time on).
+/// Preconditions (ROTA_ASSERT; with assertions off the results below): non-null arrays when count >
+/// 0 (all-NaN), times non-decreasing around t (the binary search finds some interval, and a
+/// decreasing one gives its first key's value), unit quaternion keys for linear (slerp's check).
+/// O(log count), no allocation.
 template <class V>
 [[nodiscard]] ROTA_FUNC V sample(const track<V>& tr, typename track<V>::scalar_type t) noexcept {
     using T = typename track<V>::scalar_type;
@@ -175,10 +175,10 @@ template <class V>
     }
 }
 
-// The Kochanek-Bartels tangents of key k of n keys (vectors or scalars), per unit time (see the
-// header comment; the end keys reuse their one interval). One key, or a zero total interval, gives
-// zero tangents. Precondition: k < n and non-null arrays (ROTA_ASSERT; with assertions off, zero
-// tangents).
+/// The Kochanek-Bartels tangents of key k of n keys (vectors or scalars), per unit time (see the
+/// header comment; the end keys reuse their one interval). One key, or a zero total interval, gives
+/// zero tangents. Precondition: k < n and non-null arrays (ROTA_ASSERT; with assertions off, zero
+/// tangents).
 template <class V, class T>
 [[nodiscard]] ROTA_FUNC constexpr hermite_tangents<V> kochanek_bartels_tangents(const T* times, const V* values,
                                                                                 std::size_t n, std::size_t k,
@@ -198,9 +198,9 @@ template <class V, class T>
     return {in0 * d0 + in1 * d1, out0 * d0 + out1 * d1};
 }
 
-// The same for rotations: the differences are rotation vectors (the short way, world frame), the
-// formulas give angular velocities w_in, w_out, and the tangents are 1/2 (w, 0) q_k for q_k as given
-// (see the header comment). Keys need not be unit; their signs do not matter.
+/// The same for rotations: the differences are rotation vectors (the short way, world frame), the
+/// formulas give angular velocities w_in, w_out, and the tangents are 1/2 (w, 0) q_k for q_k as given
+/// (see the header comment). Keys need not be unit; their signs do not matter.
 template <class T>
 [[nodiscard]] ROTA_FUNC hermite_tangents<quat<T>> kochanek_bartels_tangents(const T* times, const quat<T>* values,
                                                                             std::size_t n, std::size_t k,
@@ -220,21 +220,21 @@ template <class T>
     return {pure_quat(w.in * T(0.5)) * values[k], pure_quat(w.out * T(0.5)) * values[k]};
 }
 
-// Catmull-Rom tangents: kochanek_bartels_tangents with tension = continuity = bias = 0, i.e.
-// (v_{k+1} - v_{k-1}) / (t_{k+1} - t_{k-1}) (for rotations: the angular velocity of the two
-// intervals' rotation vectors over their total time, as a quaternion derivative).
+/// Catmull-Rom tangents: kochanek_bartels_tangents with tension = continuity = bias = 0, i.e.
+/// (v_{k+1} - v_{k-1}) / (t_{k+1} - t_{k-1}) (for rotations: the angular velocity of the two
+/// intervals' rotation vectors over their total time, as a quaternion derivative).
 template <class V, class T>
 [[nodiscard]] ROTA_FUNC hermite_tangents<V> catmull_rom_tangents(const T* times, const V* values, std::size_t n,
                                                                  std::size_t k) noexcept {
     return kochanek_bartels_tangents(times, values, n, k, tcb_parameters<T>{});
 }
 
-// The glTF CUBICSPLINE values of a whole track: out[3k] = a_k, out[3k + 1] = v_k, out[3k + 2] = b_k
-// with Kochanek-Bartels tangents (Catmull-Rom by default), so that track{times, out, n,
-// cubic_spline} interpolates the keys smoothly. Rotation keys are first made hemisphere-consistent
-// (v_k = +-values[k], on the side of v_{k-1}), so that the component-wise Hermite takes the short way.
-// `out` holds 3 n values and must not overlap `values`. No allocation. Precondition: non-null arrays
-// when n > 0 (ROTA_ASSERT; with assertions off nothing is written).
+/// The glTF CUBICSPLINE values of a whole track: out[3k] = a_k, out[3k + 1] = v_k, out[3k + 2] = b_k
+/// with Kochanek-Bartels tangents (Catmull-Rom by default), so that track{times, out, n,
+/// cubic_spline} interpolates the keys smoothly. Rotation keys are first made hemisphere-consistent
+/// (v_k = +-values[k], on the side of v_{k-1}), so that the component-wise Hermite takes the short way.
+/// `out` holds 3 n values and must not overlap `values`. No allocation. Precondition: non-null arrays
+/// when n > 0 (ROTA_ASSERT; with assertions off nothing is written).
 template <class V, class T>
 ROTA_FUNC void cubic_spline_keys(const T* times, const V* values, std::size_t n, V* out,
                                  tcb_parameters<T> p = {}) noexcept {

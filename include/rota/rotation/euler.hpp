@@ -64,7 +64,7 @@
 
 namespace rota {
 
-// The 24 conventions. The numeric values are the declaration order (0 ... 23) and stay stable.
+/// The 24 conventions. The numeric values are the declaration order (0 ... 23) and stay stable.
 enum class euler_order {
     extrinsic_xyz,
     extrinsic_xzy,
@@ -92,16 +92,16 @@ enum class euler_order {
     intrinsic_zyz,
 };
 
-// The result of to_euler: the angles (a0, a1, a2) in the ranges above, and whether the rotation is
-// at gimbal lock (then a2 = 0 and a0 holds the free angle).
+/// The result of to_euler: the angles (a0, a1, a2) in the ranges above, and whether the rotation is
+/// at gimbal lock (then a2 = 0 and a0 holds the free angle).
 template <class T>
 struct euler_result {
     vec3<T> angles{};
     bool gimbal_lock{false};
 };
 
-// The default gimbal-lock tolerance of to_euler, in radians of a1 from the lock (see the header
-// comment for the choice).
+/// The default gimbal-lock tolerance of to_euler, in radians of a1 from the lock (see the header
+/// comment for the choice).
 template <class T>
 inline constexpr T euler_lock_tolerance = T(8) * epsilon<T>;
 
@@ -111,32 +111,32 @@ namespace detail {
 ROTA_FUNC constexpr bool is_valid(euler_order order) noexcept {
     return static_cast<int>(order) >= 0 && static_cast<int>(order) < 24;
 }
-// 0 ... 23. A value outside the 24 (only a cast makes one) is a precondition violation: to_string
-// gives "", the conversions assert and, with assertions off, act as extrinsic_xyz (never UB).
+/// 0 ... 23. A value outside the 24 (only a cast makes one) is a precondition violation: to_string
+/// gives "", the conversions assert and, with assertions off, act as extrinsic_xyz (never UB).
 ROTA_FUNC constexpr int euler_index(euler_order order) noexcept {
     return is_valid(order) ? static_cast<int>(order) : 0;
 }
-// The two axes other than `axis`, in increasing order.
+/// The two axes other than `axis`, in increasing order.
 ROTA_FUNC constexpr int euler_other_axis(int axis, int which) noexcept {
     return which == 0 ? (axis == 0 ? 1 : 0) : (axis == 2 ? 1 : 2);
 }
 }  // namespace detail
 
-// True for the intrinsic (rotating, body-axes) orders, false for the extrinsic (static) ones.
+/// True for the intrinsic (rotating, body-axes) orders, false for the extrinsic (static) ones.
 [[nodiscard]] ROTA_FUNC constexpr bool is_intrinsic(euler_order order) noexcept {
     return detail::euler_index(order) >= 12;
 }
-// True for the proper Euler orders (first axis repeated: xyx, ..., zyz).
+/// True for the proper Euler orders (first axis repeated: xyx, ..., zyz).
 [[nodiscard]] ROTA_FUNC constexpr bool is_proper_euler(euler_order order) noexcept {
     return detail::euler_index(order) % 12 >= 6;
 }
-// True for the Tait-Bryan orders (three different axes: xyz, ..., zyx).
+/// True for the Tait-Bryan orders (three different axes: xyz, ..., zyx).
 [[nodiscard]] ROTA_FUNC constexpr bool is_tait_bryan(euler_order order) noexcept {
     return !is_proper_euler(order);
 }
 
-// The axis (0 = x, 1 = y, 2 = z) of the rotation applied n-th (n = 0, 1, 2) by `order`, i.e. the
-// letters of its name: euler_axis(intrinsic_zyx, 0) = 2. n outside 0..2 gives -1.
+/// The axis (0 = x, 1 = y, 2 = z) of the rotation applied n-th (n = 0, 1, 2) by `order`, i.e. the
+/// letters of its name: euler_axis(intrinsic_zyx, 0) = 2. n outside 0..2 gives -1.
 [[nodiscard]] ROTA_FUNC constexpr int euler_axis(euler_order order, int n) noexcept {
     const int sequence = detail::euler_index(order) % 12;
     const int first = (sequence % 6) / 2;
@@ -154,17 +154,17 @@ ROTA_FUNC constexpr int euler_other_axis(int axis, int which) noexcept {
 }
 
 namespace detail {
-// The order of a valid axis sequence (each axis in 0..2, no two equal neighbours).
+/// The order of a valid axis sequence (each axis in 0..2, no two equal neighbours).
 ROTA_FUNC constexpr euler_order euler_order_of(int axis0, int axis1, int axis2, bool intrinsic) noexcept {
     const int sequence = 2 * axis0 + (axis1 == euler_other_axis(axis0, 0) ? 0 : 1) + (axis0 == axis2 ? 6 : 0);
     return static_cast<euler_order>(sequence + (intrinsic ? 12 : 0));
 }
 }  // namespace detail
 
-// The order with axis sequence (axis0, axis1, axis2) (0 = x, 1 = y, 2 = z) and the given frame, or
-// nullopt when the sequence is not one of the 12 (an axis outside 0..2, or two equal neighbours).
-// Eigen's m.eulerAngles(a0, a1, a2) is make_euler_order(a0, a1, a2, true).
-// Host code only under CUDA and HIP (std::optional has no device code; docs/cuda.md).
+/// The order with axis sequence (axis0, axis1, axis2) (0 = x, 1 = y, 2 = z) and the given frame, or
+/// nullopt when the sequence is not one of the 12 (an axis outside 0..2, or two equal neighbours).
+/// Eigen's m.eulerAngles(a0, a1, a2) is make_euler_order(a0, a1, a2, true).
+/// Host code only under CUDA and HIP (std::optional has no device code; docs/cuda.md).
 [[nodiscard]] constexpr std::optional<euler_order> make_euler_order(int axis0, int axis1, int axis2,
                                                                     bool intrinsic) noexcept {
     const auto valid = [](int a) { return a >= 0 && a <= 2; };
@@ -172,9 +172,9 @@ ROTA_FUNC constexpr euler_order euler_order_of(int axis0, int axis1, int axis2, 
     return detail::euler_order_of(axis0, axis1, axis2, intrinsic);
 }
 
-// The order of the other frame with the reversed sequence: to_mat3({a0, a1, a2}, order) equals
-// to_mat3({a2, a1, a0}, reversed_order(order)) (intrinsic_xyz <-> extrinsic_zyx). The two give
-// different angles at gimbal lock, where each puts the free angle in its own a0.
+/// The order of the other frame with the reversed sequence: to_mat3({a0, a1, a2}, order) equals
+/// to_mat3({a2, a1, a0}, reversed_order(order)) (intrinsic_xyz <-> extrinsic_zyx). The two give
+/// different angles at gimbal lock, where each puts the free angle in its own a0.
 [[nodiscard]] ROTA_FUNC constexpr euler_order reversed_order(euler_order order) noexcept {
     return detail::euler_order_of(euler_axis(order, 2), euler_axis(order, 1), euler_axis(order, 0),
                                   !is_intrinsic(order));
@@ -182,17 +182,17 @@ ROTA_FUNC constexpr euler_order euler_order_of(int axis0, int axis1, int axis2, 
 
 // ---- names for import / export ----------------------------------------------------------------------
 
-// How an order is spelled.
-//   named      "extrinsic_xyz", "intrinsic_zyz": the enumerator names (all 24).
-//   scipy      "xyz" extrinsic, "XYZ" intrinsic: scipy's Rotation.from_euler / as_euler (all 24).
-//   shoemake   "sxyz" static = extrinsic, "rxyz" rotating = intrinsic: the names of Gohlke's
-//              transformations.py after Shoemake's EulOrdXYZs / EulOrdXYZr (all 24). Read by name:
-//              rotating xyz is Rx(a0) Ry(a1) Rz(a2), although Shoemake's C code builds
-//              EulOrdXYZr from the bits of static zyx (do not port the bit pattern).
-//   threejs    "XYZ" ... "ZYX": THREE.Euler's order, intrinsic Tait-Bryan only (6 orders).
-//   blender    "XYZ" ... "ZYX": Blender's rotation_mode, EXTRINSIC Tait-Bryan only (6 orders):
-//              Blender's XYZ Euler is R = Rz Ry Rx, rota's extrinsic_xyz.
-// threejs and blender store one angle per axis, not per position: see to_per_axis_angles.
+/// How an order is spelled.
+///   named      "extrinsic_xyz", "intrinsic_zyz": the enumerator names (all 24).
+///   scipy      "xyz" extrinsic, "XYZ" intrinsic: scipy's Rotation.from_euler / as_euler (all 24).
+///   shoemake   "sxyz" static = extrinsic, "rxyz" rotating = intrinsic: the names of Gohlke's
+///              transformations.py after Shoemake's EulOrdXYZs / EulOrdXYZr (all 24). Read by name:
+///              rotating xyz is Rx(a0) Ry(a1) Rz(a2), although Shoemake's C code builds
+///              EulOrdXYZr from the bits of static zyx (do not port the bit pattern).
+///   threejs    "XYZ" ... "ZYX": THREE.Euler's order, intrinsic Tait-Bryan only (6 orders).
+///   blender    "XYZ" ... "ZYX": Blender's rotation_mode, EXTRINSIC Tait-Bryan only (6 orders):
+///              Blender's XYZ Euler is R = Rz Ry Rx, rota's extrinsic_xyz.
+/// threejs and blender store one angle per axis, not per position: see to_per_axis_angles.
 enum class euler_order_style { named, scipy, shoemake, threejs, blender };
 
 namespace detail {
@@ -226,16 +226,16 @@ constexpr std::string_view euler_name_in(euler_order order, euler_order_style st
 }
 }  // namespace detail
 
-// The name of `order` in `style`, e.g. to_string(euler_order::intrinsic_zyx, euler_order_style::scipy)
-// = "ZYX". An order the style cannot express (a proper Euler or extrinsic order for threejs, ...)
-// gives the empty string. The view points to static storage. Host code only under CUDA and HIP
-// (std::string_view has no device code; docs/cuda.md), as the two parse_euler_order.
+/// The name of `order` in `style`, e.g. to_string(euler_order::intrinsic_zyx, euler_order_style::scipy)
+/// = "ZYX". An order the style cannot express (a proper Euler or extrinsic order for threejs, ...)
+/// gives the empty string. The view points to static storage. Host code only under CUDA and HIP
+/// (std::string_view has no device code; docs/cuda.md), as the two parse_euler_order.
 [[nodiscard]] constexpr std::string_view to_string(euler_order order,
                                                    euler_order_style style = euler_order_style::named) noexcept {
     return detail::euler_name_in(order, style);
 }
 
-// The order named `name` in `style` (case-sensitive, exact), or nullopt for any other string.
+/// The order named `name` in `style` (case-sensitive, exact), or nullopt for any other string.
 [[nodiscard]] constexpr std::optional<euler_order> parse_euler_order(std::string_view name,
                                                                      euler_order_style style) noexcept {
     for (int i = 0; i < 24; ++i) {
@@ -245,10 +245,10 @@ constexpr std::string_view euler_name_in(euler_order order, euler_order_style st
     return std::nullopt;
 }
 
-// The order named `name` in the named, scipy or shoemake style ("intrinsic_xyz", "XYZ", "rxyz" all
-// give intrinsic_xyz; "xyz" and "sxyz" give extrinsic_xyz), or nullopt. An uppercase name is
-// intrinsic, as in scipy and three.js; a Blender rotation_mode ("XYZ", extrinsic) needs
-// parse_euler_order(name, euler_order_style::blender).
+/// The order named `name` in the named, scipy or shoemake style ("intrinsic_xyz", "XYZ", "rxyz" all
+/// give intrinsic_xyz; "xyz" and "sxyz" give extrinsic_xyz), or nullopt. An uppercase name is
+/// intrinsic, as in scipy and three.js; a Blender rotation_mode ("XYZ", extrinsic) needs
+/// parse_euler_order(name, euler_order_style::blender).
 [[nodiscard]] constexpr std::optional<euler_order> parse_euler_order(std::string_view name) noexcept {
     for (const euler_order_style style :
          {euler_order_style::named, euler_order_style::scipy, euler_order_style::shoemake}) {
@@ -259,10 +259,10 @@ constexpr std::string_view euler_name_in(euler_order order, euler_order_style st
 
 // ---- per-axis storage (three.js, Blender, Unity) ------------------------------------------------------
 
-// The angles of a Tait-Bryan order regrouped by axis: (angle about x, about y, about z), the way
-// THREE.Euler(x, y, z, order), Blender's Euler and Unity's Quaternion.Euler(x, y, z) store them.
-// For intrinsic_zyx, angles (a0, a1, a2) about (z, y, x) become (a2, a1, a0). A proper Euler order
-// has two angles about one axis and none about another: the result is all NaN.
+/// The angles of a Tait-Bryan order regrouped by axis: (angle about x, about y, about z), the way
+/// THREE.Euler(x, y, z, order), Blender's Euler and Unity's Quaternion.Euler(x, y, z) store them.
+/// For intrinsic_zyx, angles (a0, a1, a2) about (z, y, x) become (a2, a1, a0). A proper Euler order
+/// has two angles about one axis and none about another: the result is all NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> to_per_axis_angles(const vec3<T>& angles, euler_order order) noexcept {
     if (is_proper_euler(order)) return detail::all_nan<vec3<T>>();
@@ -272,9 +272,9 @@ template <class T>
     return per_axis;
 }
 
-// The inverse of to_per_axis_angles: the sequence angles (a0, a1, a2) of `order` from angles stored
-// per axis. THREE.Euler(x, y, z, 'ZYX') is to_mat3(from_per_axis_angles({x, y, z}, intrinsic_zyx),
-// intrinsic_zyx). A proper Euler order gives all NaN.
+/// The inverse of to_per_axis_angles: the sequence angles (a0, a1, a2) of `order` from angles stored
+/// per axis. THREE.Euler(x, y, z, 'ZYX') is to_mat3(from_per_axis_angles({x, y, z}, intrinsic_zyx),
+/// intrinsic_zyx). A proper Euler order gives all NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> from_per_axis_angles(const vec3<T>& per_axis, euler_order order) noexcept {
     if (is_proper_euler(order)) return detail::all_nan<vec3<T>>();
@@ -287,10 +287,10 @@ template <class T>
 // ---- conversions ------------------------------------------------------------------------------------------
 
 namespace detail {
-// An order as the product R = R_i(alpha) R_j(beta) R_k(gamma) (leftmost factor first; k = i for
-// proper Euler orders), in the right-handed frame (e_i, e_j, s e_k) with s = -1 when (i, j, k) is
-// an odd permutation. In that frame R_i, R_j keep their angles and R_k(gamma) becomes R_z(s gamma),
-// so every order is one of the canonical products Rx Ry Rz and Rx Ry Rx.
+/// An order as the product R = R_i(alpha) R_j(beta) R_k(gamma) (leftmost factor first; k = i for
+/// proper Euler orders), in the right-handed frame (e_i, e_j, s e_k) with s = -1 when (i, j, k) is
+/// an odd permutation. In that frame R_i, R_j keep their angles and R_k(gamma) becomes R_z(s gamma),
+/// so every order is one of the canonical products Rx Ry Rz and Rx Ry Rx.
 struct euler_frame {
     int axis[3];     // i, j, and the third axis k' = 3 - i - j (also for proper orders)
     bool odd;        // s = -1
@@ -305,12 +305,12 @@ ROTA_FUNC constexpr euler_frame euler_frame_of(euler_order order) noexcept {
     return {{i, j, 3 - i - j}, j != (i + 1) % 3, is_proper_euler(order), intrinsic};
 }
 
-// Whether s_r s_c = -1, the sign between entry (r, c) in the canonical frame and m(axis_r, axis_c).
+/// Whether s_r s_c = -1, the sign between entry (r, c) in the canonical frame and m(axis_r, axis_c).
 ROTA_FUNC constexpr bool euler_sign(const euler_frame& f, int r, int c) noexcept {
     return f.odd && ((r == 2) != (c == 2));
 }
 
-// Entry (r, c) of the rotation in the canonical frame: s_r s_c m(axis_r, axis_c).
+/// Entry (r, c) of the rotation in the canonical frame: s_r s_c m(axis_r, axis_c).
 template <class T>
 ROTA_FUNC constexpr T canonical_entry(const mat3<T>& m, const euler_frame& f, int r, int c) noexcept {
     const T v = m(static_cast<std::size_t>(f.axis[r]), static_cast<std::size_t>(f.axis[c]));
@@ -331,9 +331,9 @@ ROTA_FUNC euler_result<T> euler_nan() noexcept {
     return {all_nan<vec3<T>>(), false};
 }
 
-// (a0, a1, a2) -> (alpha, beta, gamma) of the product form, times `scale` (batch to_quat: 1/2,
-// the half angles); a Tait-Bryan gamma becomes s gamma (R_k(gamma) = R_z(s gamma) in the frame; a
-// proper order's last factor is R_i, unchanged). Over a scalar or a register of lanes.
+/// (a0, a1, a2) -> (alpha, beta, gamma) of the product form, times `scale` (batch to_quat: 1/2,
+/// the half angles); a Tait-Bryan gamma becomes s gamma (R_k(gamma) = R_z(s gamma) in the frame; a
+/// proper order's last factor is R_i, unchanged). Over a scalar or a register of lanes.
 template <class S>
 ROTA_KERNEL void euler_to_product(const euler_frame& f, const S& a0, const S& a1, const S& a2, const S& scale, S& alpha,
                                   S& beta, S& gamma) noexcept {
@@ -341,8 +341,8 @@ ROTA_KERNEL void euler_to_product(const euler_frame& f, const S& a0, const S& a1
     gamma = (f.intrinsic ? a2 : a0) * (f.odd && !f.proper ? -scale : scale);
 }
 
-// q_i(alpha) q_j(beta) q_k(gamma) from the half angles' cosines and sines: w and the components v
-// along (e_i, e_j, e_k). Over a scalar or a register of lanes (batch to_quat).
+/// q_i(alpha) q_j(beta) q_k(gamma) from the half angles' cosines and sines: w and the components v
+/// along (e_i, e_j, e_k). Over a scalar or a register of lanes (batch to_quat).
 template <class S>
 ROTA_KERNEL void euler_product_quat(const euler_frame& f, const S& ca, const S& sa, const S& cb, const S& sb,
                                     const S& cc, const S& sc, S (&v)[3], S& w) noexcept {
@@ -363,7 +363,7 @@ ROTA_KERNEL void euler_product_quat(const euler_frame& f, const S& ca, const S& 
     if (f.odd) v[2] = -v[2];  // the component along e_k = -(the one along s e_k)
 }
 
-// (alpha, beta, gamma) of the product form -> (a0, a1, a2).
+/// (alpha, beta, gamma) of the product form -> (a0, a1, a2).
 template <class T>
 ROTA_FUNC euler_result<T> euler_from_product(const euler_frame& f, T alpha, T beta, T gamma, bool lock) noexcept {
     // At the lock the angle that is a2 is exactly +0 (never -0 from a sign flip).
@@ -372,8 +372,8 @@ ROTA_FUNC euler_result<T> euler_from_product(const euler_frame& f, T alpha, T be
 }
 }  // namespace detail
 
-// The rotation matrix of Euler angles (a0, a1, a2) in `order`: the product of the three elementary
-// rotations (see the header comment), in closed form. Any non-finite angle gives an all-NaN matrix.
+/// The rotation matrix of Euler angles (a0, a1, a2) in `order`: the product of the three elementary
+/// rotations (see the header comment), in closed form. Any non-finite angle gives an all-NaN matrix.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const vec3<T>& angles, euler_order order) noexcept {
     if (!is_finite(angles)) return detail::all_nan<mat3<T>>();
@@ -403,10 +403,10 @@ template <class T>
     return m;
 }
 
-// The unit quaternion of Euler angles (a0, a1, a2) in `order`: q_i(alpha) q_j(beta) q_k(gamma) in
-// closed form from the half angles, not through the matrix. It is that product as it comes (w may
-// be negative; canonical() gives w >= 0), so it equals the product of from_axis_angle quaternions
-// of the three elementary rotations. Any non-finite angle gives an all-NaN quaternion.
+/// The unit quaternion of Euler angles (a0, a1, a2) in `order`: q_i(alpha) q_j(beta) q_k(gamma) in
+/// closed form from the half angles, not through the matrix. It is that product as it comes (w may
+/// be negative; canonical() gives w >= 0), so it equals the product of from_axis_angle quaternions
+/// of the three elementary rotations. Any non-finite angle gives an all-NaN quaternion.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> to_quat(const vec3<T>& angles, euler_order order) noexcept {
     if (!is_finite(angles)) return detail::all_nan<quat<T>>();
@@ -426,10 +426,10 @@ template <class T>
     return q;
 }
 
-// The Euler angles of the rotation matrix `r` in `order`, in the ranges of the header comment,
-// with gimbal_lock set when a1 is within `lock_tolerance` radians of a lock value (then a2 = 0).
-// Tolerance 0 flags only an exact lock. r must be a rotation (a uniform positive scale does not
-// matter). A non-finite entry gives NaN angles and gimbal_lock = false.
+/// The Euler angles of the rotation matrix `r` in `order`, in the ranges of the header comment,
+/// with gimbal_lock set when a1 is within `lock_tolerance` radians of a lock value (then a2 = 0).
+/// Tolerance 0 flags only an exact lock. r must be a rotation (a uniform positive scale does not
+/// matter). A non-finite entry gives NaN angles and gimbal_lock = false.
 template <class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler(const mat3<T>& r, euler_order order, T lock_tolerance) noexcept {
     ROTA_ASSERT(detail::scaled_rotation_or_not_finite(r), "rota::to_euler(R): R is not a rotation");
@@ -484,11 +484,11 @@ template <class T>
     return to_euler(r, order, euler_lock_tolerance<T>);
 }
 
-// The Euler angles of the rotation of q in `order`, computed from q directly with atan2 only
-// (Bernardes & Viollet 2022), in the ranges of the header comment, with gimbal_lock set when a1 is
-// within `lock_tolerance` radians of a lock value (then a2 = 0). q need not be unit (every formula
-// is a ratio); q and -q give the same angles; the zero quaternion gives the identity's angles; a
-// non-finite component gives NaN angles and gimbal_lock = false.
+/// The Euler angles of the rotation of q in `order`, computed from q directly with atan2 only
+/// (Bernardes & Viollet 2022), in the ranges of the header comment, with gimbal_lock set when a1 is
+/// within `lock_tolerance` radians of a lock value (then a2 = 0). q need not be unit (every formula
+/// is a ratio); q and -q give the same angles; the zero quaternion gives the identity's angles; a
+/// non-finite component gives NaN angles and gimbal_lock = false.
 template <class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler(const quat<T>& q_in, euler_order order, T lock_tolerance) noexcept {
     quat<T> q = q_in;

@@ -35,7 +35,7 @@ namespace rota {
 
 namespace detail {
 
-// x + 2 pi k nearest to p (x itself, bit for bit, when it is within pi of p).
+/// x + 2 pi k nearest to p (x itself, bit for bit, when it is within pi of p).
 template <class T>
 [[nodiscard]] ROTA_FUNC T nearest_turn(T x, T p) noexcept {
     const T k = std::nearbyint((p - x) / two_pi<T>);
@@ -47,7 +47,7 @@ template <class T>
     return length_squared(a - b);
 }
 
-// Whether a1 is at gimbal lock within euler_lock_tolerance (the distance to the lock as tan).
+/// Whether a1 is at gimbal lock within euler_lock_tolerance (the distance to the lock as tan).
 template <class T>
 [[nodiscard]] ROTA_FUNC bool euler_at_lock(T a1, euler_order order) noexcept {
     const T c = std::cos(a1), s = std::sin(a1);
@@ -55,11 +55,11 @@ template <class T>
                                   : detail::abs(c) <= euler_lock_tolerance<T> * detail::abs(s);
 }
 
-// The sign s of the combination a0 + s a2 that a rotation at lock depends on (see the header comment):
-// sigma = +1 at Tait-Bryan a1 = pi/2 and proper a1 = 0 (the canonical product's outer angles add),
-// -1 at -pi/2 and pi; times -1 for the Tait-Bryan orders whose canonical frame is odd (euler.hpp's
-// euler_frame: axes (i, j) with j != i + 1 mod 3, i the first axis of the canonical product, which is
-// the order's last axis for extrinsic orders).
+/// The sign s of the combination a0 + s a2 that a rotation at lock depends on (see the header comment):
+/// sigma = +1 at Tait-Bryan a1 = pi/2 and proper a1 = 0 (the canonical product's outer angles add),
+/// -1 at -pi/2 and pi; times -1 for the Tait-Bryan orders whose canonical frame is odd (euler.hpp's
+/// euler_frame: axes (i, j) with j != i + 1 mod 3, i the first axis of the canonical product, which is
+/// the order's last axis for extrinsic orders).
 template <class T>
 [[nodiscard]] ROTA_FUNC T lock_sign(T a1, euler_order order) noexcept {
     const bool proper = is_proper_euler(order);
@@ -86,8 +86,8 @@ template <class T>
     return squared_distance(second, previous) < squared_distance(first, previous) ? second : first;
 }
 
-// to_euler(r, order) (r a matrix or quaternion) continued from `previous`, with the lock that
-// to_euler decided.
+/// to_euler(r, order) (r a matrix or quaternion) continued from `previous`, with the lock that
+/// to_euler decided.
 template <class R, class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler_continued(const R& r, euler_order order,
                                                            const vec3<T>& previous) noexcept {
@@ -99,40 +99,40 @@ template <class R, class T>
 
 }  // namespace detail
 
-// The angle triple of the same rotation as `angles` (in `order`) nearest to `previous`: the 2 pi
-// shifts of each angle and the alternate branch, and, when a1 is at gimbal lock (within
-// euler_lock_tolerance), the member of the lock family nearest to previous (see the header comment).
-// Blender's make_compatible, exact where Blender's is heuristic (its 180-degree flip test). NaN or
-// infinite components in either triple give all-NaN.
+/// The angle triple of the same rotation as `angles` (in `order`) nearest to `previous`: the 2 pi
+/// shifts of each angle and the alternate branch, and, when a1 is at gimbal lock (within
+/// euler_lock_tolerance), the member of the lock family nearest to previous (see the header comment).
+/// Blender's make_compatible, exact where Blender's is heuristic (its 180-degree flip test). NaN or
+/// infinite components in either triple give all-NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> make_compatible(const vec3<T>& angles, const vec3<T>& previous,
                                                 euler_order order) noexcept {
     return detail::compatible(angles, previous, order, detail::euler_at_lock(angles.y, order));
 }
 
-// The Euler angles of the rotation matrix r in `order`, continuing `previous` (the last frame's
-// angles): make_compatible(to_euler(r, order).angles, previous, order), with the lock decided by
-// to_euler (gimbal_lock says whether the frame was at lock, as there). The same precondition as
-// to_euler(r, order) (a rotation, ROTA_ASSERT). NaN in r or previous gives NaN angles and
-// gimbal_lock = false.
+/// The Euler angles of the rotation matrix r in `order`, continuing `previous` (the last frame's
+/// angles): make_compatible(to_euler(r, order).angles, previous, order), with the lock decided by
+/// to_euler (gimbal_lock says whether the frame was at lock, as there). The same precondition as
+/// to_euler(r, order) (a rotation, ROTA_ASSERT). NaN in r or previous gives NaN angles and
+/// gimbal_lock = false.
 template <class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler(const mat3<T>& r, euler_order order,
                                                  const vec3<T>& previous) noexcept {
     return detail::to_euler_continued(r, order, previous);
 }
 
-// The same for a quaternion (q need not be unit; q and -q give the same angles).
+/// The same for a quaternion (q need not be unit; q and -q give the same angles).
 template <class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler(const quat<T>& q, euler_order order,
                                                  const vec3<T>& previous) noexcept {
     return detail::to_euler_continued(q, order, previous);
 }
 
-// An Euler filter over a sequence of n frames of angles in `order` (an exported animation curve):
-// out[0] = angles[0], and each later frame is make_compatible(angles[i], out[previous], order), the
-// previous being the last frame with a finite result, so one NaN frame (NaN in its output) does not
-// poison the rest. `out` may be `angles` (in place). No allocation. Precondition: both pointers are
-// non-null when n > 0 (ROTA_ASSERT; with assertions off nothing is written).
+/// An Euler filter over a sequence of n frames of angles in `order` (an exported animation curve):
+/// out[0] = angles[0], and each later frame is make_compatible(angles[i], out[previous], order), the
+/// previous being the last frame with a finite result, so one NaN frame (NaN in its output) does not
+/// poison the rest. `out` may be `angles` (in place). No allocation. Precondition: both pointers are
+/// non-null when n > 0 (ROTA_ASSERT; with assertions off nothing is written).
 template <class T>
 ROTA_FUNC void euler_filter(const vec3<T>* angles, std::size_t n, euler_order order, vec3<T>* out) noexcept {
     ROTA_ASSERT(n == 0 || (angles != nullptr && out != nullptr), "rota::euler_filter: null array");
@@ -150,10 +150,10 @@ ROTA_FUNC void euler_filter(const vec3<T>* angles, std::size_t n, euler_order or
     }
 }
 
-// The continuous Euler curve of a sequence of n rotations: out[0] = to_euler(rotations[0],
-// order).angles (in euler.hpp's ranges), each later frame to_euler(rotations[i], order, previous)
-// with the previous as in euler_filter. `out` holds n angle triples. No allocation. Precondition:
-// both pointers non-null when n > 0 (ROTA_ASSERT; with assertions off nothing is written).
+/// The continuous Euler curve of a sequence of n rotations: out[0] = to_euler(rotations[0],
+/// order).angles (in euler.hpp's ranges), each later frame to_euler(rotations[i], order, previous)
+/// with the previous as in euler_filter. `out` holds n angle triples. No allocation. Precondition:
+/// both pointers non-null when n > 0 (ROTA_ASSERT; with assertions off nothing is written).
 template <class T>
 ROTA_FUNC void euler_filter(const quat<T>* rotations, std::size_t n, euler_order order, vec3<T>* out) noexcept {
     ROTA_ASSERT(n == 0 || (rotations != nullptr && out != nullptr), "rota::euler_filter: null array");

@@ -46,14 +46,14 @@ namespace rota {
 
 namespace detail {
 
-// q / |q|, with the zero quaternion read as the identity.
+/// q / |q|, with the zero quaternion read as the identity.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> unit_rotation(const quat<T>& q) noexcept {
     return q == quat<T>{0, 0, 0, 0} ? quat<T>{} : normalize(q);
 }
 
-// The signed angle in (-pi, pi] of a rotation about a whose projection on a is (p, w) (p = s . a):
-// 2 atan2(p, w) on the representative with w >= 0 (w = 0: p >= 0).
+/// The signed angle in (-pi, pi] of a rotation about a whose projection on a is (p, w) (p = s . a):
+/// 2 atan2(p, w) on the representative with w >= 0 (w = 0: p >= 0).
 template <class T>
 [[nodiscard]] ROTA_FUNC T signed_twist_angle(T p, T w) noexcept {
     if (w < T(0) || (detail::exactly_equal(w, T(0)) && p < T(0))) {
@@ -63,11 +63,11 @@ template <class T>
     return T(2) * std::atan2(p, w);
 }
 
-// The point of the ellipse (x / e0)^2 + (y / e1)^2 <= 1 (e0 >= e1 >= 0) nearest to (y0, y1), y0 and
-// y1 >= 0: the point itself when inside, else the nearest boundary point, by Eberly's bisection on
-// s in F(s) = (r0 z0 / (s + r0))^2 + (z1 / (s + 1))^2 - 1 (r0 = (e0 / e1)^2, z = y / e), which stops
-// when the midpoint repeats an end (at most a few hundred halvings, capped). A flat ellipse
-// (e1 <= epsilon e0) is the segment [-e0, e0] x {0}.
+/// The point of the ellipse (x / e0)^2 + (y / e1)^2 <= 1 (e0 >= e1 >= 0) nearest to (y0, y1), y0 and
+/// y1 >= 0: the point itself when inside, else the nearest boundary point, by Eberly's bisection on
+/// s in F(s) = (r0 z0 / (s + r0))^2 + (z1 / (s + 1))^2 - 1 (r0 = (e0 / e1)^2, z = y / e), which stops
+/// when the midpoint repeats an end (at most a few hundred halvings, capped). A flat ellipse
+/// (e1 <= epsilon e0) is the segment [-e0, e0] x {0}.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec2<T> nearest_in_ellipse_quadrant(T e0, T e1, T y0, T y1) noexcept {
     if (e1 <= epsilon<T> * e0) return {y0 < e0 ? y0 : e0, T(0)};
@@ -94,8 +94,8 @@ template <class T>
     return {r0 * y0 / (s + r0), y1 / (s + T(1))};
 }
 
-// The same for any (y0, y1) and any semi-axes l0, l1 >= 0: by symmetry in the first quadrant, with
-// the longer semi-axis first.
+/// The same for any (y0, y1) and any semi-axes l0, l1 >= 0: by symmetry in the first quadrant, with
+/// the longer semi-axis first.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec2<T> nearest_in_ellipse(T l0, T l1, T y0, T y1) noexcept {
     const T a0 = detail::abs(y0), a1 = detail::abs(y1);
@@ -111,11 +111,11 @@ template <class T>
 
 }  // namespace detail
 
-// The signed twist angle of q about `axis`, in (-pi, pi]: the angle of swing_twist(q, axis).twist,
-// 2 atan2(s . a, w) on its representative with w >= 0 (q = (s, w) normalised, a = dir(axis)).
-// Accurate to ~epsilon / cos(swing / 2): the twist is ill-conditioned as the swing nears a half-turn,
-// where it stops being defined. A zero axis, or a swing of pi (swing_twist's degenerate case), gives
-// 0; NaN gives NaN.
+/// The signed twist angle of q about `axis`, in (-pi, pi]: the angle of swing_twist(q, axis).twist,
+/// 2 atan2(s . a, w) on its representative with w >= 0 (q = (s, w) normalised, a = dir(axis)).
+/// Accurate to ~epsilon / cos(swing / 2): the twist is ill-conditioned as the swing nears a half-turn,
+/// where it stops being defined. A zero axis, or a swing of pi (swing_twist's degenerate case), gives
+/// 0; NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC T twist_angle(const quat<T>& q, const vec3<T>& axis) noexcept {
     const vec3<T> a = normalize(axis);
@@ -126,9 +126,9 @@ template <class T>
     return detail::signed_twist_angle(p, u.w);
 }
 
-// The swing angle of q about `axis`, in [0, pi]: the angle between the axis and rotate(q, axis),
-// which is angle(swing_twist(q, axis).swing), computed as 2 atan2(|s - (s . a) a|, |(s . a, w)|)
-// (accurate at every angle, to a few ulps). A zero axis gives angle(q); NaN gives NaN.
+/// The swing angle of q about `axis`, in [0, pi]: the angle between the axis and rotate(q, axis),
+/// which is angle(swing_twist(q, axis).swing), computed as 2 atan2(|s - (s . a) a|, |(s . a, w)|)
+/// (accurate at every angle, to a few ulps). A zero axis gives angle(q); NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC T swing_angle(const quat<T>& q, const vec3<T>& axis) noexcept {
     const vec3<T> a = normalize(axis);
@@ -139,12 +139,12 @@ template <class T>
     return T(2) * std::atan2(length(s - p * a), std::sqrt(p * p + u.w * u.w));
 }
 
-// q with its twist about `axis` clamped to [min_angle, max_angle] (radians; the twist angle as
-// twist_angle gives it, the range taken modulo 2 pi, so [pi/2, 3pi/2] is the range through pi): q
-// itself (normalised) when the twist is in the range, otherwise swing * (the rotation about the axis
-// by the end of the range nearer around the circle; ties go to min_angle). A range of 2 pi or more,
-// or with an infinite end, admits every twist. min_angle > max_angle or a NaN limit gives all-NaN;
-// see the header comment for the other degenerate input.
+/// q with its twist about `axis` clamped to [min_angle, max_angle] (radians; the twist angle as
+/// twist_angle gives it, the range taken modulo 2 pi, so [pi/2, 3pi/2] is the range through pi): q
+/// itself (normalised) when the twist is in the range, otherwise swing * (the rotation about the axis
+/// by the end of the range nearer around the circle; ties go to min_angle). A range of 2 pi or more,
+/// or with an infinite end, admits every twist. min_angle > max_angle or a NaN limit gives all-NaN;
+/// see the header comment for the other degenerate input.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> clamp_twist(const quat<T>& q, const vec3<T>& axis, T min_angle, T max_angle) noexcept {
     if (detail::is_nan(min_angle) || detail::is_nan(max_angle) || min_angle > max_angle)
@@ -162,11 +162,11 @@ template <class T>
     return normalize(st.swing * from_axis_angle(a, target));
 }
 
-// q with its swing about `axis` clamped to the circular cone of half-angle max_angle about the axis:
-// q itself (normalised) when the swing angle is at most max_angle, otherwise swing' * twist, with
-// q's twist and swing' the rotation by max_angle about the swing's own axis (the same tilt
-// direction). max_angle >= pi admits every swing; a negative or NaN max_angle gives all-NaN; see the
-// header comment for the other degenerate input.
+/// q with its swing about `axis` clamped to the circular cone of half-angle max_angle about the axis:
+/// q itself (normalised) when the swing angle is at most max_angle, otherwise swing' * twist, with
+/// q's twist and swing' the rotation by max_angle about the swing's own axis (the same tilt
+/// direction). max_angle >= pi admits every swing; a negative or NaN max_angle gives all-NaN; see the
+/// header comment for the other degenerate input.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> clamp_swing(const quat<T>& q, const vec3<T>& axis, T max_angle) noexcept {
     if (!(max_angle >= T(0))) return detail::all_nan<quat<T>>();
@@ -179,14 +179,14 @@ template <class T>
     return normalize(from_axis_angle(n, max_angle) * st.twist);
 }
 
-// q with its swing about `axis` clamped to the elliptical cone that lets the axis tilt by at most
-// max_toward_reference toward e1 (the part of `reference` perpendicular to the axis) and by at most
-// max_toward_other toward e2 = axis x e1 (see the header comment for the tilt coordinates): q itself
-// (normalised) inside the cone, otherwise the swing whose tilt coordinates are the nearest point of
-// the ellipse (Eberly's bisection), followed by q's twist. Equal limits give clamp_swing(q, axis,
-// limit); a zero limit flattens the ellipse to a segment (the axis may then tilt only toward the
-// other direction). A reference parallel to the axis (or zero) has no perpendicular part: e1 is then
-// any_perpendicular(axis). Limits above pi are taken as pi; negative or NaN limits give all-NaN.
+/// q with its swing about `axis` clamped to the elliptical cone that lets the axis tilt by at most
+/// max_toward_reference toward e1 (the part of `reference` perpendicular to the axis) and by at most
+/// max_toward_other toward e2 = axis x e1 (see the header comment for the tilt coordinates): q itself
+/// (normalised) inside the cone, otherwise the swing whose tilt coordinates are the nearest point of
+/// the ellipse (Eberly's bisection), followed by q's twist. Equal limits give clamp_swing(q, axis,
+/// limit); a zero limit flattens the ellipse to a segment (the axis may then tilt only toward the
+/// other direction). A reference parallel to the axis (or zero) has no perpendicular part: e1 is then
+/// any_perpendicular(axis). Limits above pi are taken as pi; negative or NaN limits give all-NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> clamp_swing(const quat<T>& q, const vec3<T>& axis, const vec3<T>& reference,
                                             T max_toward_reference, T max_toward_other) noexcept {

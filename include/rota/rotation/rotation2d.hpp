@@ -19,44 +19,44 @@
 
 namespace rota {
 
-// The rotation matrix by `angle`: ((cos a, -sin a), (sin a, cos a)). NaN or infinite angles give NaN.
+/// The rotation matrix by `angle`: ((cos a, -sin a), (sin a, cos a)). NaN or infinite angles give NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat2<T> to_mat2(T angle) noexcept {
     const T c = std::cos(angle), s = std::sin(angle);
     return mat2<T>::from_rows({c, -s}, {s, c});
 }
 
-// The angle in (-pi, pi] of the rotation nearest to m (in the Frobenius norm, among det +1
-// rotations): atan2(m10 - m01, m00 + m11). For a rotation matrix R(a) it is a (wrapped), to a few
-// ulps at every angle; for any other m it is the angle of m's polar rotation factor when det m > 0
-// (the 2-D polar decomposition in closed form: maximising trace(R^T m) = cos a (m00 + m11) +
-// sin a (m10 - m01) over a, Shoemake and Duff, "Matrix Animation and Polar Decomposition", 1992,
-// restricted to the plane), and of the nearest rotation of det +1 also when det m <= 0. When
-// m00 + m11 = m10 - m01 = 0 every rotation is equally near (the zero matrix, every reflection
-// ((a, b), (b, -a))): the result is 0. NaN gives NaN.
+/// The angle in (-pi, pi] of the rotation nearest to m (in the Frobenius norm, among det +1
+/// rotations): atan2(m10 - m01, m00 + m11). For a rotation matrix R(a) it is a (wrapped), to a few
+/// ulps at every angle; for any other m it is the angle of m's polar rotation factor when det m > 0
+/// (the 2-D polar decomposition in closed form: maximising trace(R^T m) = cos a (m00 + m11) +
+/// sin a (m10 - m01) over a, Shoemake and Duff, "Matrix Animation and Polar Decomposition", 1992,
+/// restricted to the plane), and of the nearest rotation of det +1 also when det m <= 0. When
+/// m00 + m11 = m10 - m01 = 0 every rotation is equally near (the zero matrix, every reflection
+/// ((a, b), (b, -a))): the result is 0. NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC T angle(const mat2<T>& m) noexcept {
     return std::atan2(m(1, 0) - m(0, 1), m(0, 0) + m(1, 1));
 }
 
-// The rotation nearest to m: to_mat2(angle(m)) (see angle(mat2)); a drifted 2-D rotation comes back
-// to an exact one without favouring either column. The 2-D twin of orthonormalize(mat3)
-// (transform/polar.hpp). NaN gives NaN.
+/// The rotation nearest to m: to_mat2(angle(m)) (see angle(mat2)); a drifted 2-D rotation comes back
+/// to an exact one without favouring either column. The 2-D twin of orthonormalize(mat3)
+/// (transform/polar.hpp). NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat2<T> orthonormalize(const mat2<T>& m) noexcept {
     return to_mat2(angle(m));
 }
 
-// v rotated by `angle`: (cos a v.x - sin a v.y, sin a v.x + cos a v.y). Each component is within
-// 2 epsilon |v| of the exact value. NaN or infinite angles give NaN.
+/// v rotated by `angle`: (cos a v.x - sin a v.y, sin a v.x + cos a v.y). Each component is within
+/// 2 epsilon |v| of the exact value. NaN or infinite angles give NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec2<T> rotate(T angle, const vec2<T>& v) noexcept {
     const T c = std::cos(angle), s = std::sin(angle);
     return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
 
-// True when R^T R = I and det R = 1 within `tolerance` (each element of R^T R - I, and det - 1); the
-// default, 128 epsilon, is is_rotation(mat3)'s. NaN or infinite elements give false.
+/// True when R^T R = I and det R = 1 within `tolerance` (each element of R^T R - I, and det - 1); the
+/// default, 128 epsilon, is is_rotation(mat3)'s. NaN or infinite elements give false.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool is_rotation(const mat2<T>& r, T tolerance = T(128) * epsilon<T>) noexcept {
     return approx_equal(transpose(r) * r, mat2<T>::identity(), tolerance) &&
@@ -64,17 +64,17 @@ template <class T>
 }
 
 namespace detail {
-// The "rotation matrix" precondition for 2-D rotations: a rotation to 2 sqrt(epsilon), or not finite.
+/// The "rotation matrix" precondition for 2-D rotations: a rotation to 2 sqrt(epsilon), or not finite.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool rotation_or_not_finite(const mat2<T>& r) noexcept {
     return !is_finite(r) || is_rotation(r, T(2) * sqrt_epsilon<T>);
 }
 }  // namespace detail
 
-// The angle in [0, pi] of the rotation taking R1 to R2: |angle(R1^T R2)|, accurate at every angle
-// (atan2 of the sine and cosine parts of R1^T R2). Symmetric in R1, R2. Precondition: R1 and R2 are
-// rotations (ROTA_ASSERT, 2 sqrt(epsilon)); with assertions off other matrices give
-// |angle(R1^T R2)| as computed. NaN gives NaN.
+/// The angle in [0, pi] of the rotation taking R1 to R2: |angle(R1^T R2)|, accurate at every angle
+/// (atan2 of the sine and cosine parts of R1^T R2). Symmetric in R1, R2. Precondition: R1 and R2 are
+/// rotations (ROTA_ASSERT, 2 sqrt(epsilon)); with assertions off other matrices give
+/// |angle(R1^T R2)| as computed. NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC T angle_between(const mat2<T>& r1, const mat2<T>& r2) noexcept {
     ROTA_ASSERT(detail::rotation_or_not_finite(r1) && detail::rotation_or_not_finite(r2),

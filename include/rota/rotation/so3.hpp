@@ -28,15 +28,15 @@ namespace rota {
 
 // ---- hat and vee ----------------------------------------------------------------------------------
 
-// The skew-symmetric matrix [v]x of v: hat(v) u = v x u (the cross-product matrix; the lecture's K
-// in Rodrigues' formula for a unit axis).
+/// The skew-symmetric matrix [v]x of v: hat(v) u = v x u (the cross-product matrix; the lecture's K
+/// in Rodrigues' formula for a unit axis).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> hat(const vec3<T>& v) noexcept {
     return mat3<T>::from_rows({T(0), -v.z, v.y}, {v.z, T(0), -v.x}, {-v.y, v.x, T(0)});
 }
 
-// The vector of the skew-symmetric part of m: vee(hat(v)) = v, and for any m
-// vee(m) = ((m21 - m12) / 2, (m02 - m20) / 2, (m10 - m01) / 2), the v whose hat is (m - m^T) / 2.
+/// The vector of the skew-symmetric part of m: vee(hat(v)) = v, and for any m
+/// vee(m) = ((m21 - m12) / 2, (m02 - m20) / 2, (m10 - m01) / 2), the v whose hat is (m - m^T) / 2.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> vee(const mat3<T>& m) noexcept {
     return {T(0.5) * (m(2, 1) - m(1, 2)), T(0.5) * (m(0, 2) - m(2, 0)), T(0.5) * (m(1, 0) - m(0, 1))};
@@ -44,14 +44,14 @@ template <class T>
 
 // ---- rotation vectors: the exponential and logarithm maps --------------------------------------------
 
-// The unit quaternion of the rotation vector r (the rotation by |r| about r / |r|): the exponential
-// map, from_rotvec(r) = exp(pure_quat(r / 2)) = (r sin(|r|/2) / |r|, cos(|r|/2)). Small |r| uses the
-// series sin(t)/t = 1 - t^2/6 (sinc, scalar.hpp): no 0/0 and no precision loss, so from_rotvec of
-// 1e-30 * x is (5e-31, 0, 0, 1) to the last bit. Every component is within a few ulps. Any
-// length works: |r| > pi gives a quaternion with w < 0 (the same rotation as the short rotation
-// vector; to_rotvec returns that one). A finite r whose length overflows (components beyond
-// max / sqrt 3) takes its half angle as |r / 2|, which does not. Zero gives the identity; NaN or
-// Inf gives NaN.
+/// The unit quaternion of the rotation vector r (the rotation by |r| about r / |r|): the exponential
+/// map, from_rotvec(r) = exp(pure_quat(r / 2)) = (r sin(|r|/2) / |r|, cos(|r|/2)). Small |r| uses the
+/// series sin(t)/t = 1 - t^2/6 (sinc, scalar.hpp): no 0/0 and no precision loss, so from_rotvec of
+/// 1e-30 * x is (5e-31, 0, 0, 1) to the last bit. Every component is within a few ulps. Any
+/// length works: |r| > pi gives a quaternion with w < 0 (the same rotation as the short rotation
+/// vector; to_rotvec returns that one). A finite r whose length overflows (components beyond
+/// max / sqrt 3) takes its half angle as |r / 2|, which does not. Zero gives the identity; NaN or
+/// Inf gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> from_rotvec(const vec3<T>& r) noexcept {
     const T length = detail::length_robust(r);
@@ -63,13 +63,13 @@ template <class T>
     return quat<T>::from_parts(normalize(r) * std::sin(half), std::cos(half));
 }
 
-// The rotation vector of q: the logarithm map, axis(q) * angle(q) with the angle in [0, pi], i.e.
-// the short representative (q and -q give the same vector; the double cover is resolved by
-// canonical(q)). Equals 2 vector_part(log(canonical(q))) for unit q. q need not be unit (it is
-// normalised; zero gives the zero vector). Small angles use atan(r)/r = 1 - r^2/3, so the vector
-// keeps full relative precision down to the smallest q; near pi the length is within a few
-// epsilon of the true angle. At exactly pi (w = 0) both r and -r are the rotation: the one whose
-// first non-zero component is positive is returned (canonical's tie-break). NaN or Inf gives NaN.
+/// The rotation vector of q: the logarithm map, axis(q) * angle(q) with the angle in [0, pi], i.e.
+/// the short representative (q and -q give the same vector; the double cover is resolved by
+/// canonical(q)). Equals 2 vector_part(log(canonical(q))) for unit q. q need not be unit (it is
+/// normalised; zero gives the zero vector). Small angles use atan(r)/r = 1 - r^2/3, so the vector
+/// keeps full relative precision down to the smallest q; near pi the length is within a few
+/// epsilon of the true angle. At exactly pi (w = 0) both r and -r are the rotation: the one whose
+/// first non-zero component is positive is returned (canonical's tie-break). NaN or Inf gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> to_rotvec(const quat<T>& q) noexcept {
     if (!is_finite(q)) return detail::all_nan<vec3<T>>();
@@ -78,9 +78,9 @@ template <class T>
     return detail::log_unit_vector(u) * T(2);
 }
 
-// The rotation vector of a rotation matrix: to_rotvec(to_quat(R)), with the same precision as
-// to_axis_angle(R). R should be a rotation (see to_axis_angle(R)). The matrix exponential of a
-// rotation vector is to_mat3(from_rotvec(r)).
+/// The rotation vector of a rotation matrix: to_rotvec(to_quat(R)), with the same precision as
+/// to_axis_angle(R). R should be a rotation (see to_axis_angle(R)). The matrix exponential of a
+/// rotation vector is to_mat3(from_rotvec(r)).
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> to_rotvec(const mat3<T>& r) noexcept {
     return to_rotvec(to_quat(r));
@@ -89,13 +89,13 @@ template <class T>
 
 namespace detail {
 
-// The coefficients of SO(3)'s right Jacobian and its derivatives at angle phi = |theta|:
-//   J_r(theta)      = I - alpha [theta]x + beta [theta]x^2,      alpha = (1 - cos phi) / phi^2,
-//                                                               beta  = (phi - sin phi) / phi^3,
-//   J_r(theta)^-1   = I + 1/2 [theta]x + gamma [theta]x^2,       gamma = (1 - (phi/2) cot(phi/2)) / phi^2,
-//   k1 = -alpha'(phi) / phi,   k2 = beta'(phi) / phi            (for the derivative of J_r).
-// Series below phi = 0.1 (5 terms: truncation below 1e-20); the closed forms above cancel for
-// small phi, but their absolute error (~epsilon / phi^2) only ever multiplies phi^2 or more.
+/// The coefficients of SO(3)'s right Jacobian and its derivatives at angle phi = |theta|:
+///   J_r(theta)      = I - alpha [theta]x + beta [theta]x^2,      alpha = (1 - cos phi) / phi^2,
+///                                                               beta  = (phi - sin phi) / phi^3,
+///   J_r(theta)^-1   = I + 1/2 [theta]x + gamma [theta]x^2,       gamma = (1 - (phi/2) cot(phi/2)) / phi^2,
+///   k1 = -alpha'(phi) / phi,   k2 = beta'(phi) / phi            (for the derivative of J_r).
+/// Series below phi = 0.1 (5 terms: truncation below 1e-20); the closed forms above cancel for
+/// small phi, but their absolute error (~epsilon / phi^2) only ever multiplies phi^2 or more.
 template <class T>
 struct so3_jacobian_coefficients {
     T alpha, beta, gamma, k1, k2;
@@ -120,9 +120,9 @@ template <class T>
             (T(2) * one_minus_cos - phi * s) / p4, (phi * one_minus_cos - T(3) * (phi - s)) / (p4 * phi)};
 }
 
-// J_r(theta) v, J_r(theta)^-1 v and the derivative term (d/dt J_r(theta(t))) theta' of the angular
-// acceleration, for theta(t) with theta' = rate:
-//   N = (theta . rate) (k1 theta x rate + k2 theta x (theta x rate)) + beta rate x (theta x rate).
+/// J_r(theta) v, J_r(theta)^-1 v and the derivative term (d/dt J_r(theta(t))) theta' of the angular
+/// acceleration, for theta(t) with theta' = rate:
+///   N = (theta . rate) (k1 theta x rate + k2 theta x (theta x rate)) + beta rate x (theta x rate).
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> right_jacobian_times(const vec3<T>& theta, const so3_jacobian_coefficients<T>& k,
                                                      const vec3<T>& v) noexcept {
@@ -156,24 +156,24 @@ template <class T>
 
 }  // namespace detail
 
-// The right Jacobian J_r(theta) of the exponential map (see the header comment): the identity at
-// theta = 0, |J_r| <= 1. Accurate at every angle (series below phi = 0.1). NaN gives NaN.
+/// The right Jacobian J_r(theta) of the exponential map (see the header comment): the identity at
+/// theta = 0, |J_r| <= 1. Accurate at every angle (series below phi = 0.1). NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> right_jacobian(const vec3<T>& theta) noexcept {
     return detail::right_jacobian(theta, detail::so3_coefficients(length(theta)));
 }
-// J_r(theta)^-1 = I + 1/2 [theta]x + (1/phi^2 - (1 + cos phi) / (2 phi sin phi)) [theta]x^2: finite
-// for phi < 2 pi (it grows without bound as phi -> 2 pi, where exp stops being invertible).
+/// J_r(theta)^-1 = I + 1/2 [theta]x + (1/phi^2 - (1 + cos phi) / (2 phi sin phi)) [theta]x^2: finite
+/// for phi < 2 pi (it grows without bound as phi -> 2 pi, where exp stops being invertible).
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> right_jacobian_inverse(const vec3<T>& theta) noexcept {
     return detail::right_jacobian_inverse(theta, detail::so3_coefficients(length(theta)));
 }
-// The left Jacobian J_l(theta) = J_r(-theta) = J_r(theta)^T.
+/// The left Jacobian J_l(theta) = J_r(-theta) = J_r(theta)^T.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> left_jacobian(const vec3<T>& theta) noexcept {
     return right_jacobian(-theta);
 }
-// J_l(theta)^-1 = J_r(-theta)^-1.
+/// J_l(theta)^-1 = J_r(-theta)^-1.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> left_jacobian_inverse(const vec3<T>& theta) noexcept {
     return right_jacobian_inverse(-theta);

@@ -49,18 +49,18 @@
 
 namespace rota {
 
-// One of the six signed coordinate axes.
+/// One of the six signed coordinate axes.
 enum class signed_axis { pos_x, neg_x, pos_y, neg_y, pos_z, neg_z };
 
-// The handedness of a coordinate system, or of a view space (the trailing argument of look_at, the
-// projections, screen_ray and frustum_planes in view/). With the object-right, up and forward of the
-// header comment: right x up = -forward (backward) in a right-handed system, right x up = forward in
-// a left-handed one.
+/// The handedness of a coordinate system, or of a view space (the trailing argument of look_at, the
+/// projections, screen_ray and frustum_planes in view/). With the object-right, up and forward of the
+/// header comment: right x up = -forward (backward) in a right-handed system, right x up = forward in
+/// a left-handed one.
 enum class handedness { right, left };
 
-// A coordinate system: where its object-right, up and forward point, and its unit of length in
-// meters (see the header comment). Valid when the three axes are different axes (is_valid). The
-// default is rota's own camera convention (right +X, up +Y, forward -Z, look_rotation's), in meters.
+/// A coordinate system: where its object-right, up and forward point, and its unit of length in
+/// meters (see the header comment). Valid when the three axes are different axes (is_valid). The
+/// default is rota's own camera convention (right +X, up +Y, forward -Z, look_rotation's), in meters.
 struct coordinate_system {
     signed_axis right = signed_axis::pos_x;
     signed_axis up = signed_axis::pos_y;
@@ -87,20 +87,20 @@ template <class T>
     const int i = axis_index(a);
     return {i == 0 ? s : T(0), i == 1 ? s : T(0), i == 2 ? s : T(0)};
 }
-// The matrix with the system's right, up and forward axes as columns.
+/// The matrix with the system's right, up and forward axes as columns.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> semantic_axes(const coordinate_system& s) noexcept {
     return mat3<T>::from_cols(axis_vector<T>(s.right), axis_vector<T>(s.up), axis_vector<T>(s.forward));
 }
-// The "orthogonal matrix" precondition of the basis overloads: C^T C = I to 2 sqrt(epsilon), or not
-// finite.
+/// The "orthogonal matrix" precondition of the basis overloads: C^T C = I to 2 sqrt(epsilon), or not
+/// finite.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool orthogonal_or_not_finite(const mat3<T>& c) noexcept {
     return !is_finite(c) || approx_equal(transpose(c) * c, mat3<T>::identity(), T(2) * sqrt_epsilon<T>);
 }
 }  // namespace detail
 
-// True when the right, up and forward axes are three different axes (in any signs).
+/// True when the right, up and forward axes are three different axes (in any signs).
 [[nodiscard]] ROTA_FUNC constexpr bool is_valid(const coordinate_system& s) noexcept {
     const int r = detail::axis_index(s.right), u = detail::axis_index(s.up), f = detail::axis_index(s.forward);
     return r != u && u != f && r != f && static_cast<int>(s.right) >= 0 && static_cast<int>(s.right) < 6 &&
@@ -108,15 +108,15 @@ template <class T>
            static_cast<int>(s.forward) < 6;
 }
 
-// Right-handed when right x up = -forward (det [r u f] = -1 with rota's object-right), left-handed
-// when right x up = forward. (An invalid system gives handedness::right; check is_valid.)
+/// Right-handed when right x up = -forward (det [r u f] = -1 with rota's object-right), left-handed
+/// when right x up = forward. (An invalid system gives handedness::right; check is_valid.)
 [[nodiscard]] ROTA_FUNC constexpr handedness handedness_of(const coordinate_system& s) noexcept {
     return determinant(detail::semantic_axes<double>(s)) > 0 ? handedness::left : handedness::right;
 }
 
-// The change of basis C from `from` to `to`: d_to = C d_from for directions (a signed permutation
-// matrix, exact; det C = -1 when the handedness changes). An invalid system (is_valid false) has no
-// answer: all-NaN.
+/// The change of basis C from `from` to `to`: d_to = C d_from for directions (a signed permutation
+/// matrix, exact; det C = -1 when the handedness changes). An invalid system (is_valid false) has no
+/// answer: all-NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> change_of_basis(const coordinate_system& from,
                                                           const coordinate_system& to) noexcept {
@@ -124,9 +124,9 @@ template <class T>
     return detail::semantic_axes<T>(to) * transpose(detail::semantic_axes<T>(from));
 }
 
-// The factor k that converts lengths from `from`'s units to `to`'s: from.meters_per_unit /
-// to.meters_per_unit (100 from Unity's meters to Unreal's centimeters). A unit that is not positive
-// and finite has no answer: NaN.
+/// The factor k that converts lengths from `from`'s units to `to`'s: from.meters_per_unit /
+/// to.meters_per_unit (100 from Unity's meters to Unreal's centimeters). A unit that is not positive
+/// and finite has no answer: NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T unit_scale(const coordinate_system& from, const coordinate_system& to) noexcept {
     const double a = from.meters_per_unit, b = to.meters_per_unit;
@@ -136,9 +136,9 @@ template <class T>
 
 // ---- with a basis matrix: any orthogonal C (a change of axes, a mirror, a rotation) ----------------
 
-// The rotation q expressed in the basis C (d' = C d): C R(q) C^T as a quaternion, (det(C) C s, w) for
-// q = (s, w) (see the header comment). Precondition: C orthogonal (ROTA_ASSERT, 2 sqrt(epsilon));
-// with assertions off another C gives the formula's value. NaN gives NaN.
+/// The rotation q expressed in the basis C (d' = C d): C R(q) C^T as a quaternion, (det(C) C s, w) for
+/// q = (s, w) (see the header comment). Precondition: C orthogonal (ROTA_ASSERT, 2 sqrt(epsilon));
+/// with assertions off another C gives the formula's value. NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr quat<T> convert_rotation(const mat3<T>& basis, const quat<T>& q) noexcept {
     ROTA_ASSERT(detail::orthogonal_or_not_finite(basis), "rota::convert_rotation: the basis is not orthogonal");
@@ -146,15 +146,15 @@ template <class T>
     const vec3<T> s = basis * vector_part(q);
     return quat<T>::from_parts(determinant(basis) < T(0) ? -s : s, q.w);
 }
-// The rotation (or any linear map) m expressed in the basis C: C m C^T. The same precondition.
+/// The rotation (or any linear map) m expressed in the basis C: C m C^T. The same precondition.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> convert_rotation(const mat3<T>& basis, const mat3<T>& m) noexcept {
     ROTA_ASSERT(detail::orthogonal_or_not_finite(basis), "rota::convert_rotation: the basis is not orthogonal");
     return basis * m * transpose(basis);
 }
-// The 4x4 transform m (acting on points of the old system) in the basis C with lengths scaled by k:
-// S m S^-1 with S = [k C 0; 0 1] (linear part C L C^T, translation k C t, for affine m). The same
-// precondition; k = 0 or non-finite has no answer: all-NaN.
+/// The 4x4 transform m (acting on points of the old system) in the basis C with lengths scaled by k:
+/// S m S^-1 with S = [k C 0; 0 1] (linear part C L C^T, translation k C t, for affine m). The same
+/// precondition; k = 0 or non-finite has no answer: all-NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> convert_transform(const mat3<T>& basis, const mat4<T>& m,
                                                             T scale = T(1)) noexcept {
@@ -166,19 +166,19 @@ template <class T>
 
 // ---- between two coordinate systems ------------------------------------------------------------------
 
-// A point (or an offset, a velocity: anything with a length unit) of `from` in `to`: k C p.
+/// A point (or an offset, a velocity: anything with a length unit) of `from` in `to`: k C p.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> convert_point(const vec3<T>& p, const coordinate_system& from,
                                                         const coordinate_system& to) noexcept {
     return unit_scale<T>(from, to) * (change_of_basis<T>(from, to) * p);
 }
-// A direction or a normal of `from` in `to`: C d (no unit scale).
+/// A direction or a normal of `from` in `to`: C d (no unit scale).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> convert_direction(const vec3<T>& d, const coordinate_system& from,
                                                             const coordinate_system& to) noexcept {
     return change_of_basis<T>(from, to) * d;
 }
-// A rotation of `from` in `to`: (det(C) C s, w), exact (C is a signed permutation).
+/// A rotation of `from` in `to`: (det(C) C s, w), exact (C is a signed permutation).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr quat<T> convert_rotation(const quat<T>& q, const coordinate_system& from,
                                                            const coordinate_system& to) noexcept {
@@ -189,7 +189,7 @@ template <class T>
                                                            const coordinate_system& to) noexcept {
     return convert_rotation(change_of_basis<T>(from, to), r);
 }
-// A transform of `from` (model, world or view matrix acting on `from`'s points) in `to`: S M S^-1.
+/// A transform of `from` (model, world or view matrix acting on `from`'s points) in `to`: S M S^-1.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> convert_transform(const mat4<T>& m, const coordinate_system& from,
                                                             const coordinate_system& to) noexcept {

@@ -44,9 +44,9 @@ using dual_quatd = dual_quat<double>;
 
 // ---- building and reading ------------------------------------------------------------------------
 
-// The motion T(translation) R(rotation): rotate first, then translate. Precondition: unit
-// `rotation` (ROTA_ASSERT); with assertions off the value is built as given (not a unit dual
-// quaternion).
+/// The motion T(translation) R(rotation): rotate first, then translate. Precondition: unit
+/// `rotation` (ROTA_ASSERT); with assertions off the value is built as given (not a unit dual
+/// quaternion).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr dual_quat<T> to_dual_quat(const quat<T>& rotation,
                                                             const vec3<T>& translation = {}) noexcept {
@@ -54,28 +54,28 @@ template <class T>
     return {rotation, (pure_quat(translation) * rotation) * T(0.5)};
 }
 
-// The dual quaternion of a rigid transform [R t; 0 1]: to_quat(R) and t. Precondition: R is a
-// rotation (ROTA_ASSERT); with assertions off another R gives to_quat's quaternion of it (the
-// rotation of its normalised Shepperd quaternion). The last row is not read.
+/// The dual quaternion of a rigid transform [R t; 0 1]: to_quat(R) and t. Precondition: R is a
+/// rotation (ROTA_ASSERT); with assertions off another R gives to_quat's quaternion of it (the
+/// rotation of its normalised Shepperd quaternion). The last row is not read.
 template <class T>
 [[nodiscard]] ROTA_FUNC dual_quat<T> to_dual_quat(const mat4<T>& m) noexcept {
     ROTA_ASSERT(detail::rotation_or_not_finite(linear_part(m)), "rota::to_dual_quat(M): M is not rigid");
     return to_dual_quat(to_quat(linear_part(m)), translation_part(m));
 }
 
-// The rotation r (unit for a unit dual quaternion).
+/// The rotation r (unit for a unit dual quaternion).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr quat<T> rotation_part(const dual_quat<T>& q) noexcept {
     return q.real;
 }
-// The translation t = 2 d r* / |r|^2 (exact inverse of to_dual_quat for any non-zero r).
+/// The translation t = 2 d r* / |r|^2 (exact inverse of to_dual_quat for any non-zero r).
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> translation_part(const dual_quat<T>& q) noexcept {
     const T n2 = dot(q.real, q.real);
     return vector_part(q.dual * conjugate(q.real)) * (n2 > T(0) ? T(2) / n2 : T(0));
 }
 
-// The 4x4 matrix T(t) R(r) of a dual quaternion (its rotation normalised, as to_mat3(q) does).
+/// The 4x4 matrix T(t) R(r) of a dual quaternion (its rotation normalised, as to_mat3(q) does).
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> to_mat4(const dual_quat<T>& q) noexcept {
     return to_mat4(q.real, translation_part(q));
@@ -83,12 +83,12 @@ template <class T>
 
 // ---- algebra ----------------------------------------------------------------------------------------
 
-// Composition: (a * b) applies b first, then a: (ra + e da)(rb + e db) = ra rb + e (ra db + da rb).
+/// Composition: (a * b) applies b first, then a: (ra + e da)(rb + e db) = ra rb + e (ra db + da rb).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr dual_quat<T> operator*(const dual_quat<T>& a, const dual_quat<T>& b) noexcept {
     return {a.real * b.real, a.real * b.dual + a.dual * b.real};
 }
-// Component-wise vector-space operations (for blending).
+/// Component-wise vector-space operations (for blending).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr dual_quat<T> operator+(const dual_quat<T>& a, const dual_quat<T>& b) noexcept {
     return {a.real + b.real, a.dual + b.dual};
@@ -127,11 +127,11 @@ template <class T>
     return is_finite(a.real) && is_finite(a.dual);
 }
 
-// The three conjugates of a dual quaternion (Kenwright, "A Beginners Guide to Dual-Quaternions",
-// WSCG 2012):
-//   conjugate(q)          = r* + e d*    (quaternion conjugate; the inverse of a unit q);
-//   dual_conjugate(q)     = r  - e d     (e -> -e);
-//   combined_conjugate(q) = r* - e d*    (both; q (1 + e p) combined_conjugate(q) moves the point p).
+/// The three conjugates of a dual quaternion (Kenwright, "A Beginners Guide to Dual-Quaternions",
+/// WSCG 2012):
+///   conjugate(q)          = r* + e d*    (quaternion conjugate; the inverse of a unit q);
+///   dual_conjugate(q)     = r  - e d     (e -> -e);
+///   combined_conjugate(q) = r* - e d*    (both; q (1 + e p) combined_conjugate(q) moves the point p).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr dual_quat<T> conjugate(const dual_quat<T>& q) noexcept {
     return {conjugate(q.real), conjugate(q.dual)};
@@ -145,19 +145,19 @@ template <class T>
     return {conjugate(q.real), -conjugate(q.dual)};
 }
 
-// The inverse motion: q^-1 = r^-1 - e r^-1 d r^-1 (any non-zero r; conjugate(q) for unit q).
-// A zero real part has no inverse and gives the zero dual quaternion (as quat's inverse).
+/// The inverse motion: q^-1 = r^-1 - e r^-1 d r^-1 (any non-zero r; conjugate(q) for unit q).
+/// A zero real part has no inverse and gives the zero dual quaternion (as quat's inverse).
 template <class T>
 [[nodiscard]] ROTA_FUNC dual_quat<T> inverse(const dual_quat<T>& q) noexcept {
     const quat<T> ri = inverse(q.real);
     return {ri, -(ri * q.dual * ri)};
 }
 
-// The unit dual quaternion of the same motion: q / |q| with the dual norm |q| = |r| + e (r . d) / |r|,
-//   r' = r / |r|,   d' = d / |r| - r' (r' . d / |r|),
-// which also removes the part of d along r that rounding or blending leaves (r' . d' = 0). Unlike
-// glm::normalize (which only divides by |r|), the result is a rigid motion again. A zero real
-// part gives the identity; NaN gives NaN.
+/// The unit dual quaternion of the same motion: q / |q| with the dual norm |q| = |r| + e (r . d) / |r|,
+///   r' = r / |r|,   d' = d / |r| - r' (r' . d / |r|),
+/// which also removes the part of d along r that rounding or blending leaves (r' . d' = 0). Unlike
+/// glm::normalize (which only divides by |r|), the result is a rigid motion again. A zero real
+/// part gives the identity; NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC dual_quat<T> normalize(const dual_quat<T>& q) noexcept {
     const T n2 = dot(q.real, q.real);
@@ -175,13 +175,13 @@ template <class T>
     return {r, d - r * dot(r, d)};
 }
 
-// p moved by the unit dual quaternion q: rotate(r, p) + t (the same as q (1 + e p) q-bar*).
-// Precondition: |r| = 1 (checked by ROTA_ASSERT through rotate); normalise first otherwise.
+/// p moved by the unit dual quaternion q: rotate(r, p) + t (the same as q (1 + e p) q-bar*).
+/// Precondition: |r| = 1 (checked by ROTA_ASSERT through rotate); normalise first otherwise.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> transform_point(const dual_quat<T>& q, const vec3<T>& p) noexcept {
     return rotate(q.real, p) + T(2) * vector_part(q.dual * conjugate(q.real));
 }
-// v turned by q's rotation (directions ignore the translation).
+/// v turned by q's rotation (directions ignore the translation).
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> transform_vector(const dual_quat<T>& q, const vec3<T>& v) noexcept {
     return rotate(q.real, v);
@@ -189,8 +189,8 @@ template <class T>
 
 namespace detail {
 
-// (cos x - sinc x) / x^2, -> -1/3 at 0. The direct form cancels for small x, but its absolute
-// error (about 2 epsilon / x^2) only ever multiplies x^2 in the callers; the series avoids 0/0.
+/// (cos x - sinc x) / x^2, -> -1/3 at 0. The direct form cancels for small x, but its absolute
+/// error (about 2 epsilon / x^2) only ever multiplies x^2 in the callers; the series avoids 0/0.
 template <class T>
 [[nodiscard]] ROTA_FUNC T cos_minus_sinc_over_square(T x) noexcept {
     const T x2 = x * x;
@@ -198,11 +198,11 @@ template <class T>
     return (std::cos(x) - sinc(x)) / x2;
 }
 
-// log of a unit dual quaternion with real.w >= 0 as the dual vector a + e b, such that
-// exp(a + e b) = q: a = log(r) (half the rotation vector) and b from d. With phi = |a|:
-//   exp(a + e b) = (sinc(phi) a, cos phi) + e (sinc(phi) b + c(phi) (a . b) a, -sinc(phi) (a . b)),
-//   c(phi) = (cos phi - sinc phi) / phi^2   (the derivative of exp at a in the direction b),
-// which inverts without dividing by anything small: phi <= pi/2, so sinc(phi) >= 2/pi.
+/// log of a unit dual quaternion with real.w >= 0 as the dual vector a + e b, such that
+/// exp(a + e b) = q: a = log(r) (half the rotation vector) and b from d. With phi = |a|:
+///   exp(a + e b) = (sinc(phi) a, cos phi) + e (sinc(phi) b + c(phi) (a . b) a, -sinc(phi) (a . b)),
+///   c(phi) = (cos phi - sinc phi) / phi^2   (the derivative of exp at a in the direction b),
+/// which inverts without dividing by anything small: phi <= pi/2, so sinc(phi) >= 2/pi.
 template <class T>
 struct dual_vector {
     vec3<T> a, b;
@@ -229,14 +229,14 @@ template <class T>
 
 // ---- interpolation -----------------------------------------------------------------------------------
 
-// Screw linear interpolation (Kavan et al. 2008, section 3): a (a^-1 b')^t, b' = +-b on a's side,
-// the motion along the screw that takes a to b at constant linear and angular velocity.
-//   - exactly a at t = 0 and b' (b or -b, the same motion) at t = 1;
-//   - pure translations (equal rotations) interpolate the translation linearly; equal inputs give
-//     that input; the identity stays the identity; no division by a small angle anywhere;
-//   - t outside [0, 1] continues along the same screw;
-//   - inputs should be unit (a^-1 b is renormalised, so rounding drift does not accumulate);
-//     NaN gives NaN.
+/// Screw linear interpolation (Kavan et al. 2008, section 3): a (a^-1 b')^t, b' = +-b on a's side,
+/// the motion along the screw that takes a to b at constant linear and angular velocity.
+///   - exactly a at t = 0 and b' (b or -b, the same motion) at t = 1;
+///   - pure translations (equal rotations) interpolate the translation linearly; equal inputs give
+///     that input; the identity stays the identity; no division by a small angle anywhere;
+///   - t outside [0, 1] continues along the same screw;
+///   - inputs should be unit (a^-1 b is renormalised, so rounding drift does not accumulate);
+///     NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC dual_quat<T> sclerp(const dual_quat<T>& a, const dual_quat<T>& b, T t) noexcept {
     const dual_quat<T> b_short = dot(a.real, b.real) < T(0) ? -b : b;
@@ -248,10 +248,10 @@ template <class T>
     return a * detail::exp_dual(v);
 }
 
-// Dual-quaternion linear blending (Kavan et al. 2008): normalize(sum w_i q_i), each q_i first
-// sign-aligned with the input of largest |weight| (the hemisphere check that makes q and -q blend
-// the same way). Not a constant-speed interpolation, but smooth, always a rigid motion, and the
-// standard for skinning. n = 0 or all weights zero gives the identity; NaN gives NaN.
+/// Dual-quaternion linear blending (Kavan et al. 2008): normalize(sum w_i q_i), each q_i first
+/// sign-aligned with the input of largest |weight| (the hemisphere check that makes q and -q blend
+/// the same way). Not a constant-speed interpolation, but smooth, always a rigid motion, and the
+/// standard for skinning. n = 0 or all weights zero gives the identity; NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC dual_quat<T> dlb(const dual_quat<T>* q, const T* weights, std::size_t n) noexcept {
     if (n == 0) return {};
@@ -266,9 +266,9 @@ template <class T>
     return normalize(sum);
 }
 
-// Two-key blending: normalize((1 - t) a + t b') with b' = +-b on a's side. glm::lerp on
-// dualquat computes the same sum but does not normalise it (its result is not a rigid motion).
-// normalize(a) at t = 0 and normalize(b') at t = 1; t outside [0, 1] extrapolates.
+/// Two-key blending: normalize((1 - t) a + t b') with b' = +-b on a's side. glm::lerp on
+/// dualquat computes the same sum but does not normalise it (its result is not a rigid motion).
+/// normalize(a) at t = 0 and normalize(b') at t = 1; t outside [0, 1] extrapolates.
 template <class T>
 [[nodiscard]] ROTA_FUNC dual_quat<T> dlb(const dual_quat<T>& a, const dual_quat<T>& b, T t) noexcept {
     const T tb = dot(a.real, b.real) < T(0) ? -t : t;

@@ -46,9 +46,9 @@
 
 namespace rota {
 
-// The result of a fit: dst ~ scale * rotate(rotation, src) + translation, and the root-mean-square
-// residual sqrt(mean |dst_i - (scale R src_i + translation)|^2) (for align_vectors_checked: the
-// weighted RMSD sqrt(sum w_i |a_i - R b_i|^2 / sum w_i), translation 0, scale 1).
+/// The result of a fit: dst ~ scale * rotate(rotation, src) + translation, and the root-mean-square
+/// residual sqrt(mean |dst_i - (scale R src_i + translation)|^2) (for align_vectors_checked: the
+/// weighted RMSD sqrt(sum w_i |a_i - R b_i|^2 / sum w_i), translation 0, scale 1).
 template <class T>
 struct rigid_fit {
     quat<T> rotation{};
@@ -64,8 +64,8 @@ template <class T>
     return {all_nan<quat<T>>(), all_nan<vec3<T>>(), nan<T>, nan<T>};
 }
 
-// The rotation maximising trace(R^T H) and whether it is degenerate, for H known to within `noise`
-// (see the header comment).
+/// The rotation maximising trace(R^T H) and whether it is degenerate, for H known to within `noise`
+/// (see the header comment).
 template <class T>
 [[nodiscard]] ROTA_FUNC checked<quat<T>> best_rotation(const mat3<T>& h, T noise) noexcept {
     const svd_result<T> d = svd(h);
@@ -78,7 +78,7 @@ template <class T>
     return {to_quat(orthonormalize(h)), !(s.y + s.z > T(2) * sqrt_epsilon<T> * s.x)};
 }
 
-// The weight of pair i (1 without weights).
+/// The weight of pair i (1 without weights).
 template <class T>
 [[nodiscard]] ROTA_FUNC T weight_of(const T* weights, std::size_t i) noexcept {
     return weights == nullptr ? T(1) : weights[i];
@@ -86,25 +86,25 @@ template <class T>
 
 }  // namespace detail
 
-// The rotation R minimising sum w_i |a_i - R b_i|^2 (scipy's Rotation.align_vectors convention), as
-// a rigid_fit: rotation R, translation 0, scale 1, rms the weighted RMSD sqrt(sum w_i |a_i -
-// R b_i|^2 / sum w_i) over the pairs of finite weight (0 when their total weight is 0; scipy's rssd
-// is rms * sqrt(sum w_i)), and `degenerate` as in the header comment.
-//   - weights == nullptr: every weight is 1. Weights must be >= 0; a negative or NaN weight has no
-//     answer: all-NaN, degenerate = false;
-//   - one infinite weight makes its pair primary (scipy's convention): R maps dir(b_p) onto dir(a_p)
-//     exactly (to a few ulps: rotation_between(b_p, a_p)), and among those rotations (the twists phi
-//     about a_p) the other pairs' loss is minimal, at phi = atan2(B, A) with A = sum w (a_perp .
-//     c_perp), B = sum w a_p^ . (c_perp x a_perp), c = R0 b (the closed-form maximum of A cos + B sin);
-//     when the others do not fix the twist (sqrt(A^2 + B^2) <= 2 sqrt(epsilon) sum w |a| |b|) it is 0
-//     and the result degenerate. A zero primary vector has no direction: the primary pair is ignored
-//     (degenerate). More than one infinite weight: all-NaN (scipy refuses them too);
-//   - the vectors need not be unit (their lengths weigh in, as in scipy); zero vectors contribute
-//     nothing; n = 0 gives the identity, degenerate; NaN or infinite components give all-NaN.
-// Precondition: a and b are non-null when n > 0 (ROTA_ASSERT; with assertions off: all-NaN).
-// Accuracy: the rotation within ~(n + 8) u s1 / (s2 + s3) radians (the rounding of H, amplified by the
-// conditioning of the fit), plus polar's 16 u; measured against Davenport's q-method in long double in
-// tests/transform/test_fit.cpp.
+/// The rotation R minimising sum w_i |a_i - R b_i|^2 (scipy's Rotation.align_vectors convention), as
+/// a rigid_fit: rotation R, translation 0, scale 1, rms the weighted RMSD sqrt(sum w_i |a_i -
+/// R b_i|^2 / sum w_i) over the pairs of finite weight (0 when their total weight is 0; scipy's rssd
+/// is rms * sqrt(sum w_i)), and `degenerate` as in the header comment.
+///   - weights == nullptr: every weight is 1. Weights must be >= 0; a negative or NaN weight has no
+///     answer: all-NaN, degenerate = false;
+///   - one infinite weight makes its pair primary (scipy's convention): R maps dir(b_p) onto dir(a_p)
+///     exactly (to a few ulps: rotation_between(b_p, a_p)), and among those rotations (the twists phi
+///     about a_p) the other pairs' loss is minimal, at phi = atan2(B, A) with A = sum w (a_perp .
+///     c_perp), B = sum w a_p^ . (c_perp x a_perp), c = R0 b (the closed-form maximum of A cos + B sin);
+///     when the others do not fix the twist (sqrt(A^2 + B^2) <= 2 sqrt(epsilon) sum w |a| |b|) it is 0
+///     and the result degenerate. A zero primary vector has no direction: the primary pair is ignored
+///     (degenerate). More than one infinite weight: all-NaN (scipy refuses them too);
+///   - the vectors need not be unit (their lengths weigh in, as in scipy); zero vectors contribute
+///     nothing; n = 0 gives the identity, degenerate; NaN or infinite components give all-NaN.
+/// Precondition: a and b are non-null when n > 0 (ROTA_ASSERT; with assertions off: all-NaN).
+/// Accuracy: the rotation within ~(n + 8) u s1 / (s2 + s3) radians (the rounding of H, amplified by the
+/// conditioning of the fit), plus polar's 16 u; measured against Davenport's q-method in long double in
+/// tests/transform/test_fit.cpp.
 template <class T>
 [[nodiscard]] ROTA_FUNC checked<rigid_fit<T>> align_vectors_checked(const vec3<T>* a, const vec3<T>* b,
                                                                     const T* weights, std::size_t n) noexcept {
@@ -162,26 +162,26 @@ template <class T>
     return {{r.value, vec3<T>{}, T(1), rms}, r.degenerate};
 }
 
-// The rotation R minimising sum w_i |a_i - R b_i|^2: align_vectors_checked(a, b, weights,
-// n).value.rotation (see there for weights, the primary pair and degenerate input).
+/// The rotation R minimising sum w_i |a_i - R b_i|^2: align_vectors_checked(a, b, weights,
+/// n).value.rotation (see there for weights, the primary pair and degenerate input).
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> align_vectors(const vec3<T>* a, const vec3<T>* b, const T* weights,
                                               std::size_t n) noexcept {
     return align_vectors_checked(a, b, weights, n).value.rotation;
 }
 
-// The similarity (with_scale) or rigid transform dst ~ scale R src + translation with the least sum
-// of squared residuals, by Umeyama's method (see the header comment), and whether it is degenerate.
-//   - n = 0: the identity (rotation identity, translation 0, scale 1, rms 0), degenerate; n = 1: the
-//     translation dst - src, degenerate; collinear or coincident source points: degenerate, with the
-//     rotation of the header comment; all source points equal (sigma_src = 0) with with_scale: scale 1;
-//   - mirrored data give the best proper rotation (Umeyama's S = diag(1, 1, -1)), never a
-//     reflection; scale is >= 0;
-//   - NaN or infinite coordinates give all-NaN (rms and scale too), degenerate = false.
-// Precondition: src and dst are non-null when n > 0 (ROTA_ASSERT; with assertions off: all-NaN).
-// Two passes over the points (means, then covariance) and a third for rms; no allocation. Accuracy:
-// within the rounding of the centred sums (~n u |points|) amplified by the fit's conditioning (see
-// align_vectors); tests/transform/test_fit.cpp measures it against Eigen::umeyama in long double.
+/// The similarity (with_scale) or rigid transform dst ~ scale R src + translation with the least sum
+/// of squared residuals, by Umeyama's method (see the header comment), and whether it is degenerate.
+///   - n = 0: the identity (rotation identity, translation 0, scale 1, rms 0), degenerate; n = 1: the
+///     translation dst - src, degenerate; collinear or coincident source points: degenerate, with the
+///     rotation of the header comment; all source points equal (sigma_src = 0) with with_scale: scale 1;
+///   - mirrored data give the best proper rotation (Umeyama's S = diag(1, 1, -1)), never a
+///     reflection; scale is >= 0;
+///   - NaN or infinite coordinates give all-NaN (rms and scale too), degenerate = false.
+/// Precondition: src and dst are non-null when n > 0 (ROTA_ASSERT; with assertions off: all-NaN).
+/// Two passes over the points (means, then covariance) and a third for rms; no allocation. Accuracy:
+/// within the rounding of the centred sums (~n u |points|) amplified by the fit's conditioning (see
+/// align_vectors); tests/transform/test_fit.cpp measures it against Eigen::umeyama in long double.
 template <class T>
 [[nodiscard]] ROTA_FUNC checked<rigid_fit<T>> umeyama_checked(const vec3<T>* src, const vec3<T>* dst, std::size_t n,
                                                               bool with_scale = false) noexcept {
@@ -226,8 +226,8 @@ template <class T>
     return {{r.value, translation, scale, std::sqrt(sum / count)}, degenerate};
 }
 
-// The transform of umeyama_checked without the flag: dst ~ scale R src + translation (with_scale =
-// false: scale 1, the rigid Kabsch fit); see umeyama_checked for degenerate input.
+/// The transform of umeyama_checked without the flag: dst ~ scale R src + translation (with_scale =
+/// false: scale 1, the rigid Kabsch fit); see umeyama_checked for degenerate input.
 template <class T>
 [[nodiscard]] ROTA_FUNC rigid_fit<T> umeyama(const vec3<T>* src, const vec3<T>* dst, std::size_t n,
                                              bool with_scale = false) noexcept {

@@ -69,7 +69,7 @@
 
 namespace rota {
 
-// M = sign * rotation * stretch (see the header comment).
+/// M = sign * rotation * stretch (see the header comment).
 template <class T>
 struct polar_result {
     mat3<T> rotation{};  // in SO(3)
@@ -77,9 +77,9 @@ struct polar_result {
     T sign = T(1);       // -1 if det M < 0, else +1
 };
 
-// M = u * diag(singular_values) * v^T with u, v rotations (det +1) and
-// singular_values = (s1, s2, s3), s1 >= s2 >= |s3|, s3 < 0 exactly when det M < 0: the "rotation
-// SVD" that geometry code wants (the sign of det M sits in s3 instead of in a reflected u or v).
+/// M = u * diag(singular_values) * v^T with u, v rotations (det +1) and
+/// singular_values = (s1, s2, s3), s1 >= s2 >= |s3|, s3 < 0 exactly when det M < 0: the "rotation
+/// SVD" that geometry code wants (the sign of det M sits in s3 instead of in a reflected u or v).
 template <class T>
 struct svd_result {
     mat3<T> u{};
@@ -87,7 +87,7 @@ struct svd_result {
     mat3<T> v{};
 };
 
-// How polar(M, method) computes the factors (see the header comment).
+/// How polar(M, method) computes the factors (see the header comment).
 enum class polar_method {
     newton,           // Higham's scaled Newton iteration, the SVD for numerically singular M (default)
     svd,              // from svd(M): the reference
@@ -101,7 +101,7 @@ template <class T>
     return {all_nan<mat3<T>>(), all_nan<mat3<T>>(), nan<T>};
 }
 
-// V diag(d) V^T, computed for the upper triangle and mirrored (exactly symmetric).
+/// V diag(d) V^T, computed for the upper triangle and mirrored (exactly symmetric).
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> symmetric_from_eigen(const mat3<T>& v, const vec3<T>& d) noexcept {
     mat3<T> s;
@@ -116,16 +116,16 @@ template <class T>
 
 }  // namespace detail
 
-// The SVD M = U diag(s) V^T with U, V in SO(3) and s3 carrying the sign of det M (svd_result), by
-// one-sided Jacobi (rota/detail/jacobi_svd.hpp) on M / max|m_ij|. Error bounds (Frobenius, u =
-// eps / 2), from the steps' rounding: W = M V (gamma_3 sqrt 3 |M|, 5.2 u), the columns of W
-// orthogonal to 4 eps (the sweep's stopping rule: 11 u |M| for the dropped off-diagonal parts), the
-// unit columns of U and V (5 u and 1.5 u): backward error |M - U diag(s) V^T| <= 24 u |M|; each
-// singular value within 24 u |M| of the exact one (Weyl); |U^T U - I|, |V^T V - I| <= 12 u
-// (the diagonal's 5 u, the cross product's 3 u). tests/verify measures them (docs/accuracy.md).
-// Rank-deficient M: the left singular vectors of zero singular values complete U to a rotation
-// (u2 = any vector perpendicular to u1, u3 = u1 x u2). Zero M: U = V = I, s = 0. NaN or infinite
-// elements: all NaN.
+/// The SVD M = U diag(s) V^T with U, V in SO(3) and s3 carrying the sign of det M (svd_result), by
+/// one-sided Jacobi (rota/detail/jacobi_svd.hpp) on M / max|m_ij|. Error bounds (Frobenius, u =
+/// eps / 2), from the steps' rounding: W = M V (gamma_3 sqrt 3 |M|, 5.2 u), the columns of W
+/// orthogonal to 4 eps (the sweep's stopping rule: 11 u |M| for the dropped off-diagonal parts), the
+/// unit columns of U and V (5 u and 1.5 u): backward error |M - U diag(s) V^T| <= 24 u |M|; each
+/// singular value within 24 u |M| of the exact one (Weyl); |U^T U - I|, |V^T V - I| <= 12 u
+/// (the diagonal's 5 u, the cross product's 3 u). tests/verify measures them (docs/accuracy.md).
+/// Rank-deficient M: the left singular vectors of zero singular values complete U to a rotation
+/// (u2 = any vector perpendicular to u1, u3 = u1 x u2). Zero M: U = V = I, s = 0. NaN or infinite
+/// elements: all NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC svd_result<T> svd(const mat3<T>& m) noexcept {
     if (!is_finite(m)) return {detail::all_nan<mat3<T>>(), detail::all_nan<vec3<T>>(), detail::all_nan<mat3<T>>()};
@@ -192,9 +192,9 @@ template <class T>
 }
 
 namespace detail {
-// polar(M) from svd(M): for det M >= 0, R = U V^T and S = V diag(s) V^T (the lecture's formulas);
-// for det M < 0 (s3 < 0), R = U diag(-1, -1, 1) V^T and S = V diag(s1, s2, |s3|) V^T, so that
-// -M = R S. The reference implementation; same contract and bounds as polar().
+/// polar(M) from svd(M): for det M >= 0, R = U V^T and S = V diag(s) V^T (the lecture's formulas);
+/// for det M < 0 (s3 < 0), R = U diag(-1, -1, 1) V^T and S = V diag(s1, s2, |s3|) V^T, so that
+/// -M = R S. The reference implementation; same contract and bounds as polar().
 template <class T>
 [[nodiscard]] ROTA_FUNC polar_result<T> polar_svd(const mat3<T>& m) noexcept {
     const svd_result<T> d = svd(m);
@@ -206,8 +206,8 @@ template <class T>
 }
 }  // namespace detail
 
-// M = sign * rotation * stretch by the scaled Newton iteration (see the header comment for the
-// contract, the bounds and degenerate input).
+/// M = sign * rotation * stretch by the scaled Newton iteration (see the header comment for the
+/// contract, the bounds and degenerate input).
 template <class T>
 [[nodiscard]] ROTA_FUNC polar_result<T> polar(const mat3<T>& m) noexcept {
     mat3<T> x0, c0;
@@ -254,7 +254,7 @@ template <class T>
 }
 }  // namespace detail
 
-// polar(M) by the chosen method (see the header comment); polar(M, polar_method::newton) is polar(M).
+/// polar(M) by the chosen method (see the header comment); polar(M, polar_method::newton) is polar(M).
 template <class T>
 [[nodiscard]] ROTA_FUNC polar_result<T> polar(const mat3<T>& m, polar_method method) noexcept {
     switch (method) {
@@ -268,27 +268,27 @@ template <class T>
     }
 }
 
-// How orthonormalize(M, method) turns M into a rotation.
+/// How orthonormalize(M, method) turns M into a rotation.
 enum class orthonormalize_method {
     nearest,       // the rotation nearest to M (the polar factor; default)
     gram_schmidt,  // Gram-Schmidt in column order: keeps column 0's direction
 };
 
 namespace detail {
-// The rotation obtained from R by Gram-Schmidt, in column order (the "re-orthonormalise a drifted
-// rotation" step; the nearest rotation, the polar factor, is orthonormalize(R) in polar.hpp):
-//   x = normalize(col 0);  y = normalize(col 1 - (x . col 1) x);  z = x cross y.
-// The projection is applied twice ("twice is enough", Parlett; Giraud et al., Numer. Math. 101,
-// 2005), so x and y are orthogonal to rounding even when col 1 is nearly parallel to col 0. The
-// result is always a rotation (det +1): z comes from the cross product, so a mirrored input gets
-// its third column flipped where glm::orthonormalize keeps det = -1. Column 0 keeps its direction
-// (to rounding); the result is O(drift) away from R for a drifted rotation, but it is not the nearest
-// rotation (it favours column 0).
-// Degenerate input: a zero column 0 is taken as (1, 0, 0). When column 1 has no part
-// perpendicular to x (zero, or parallel within 16 epsilon of its length), column 2 gives the
-// frame instead: z = normalize(col 2 - (x . col 2) x), y = z cross x; when that is degenerate
-// too, the identity's columns (0, 1, 0), then (0, 0, 1), take their place. So the zero matrix
-// gives the identity, and so does diag(1, 0, 0). NaN or Inf gives NaN.
+/// The rotation obtained from R by Gram-Schmidt, in column order (the "re-orthonormalise a drifted
+/// rotation" step; the nearest rotation, the polar factor, is orthonormalize(R) in polar.hpp):
+///   x = normalize(col 0);  y = normalize(col 1 - (x . col 1) x);  z = x cross y.
+/// The projection is applied twice ("twice is enough", Parlett; Giraud et al., Numer. Math. 101,
+/// 2005), so x and y are orthogonal to rounding even when col 1 is nearly parallel to col 0. The
+/// result is always a rotation (det +1): z comes from the cross product, so a mirrored input gets
+/// its third column flipped where glm::orthonormalize keeps det = -1. Column 0 keeps its direction
+/// (to rounding); the result is O(drift) away from R for a drifted rotation, but it is not the nearest
+/// rotation (it favours column 0).
+/// Degenerate input: a zero column 0 is taken as (1, 0, 0). When column 1 has no part
+/// perpendicular to x (zero, or parallel within 16 epsilon of its length), column 2 gives the
+/// frame instead: z = normalize(col 2 - (x . col 2) x), y = z cross x; when that is degenerate
+/// too, the identity's columns (0, 1, 0), then (0, 0, 1), take their place. So the zero matrix
+/// gives the identity, and so does diag(1, 0, 0). NaN or Inf gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> gram_schmidt(const mat3<T>& m_in) noexcept {
     // On M / max|m_ij|: the same directions, and no product below is subnormal (whose rounding,
@@ -321,12 +321,12 @@ template <class T>
 }
 }  // namespace detail
 
-// orthonormalize(M) is the rotation nearest to M in the Frobenius norm, argmax of trace(R^T M) over SO(3) (the
-// orthogonal Procrustes / Kabsch solution): re-orthonormalises a rotation matrix that has drifted,
-// without favouring any axis (unlike Gram-Schmidt, glm::orthonormalize). For det M > 0 it is
-// polar(M).rotation. For det M < 0 it is U V^T from svd(M) (its s3 < 0), which differs from
-// polar(M).rotation (the rotation nearest -M). It is unique when s2 + s3 > 0; otherwise one of the
-// nearest rotations is returned (zero M: the identity). NaN or infinite elements: all NaN.
+/// orthonormalize(M) is the rotation nearest to M in the Frobenius norm, argmax of trace(R^T M) over SO(3) (the
+/// orthogonal Procrustes / Kabsch solution): re-orthonormalises a rotation matrix that has drifted,
+/// without favouring any axis (unlike Gram-Schmidt, glm::orthonormalize). For det M > 0 it is
+/// polar(M).rotation. For det M < 0 it is U V^T from svd(M) (its s3 < 0), which differs from
+/// polar(M).rotation (the rotation nearest -M). It is unique when s2 + s3 > 0; otherwise one of the
+/// nearest rotations is returned (zero M: the identity). NaN or infinite elements: all NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> orthonormalize(const mat3<T>& m,
                                                orthonormalize_method method = orthonormalize_method::nearest) noexcept {

@@ -24,7 +24,7 @@ namespace rota {
 
 namespace detail {
 
-// look_at for both handedness (right: GLM's lookAtRH, left: lookAtLH), plus the fallbacks.
+/// look_at for both handedness (right: GLM's lookAtRH, left: lookAtLH), plus the fallbacks.
 template <class T>
 [[nodiscard]] ROTA_FUNC checked<mat4<T>> look_at_frame(const vec3<T>& eye, const vec3<T>& center, const vec3<T>& up,
                                                        handedness hand) noexcept {
@@ -72,48 +72,48 @@ template <class T>
 
 }  // namespace detail
 
-// The view matrix of a camera at `eye` looking at `center`, with `up` giving the roll: the same matrix
-// as glm::lookAt (lookAtRH; right-handed view space, the camera looks down -z). Rows: right s, up u,
-// back -f, with f = normalize(center - eye), s = normalize(f x up), u = s x f; translation
-// (-s.eye, -u.eye, f.eye) (lecture, "View matrix": View = [O^T, -O^T eye]). `up` need not be unit
-// nor perpendicular to f.
-// handedness::left is glm::lookAtLH (Direct3D, Unity): the camera looks down +z of view space; rows
-// s = normalize(up x f), u = f x s, f; translation (-s.eye, -u.eye, -f.eye).
-// Degenerate input (GLM returns NaN for the first two; look_at_checked reports them):
-//   - up parallel to f (either direction, to working precision ~8 epsilon) or up = 0: right = the
-//     world axis least aligned with up (x, then y), made perpendicular to f; for up = +y that is
-//     world +x, so looking straight down gives screen-up = -z, looking straight up +z (up = 0 is
-//     taken as +y first);
-//   - eye == center: the camera looks down world -z (right-handed) or +z (left-handed), the identity
-//     orientation, roll from `up`;
-//   - a NaN or infinite component, or a handedness value outside the enum: the all-NaN matrix.
-// For every finite input the result is rigid (orthonormal rotation to a few ulps) and looks at
-// center whenever eye != center.
+/// The view matrix of a camera at `eye` looking at `center`, with `up` giving the roll: the same matrix
+/// as glm::lookAt (lookAtRH; right-handed view space, the camera looks down -z). Rows: right s, up u,
+/// back -f, with f = normalize(center - eye), s = normalize(f x up), u = s x f; translation
+/// (-s.eye, -u.eye, f.eye) (lecture, "View matrix": View = [O^T, -O^T eye]). `up` need not be unit
+/// nor perpendicular to f.
+/// handedness::left is glm::lookAtLH (Direct3D, Unity): the camera looks down +z of view space; rows
+/// s = normalize(up x f), u = f x s, f; translation (-s.eye, -u.eye, -f.eye).
+/// Degenerate input (GLM returns NaN for the first two; look_at_checked reports them):
+///   - up parallel to f (either direction, to working precision ~8 epsilon) or up = 0: right = the
+///     world axis least aligned with up (x, then y), made perpendicular to f; for up = +y that is
+///     world +x, so looking straight down gives screen-up = -z, looking straight up +z (up = 0 is
+///     taken as +y first);
+///   - eye == center: the camera looks down world -z (right-handed) or +z (left-handed), the identity
+///     orientation, roll from `up`;
+///   - a NaN or infinite component, or a handedness value outside the enum: the all-NaN matrix.
+/// For every finite input the result is rigid (orthonormal rotation to a few ulps) and looks at
+/// center whenever eye != center.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> look_at(const vec3<T>& eye, const vec3<T>& center, const vec3<T>& up,
                                         handedness hand = handedness::right) noexcept {
     return detail::look_at_frame(eye, center, up, hand).value;
 }
-// look_at and whether it used a fallback: `degenerate` is true when up is parallel to the view
-// direction or zero, when eye == center, or for non-finite input or handedness (then `value` is
-// all-NaN).
+/// look_at and whether it used a fallback: `degenerate` is true when up is parallel to the view
+/// direction or zero, when eye == center, or for non-finite input or handedness (then `value` is
+/// all-NaN).
 template <class T>
 [[nodiscard]] ROTA_FUNC checked<mat4<T>> look_at_checked(const vec3<T>& eye, const vec3<T>& center, const vec3<T>& up,
                                                          handedness hand = handedness::right) noexcept {
     return detail::look_at_frame(eye, center, up, hand);
 }
 
-// The lecture's Cam = View^-1 (columns right, up, back, eye), by the rigid inverse [R^T, -R^T t]:
-// no division, no general 4x4 inversion. `view` must be rigid.
+/// The lecture's Cam = View^-1 (columns right, up, back, eye), by the rigid inverse [R^T, -R^T t]:
+/// no division, no general 4x4 inversion. `view` must be rigid.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> camera_to_world(const mat4<T>& view) noexcept {
     ROTA_ASSERT(detail::rotation_or_not_finite(linear_part(view)), "rota::camera_to_world: the view is not rigid");
     return rigid_inverse(view);
 }
 
-// The eye position in world space from a rigid view [R t; 0 1]: -R^T t (the lecture's "Camera in
-// shader" question; in GLSL: -transpose(mat3(V)) * V[3].xyz). For a view with scale or shear use
-// the last column of inverse(view).
+/// The eye position in world space from a rigid view [R t; 0 1]: -R^T t (the lecture's "Camera in
+/// shader" question; in GLSL: -transpose(mat3(V)) * V[3].xyz). For a view with scale or shear use
+/// the last column of inverse(view).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> camera_position(const mat4<T>& view) noexcept {
     ROTA_ASSERT(detail::rotation_or_not_finite(linear_part(view)), "rota::camera_position: the view is not rigid");
@@ -121,9 +121,9 @@ template <class T>
     return -vec3<T>{dot(xyz(view.col[0]), t), dot(xyz(view.col[1]), t), dot(xyz(view.col[2]), t)};
 }
 
-// The camera's axes in world space: rows 0, 1, 2 of the view's rotation. camera_forward is the
-// viewing direction of a right-handed view (-row 2); camera_back is row 2 (the lecture's "back"),
-// which is the viewing direction of a left-handed view (look_at(..., handedness::left)).
+/// The camera's axes in world space: rows 0, 1, 2 of the view's rotation. camera_forward is the
+/// viewing direction of a right-handed view (-row 2); camera_back is row 2 (the lecture's "back"),
+/// which is the viewing direction of a left-handed view (look_at(..., handedness::left)).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> camera_right(const mat4<T>& view) noexcept {
     return {view(0, 0), view(0, 1), view(0, 2)};

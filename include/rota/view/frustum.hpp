@@ -49,28 +49,28 @@
 
 namespace rota {
 
-// The half-space dot(normal, p) + d >= 0 (inside), with |normal| = 1 (or 0: see the header comment).
+/// The half-space dot(normal, p) + d >= 0 (inside), with |normal| = 1 (or 0: see the header comment).
 template <class T>
 struct plane {
     vec3<T> normal{0, 0, 1};
     T d{0};
 };
 
-// The six planes of a frustum, in the order left, right, bottom, top, near, far.
+/// The six planes of a frustum, in the order left, right, bottom, top, near, far.
 template <class T>
 struct view_frustum {
     plane<T> planes[6]{};
 };
 
-// The signed distance dot(normal, p) + d of p from a normalised plane (positive inside).
+/// The signed distance dot(normal, p) + d of p from a normalised plane (positive inside).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T signed_distance(const plane<T>& h, const vec3<T>& p) noexcept {
     return dot(h.normal, p) + h.d;
 }
 
 namespace detail {
-// The plane (a, b, c) . p + d >= 0, normalised by |(a, b, c)| (rescaled when its square would under-
-// or overflow); a zero normal keeps d's sign only.
+/// The plane (a, b, c) . p + d >= 0, normalised by |(a, b, c)| (rescaled when its square would under-
+/// or overflow); a zero normal keeps d's sign only.
 template <class T>
 [[nodiscard]] ROTA_FUNC plane<T> normalized_plane(const vec4<T>& k) noexcept {
     const vec3<T> n = xyz(k);
@@ -80,12 +80,12 @@ template <class T>
 }
 }  // namespace detail
 
-// The six planes of the frustum of view_projection (see the header comment), for the clip-space depth
-// convention `depth` (the one the projection was built with) and the view space's handedness (no
-// effect on the result: clip space is the same for both). Normalised planes in the space the matrix
-// maps from. NaN elements give NaN planes (every predicate false); the rows are combined as they
-// are, so a far plane of a projection with far / near ~ 1 / epsilon comes out with few digits in the
-// [-1, 1] and [0, 1] conventions (r3 - r2 cancels), but fully in reverse-Z (r2 does not).
+/// The six planes of the frustum of view_projection (see the header comment), for the clip-space depth
+/// convention `depth` (the one the projection was built with) and the view space's handedness (no
+/// effect on the result: clip space is the same for both). Normalised planes in the space the matrix
+/// maps from. NaN elements give NaN planes (every predicate false); the rows are combined as they
+/// are, so a far plane of a projection with far / near ~ 1 / epsilon comes out with few digits in the
+/// [-1, 1] and [0, 1] conventions (r3 - r2 cancels), but fully in reverse-Z (r2 does not).
 template <class T>
 [[nodiscard]] ROTA_FUNC view_frustum<T> frustum_planes(const mat4<T>& view_projection,
                                                        clip_depth depth = clip_depth::minus_one_to_one,
@@ -119,7 +119,7 @@ template <class T>
     return f;
 }
 
-// True when p is inside all six planes (closed: a point on a plane is inside). NaN gives false.
+/// True when p is inside all six planes (closed: a point on a plane is inside). NaN gives false.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool is_inside(const view_frustum<T>& f, const vec3<T>& p) noexcept {
     for (const plane<T>& h : f.planes)
@@ -127,8 +127,8 @@ template <class T>
     return true;
 }
 
-// True when the ball |x - center| <= radius is entirely inside (every plane at least radius away).
-// radius < 0 or NaN gives false.
+/// True when the ball |x - center| <= radius is entirely inside (every plane at least radius away).
+/// radius < 0 or NaN gives false.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool is_inside(const view_frustum<T>& f, const vec3<T>& center, T radius) noexcept {
     if (!(radius >= T(0))) return false;
@@ -137,9 +137,9 @@ template <class T>
     return true;
 }
 
-// True when the ball is entirely outside one of the planes (farther than radius on its outer side):
-// it cannot be visible (the conservative cull: false near edges and corners for some balls that are
-// outside nonetheless). radius < 0 or NaN gives false.
+/// True when the ball is entirely outside one of the planes (farther than radius on its outer side):
+/// it cannot be visible (the conservative cull: false near edges and corners for some balls that are
+/// outside nonetheless). radius < 0 or NaN gives false.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool is_outside(const view_frustum<T>& f, const vec3<T>& center, T radius) noexcept {
     if (!(radius >= T(0)) || !is_finite(center)) return false;
@@ -149,7 +149,7 @@ template <class T>
 }
 
 namespace detail {
-// The box's signed distance from the plane at its centre, and its extent along the normal.
+/// The box's signed distance from the plane at its centre, and its extent along the normal.
 template <class T>
 struct box_extent {
     T center, extent;
@@ -166,8 +166,8 @@ template <class T>
 }
 }  // namespace detail
 
-// True when the axis-aligned box [lo, hi] is entirely inside (its eight corners are). lo > hi in a
-// coordinate, or NaN, gives false.
+/// True when the axis-aligned box [lo, hi] is entirely inside (its eight corners are). lo > hi in a
+/// coordinate, or NaN, gives false.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool is_inside(const view_frustum<T>& f, const vec3<T>& lo,
                                                  const vec3<T>& hi) noexcept {
@@ -179,8 +179,8 @@ template <class T>
     return true;
 }
 
-// True when the box [lo, hi] is entirely outside one of the planes (all eight corners on its outer
-// side): the conservative cull. lo > hi in a coordinate, or NaN, gives false.
+/// True when the box [lo, hi] is entirely outside one of the planes (all eight corners on its outer
+/// side): the conservative cull. lo > hi in a coordinate, or NaN, gives false.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool is_outside(const view_frustum<T>& f, const vec3<T>& lo,
                                                   const vec3<T>& hi) noexcept {
