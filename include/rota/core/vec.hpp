@@ -20,67 +20,102 @@
 
 namespace rota {
 
+/// A 2-D vector (x, y) of float, double or long double; zero by default.
 template <class T>
 struct vec2 {
     static_assert(std::is_floating_point_v<T>, "rota::vec2<T>: T must be float, double or long double");
+    /// The scalar type T.
     using value_type = T;
+    /// The number of components, 2.
     static constexpr std::size_t dimension = 2;
 
+    /// \name Components
+    ///@{
+
+    /// The components, 0 by default.
     T x{0}, y{0};
+    ///@}
 
     /// Component by index: 0 -> x, 1 -> y (i must be < 2; checked by ROTA_ASSERT).
     [[nodiscard]] ROTA_FUNC constexpr T& operator[](std::size_t i) noexcept {
         ROTA_ASSERT(i < 2, "rota::vec2::operator[]: index out of range");
         return i == 0 ? x : y;
     }
+    /// \copydoc operator[](std::size_t)
     [[nodiscard]] ROTA_FUNC constexpr const T& operator[](std::size_t i) const noexcept {
         ROTA_ASSERT(i < 2, "rota::vec2::operator[]: index out of range");
         return i == 0 ? x : y;
     }
 };
 
+/// A 3-D vector (x, y, z) of float, double or long double; zero by default.
 template <class T>
 struct vec3 {
     static_assert(std::is_floating_point_v<T>, "rota::vec3<T>: T must be float, double or long double");
+    /// The scalar type T.
     using value_type = T;
+    /// The number of components, 3.
     static constexpr std::size_t dimension = 3;
 
+    /// \name Components
+    ///@{
+
+    /// The components, 0 by default.
     T x{0}, y{0}, z{0};
+    ///@}
+    /// Component by index: 0 -> x, 1 -> y, 2 -> z (i must be < 3; checked by ROTA_ASSERT).
 
     [[nodiscard]] ROTA_FUNC constexpr T& operator[](std::size_t i) noexcept {
         ROTA_ASSERT(i < 3, "rota::vec3::operator[]: index out of range");
         return i == 0 ? x : (i == 1 ? y : z);
     }
+    /// \copydoc operator[](std::size_t)
     [[nodiscard]] ROTA_FUNC constexpr const T& operator[](std::size_t i) const noexcept {
         ROTA_ASSERT(i < 3, "rota::vec3::operator[]: index out of range");
         return i == 0 ? x : (i == 1 ? y : z);
     }
 };
 
+/// A 4-D vector (x, y, z, w) of float, double or long double (w is the homogeneous coordinate of a
+/// point or direction); zero by default.
 template <class T>
 struct vec4 {
     static_assert(std::is_floating_point_v<T>, "rota::vec4<T>: T must be float, double or long double");
+    /// The scalar type T.
     using value_type = T;
+    /// The number of components, 4.
     static constexpr std::size_t dimension = 4;
 
+    /// \name Components
+    ///@{
+
+    /// The components, 0 by default.
     T x{0}, y{0}, z{0}, w{0};
+    ///@}
+    /// Component by index: 0 -> x, 1 -> y, 2 -> z, 3 -> w (i must be < 4; checked by ROTA_ASSERT).
 
     [[nodiscard]] ROTA_FUNC constexpr T& operator[](std::size_t i) noexcept {
         ROTA_ASSERT(i < 4, "rota::vec4::operator[]: index out of range");
         return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
     }
+    /// \copydoc operator[](std::size_t)
     [[nodiscard]] ROTA_FUNC constexpr const T& operator[](std::size_t i) const noexcept {
         ROTA_ASSERT(i < 4, "rota::vec4::operator[]: index out of range");
         return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
     }
 };
 
+/// \name Vector aliases
+///@{
+
+/// vec2, vec3, vec4 of float (f) and double (d).
 using vec2f = vec2<float>;
 using vec2d = vec2<double>;
 using vec3f = vec3<float>;
 using vec3d = vec3<double>;
 using vec4f = vec4<float>;
 using vec4d = vec4<double>;
+///@}
 
 namespace detail {
 
@@ -195,6 +230,10 @@ template <class V, std::size_t... I>
 
 // ---- vector-space operations (vectors and quaternions) -------------------------------------------
 
+/// \name Vector-space arithmetic
+///@{
+
+/// Component-wise sum, difference, negation and product with a scalar, for vectors and quaternions.
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V operator+(const V& a, const V& b) noexcept {
     return detail::zip(a, b, [](auto p, auto q) { return p + q; });
@@ -215,12 +254,17 @@ template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V operator*(typename V::value_type s, const V& a) noexcept {
     return detail::map(a, [s](auto p) { return s * p; });
 }
+///@}
 /// Division by a scalar divides each component (not a multiplication by 1/s: that rounds twice).
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V operator/(const V& a, typename V::value_type s) noexcept {
     return detail::map(a, [s](auto p) { return p / s; });
 }
 
+/// \name Compound assignment
+///@{
+
+/// a = a + b, a = a - b, a = a * s, a = a / s; returns a.
 template <class V, detail::enable_if_linear<V> = 0>
 ROTA_FUNC constexpr V& operator+=(V& a, const V& b) noexcept {
     return a = a + b;
@@ -237,8 +281,13 @@ template <class V, detail::enable_if_linear<V> = 0>
 ROTA_FUNC constexpr V& operator/=(V& a, typename V::value_type s) noexcept {
     return a = a / s;
 }
+///@}
 
-/// Exact component-wise equality (NaN is unequal to everything). For a tolerance, see approx_equal.
+/// \name Comparison
+///@{
+
+/// Exact component-wise equality and its negation (NaN is unequal to everything). For a tolerance, see
+/// approx_equal.
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool operator==(const V& a, const V& b) noexcept {
     return detail::all_of(
@@ -248,6 +297,7 @@ template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool operator!=(const V& a, const V& b) noexcept {
     return !(a == b);
 }
+///@}
 
 /// True when every component differs by at most `tolerance` (false if any is NaN).
 template <class V, detail::enable_if_linear<V> = 0>
@@ -263,6 +313,7 @@ template <class V, detail::enable_if_linear<V> = 0>
         a, [](auto p) { return detail::is_finite(p); }, detail::indices<V>{});
 }
 
+/// The dot product sum_i a_i b_i, summed left to right (x first); for quaternions, the 4-D dot product.
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr typename V::value_type dot(const V& a, const V& b) noexcept {
     return detail::sum(
@@ -284,6 +335,11 @@ template <class V, detail::enable_if_linear<V> = 0>
 
 // ---- component-wise operations (vectors only) -----------------------------------------------------
 
+/// \name Component-wise product and quotient
+///@{
+
+/// a * b and a / b component by component (the Hadamard product; not a dot or cross product), and
+/// their compound assignments.
 template <class V, detail::enable_if_vector<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V operator*(const V& a, const V& b) noexcept {
     return detail::zip(a, b, [](auto p, auto q) { return p * q; });
@@ -300,11 +356,16 @@ template <class V, detail::enable_if_vector<V> = 0>
 ROTA_FUNC constexpr V& operator/=(V& a, const V& b) noexcept {
     return a = a / b;
 }
+///@}
 
+/// The component-wise absolute value.
 template <class V, detail::enable_if_vector<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V abs(const V& a) noexcept {
     return detail::map(a, [](auto p) { return detail::abs(p); });
 }
+/// \name Component-wise min and max
+///@{
+
 /// Component-wise min / max (the second argument wins a NaN comparison).
 template <class V, detail::enable_if_vector<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V min(const V& a, const V& b) noexcept {
@@ -314,6 +375,7 @@ template <class V, detail::enable_if_vector<V> = 0>
 [[nodiscard]] ROTA_FUNC constexpr V max(const V& a, const V& b) noexcept {
     return detail::zip(a, b, [](auto p, auto q) { return p > q ? p : q; });
 }
+///@}
 
 /// The squared Euclidean length dot(a, a) of a vector or quaternion (|q|^2 = q q*).
 template <class V, detail::enable_if_linear<V> = 0>
@@ -326,6 +388,7 @@ template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_FUNC typename V::value_type length(const V& a) noexcept {
     return std::sqrt(dot(a, a));
 }
+/// The Euclidean distance |a - b| (with length's range: overflows beyond ~1e19 (float) / 1e154 (double)).
 template <class V, detail::enable_if_vector<V> = 0>
 [[nodiscard]] ROTA_FUNC typename V::value_type distance(const V& a, const V& b) noexcept {
     return length(a - b);
@@ -398,6 +461,9 @@ template <class V>
 }
 }  // namespace detail
 
+/// a / length(a), for vectors and quaternions. Defined for every input: zero gives zero (it has no
+/// direction; no NaN); values too small or too large to square (1e-30f, 1e30f) are rescaled first, so
+/// they still give a unit result; a NaN or infinite component gives all-NaN components.
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_KERNEL V normalize(const V& a) noexcept {
     using T = typename V::value_type;
@@ -406,6 +472,7 @@ template <class V, detail::enable_if_linear<V> = 0>
     return detail::normalize_rare(a);
 }
 
+/// The cross product a x b (right-handed: cross(x, y) = z).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) noexcept {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -429,7 +496,11 @@ template <class T>
     return p == vec3<T>{} ? vec3<T>{1, 0, 0} : p;
 }
 
-/// Swizzles and homogeneous coordinates.
+/// \name Swizzles
+///@{
+
+/// Swizzles and homogeneous coordinates: xy(a) = (a.x, a.y), xyz(a) = (a.x, a.y, a.z) (the w of a
+/// vec4 dropped, no division by it), to_vec4(a, w) = (a.x, a.y, a.z, w).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec2<T> xy(const vec3<T>& a) noexcept {
     return {a.x, a.y};
@@ -442,5 +513,6 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec4<T> to_vec4(const vec3<T>& a, T w) noexcept {
     return {a.x, a.y, a.z, w};
 }
+///@}
 
 }  // namespace rota
