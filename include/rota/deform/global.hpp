@@ -48,6 +48,8 @@
 
 namespace rota {
 
+/// The axis a global deformer acts along (twist, taper) or bends (bend, pivot_bend); a value other
+/// than x, y, z is treated as z.
 enum class deform_axis : unsigned char { x = 0, y = 1, z = 2 };
 
 // ---- profiles ---------------------------------------------------------------------------------------
@@ -56,11 +58,16 @@ enum class deform_axis : unsigned char { x = 0, y = 1, z = 2 };
 /// (angle, {0, rate}) and taper (scale, {1, rate}).
 template <class T>
 struct linear_profile {
+    /// The scalar type T.
     using value_type = T;
+    /// f(0), the value at the origin (radians for an angle, a factor for a scale).
     T at_origin{0};
+    /// df/ds, per unit length along the axis.
     T slope{0};
 
+    /// at_origin + slope * s.
     [[nodiscard]] ROTA_FUNC constexpr T operator()(T s) const noexcept { return at_origin + slope * s; }
+    /// slope, the same for every s.
     [[nodiscard]] ROTA_FUNC constexpr T derivative(T) const noexcept { return slope; }
 };
 
@@ -69,21 +76,26 @@ struct linear_profile {
 ///                                                      [](double s) { return 2 * s; }).
 template <class Value, class Derivative>
 struct function_profile {
+    /// The value callable, f(s).
     Value f;
+    /// The derivative callable, f'(s).
     Derivative df;
 
     ROTA_EXEC_CHECK_DISABLE
     template <class T>
+    /// f(s), converted to T.
     [[nodiscard]] ROTA_FUNC constexpr T operator()(T s) const noexcept {
         return static_cast<T>(f(s));
     }
     ROTA_EXEC_CHECK_DISABLE
     template <class T>
+    /// f'(s) (df(s)), converted to T.
     [[nodiscard]] ROTA_FUNC constexpr T derivative(T s) const noexcept {
         return static_cast<T>(df(s));
     }
 };
 
+/// A function_profile from a value callable and its derivative (the derivative is not checked).
 template <class Value, class Derivative>
 [[nodiscard]] ROTA_FUNC constexpr function_profile<Value, Derivative> make_profile(Value value,
                                                                                    Derivative derivative) noexcept {
@@ -194,13 +206,22 @@ template <class T>
 /// exactly and the distance to the axis up to rounding.
 template <class T, class Profile = linear_profile<T>>
 struct twist {
+    /// The scalar type T.
     using value_type = T;
-    Profile angle = Profile{T(0), T(0)};  // radians, as a function of s; linear: {0, rate}
+    Profile angle = Profile{T(0), T(0)};  ///< radians, as a function of s; linear: {0, rate}
+    /// The twist axis (x, y or z), through `origin`.
     deform_axis axis = deform_axis::z;
+    /// A point on the axis; s = (p - origin) . axis is measured from it.
     vec3<T> origin{};
+    /// \name Bounds
+    ///@{
+
+    /// [lo, hi] along the axis, in s (swapped if lo > hi); outside, the angle is frozen at its end value.
     T lo = -detail::infinity<T>;
     T hi = detail::infinity<T>;
+    ///@}
 
+    /// The twisted point p (all-NaN for a non-finite coordinate or angle).
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
         const auto frame = detail::cross_section_frame<T>(axis);
         const vec3<T> l = frame.to_local(p - origin);
@@ -211,6 +232,7 @@ struct twist {
         return p + frame.to_world(vec3<T>{l.x * c1 - l.y * s, l.x * s + l.y * c1, T(0)});
     }
 
+    /// The Jacobian of apply at p (all-NaN where apply gives NaN); det J = 1.
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
         const auto frame = detail::cross_section_frame<T>(axis);
         const auto range = detail::make_deform_span(lo, hi);
@@ -231,13 +253,22 @@ struct twist {
 /// the angle around the axis up to rounding (for r > 0).
 template <class T, class Profile = linear_profile<T>>
 struct taper {
+    /// The scalar type T.
     using value_type = T;
-    Profile scale = Profile{T(1), T(0)};  // a factor, as a function of s; linear: {1, rate}
+    Profile scale = Profile{T(1), T(0)};  ///< a factor, as a function of s; linear: {1, rate}
+    /// The taper axis (x, y or z), through `origin`.
     deform_axis axis = deform_axis::z;
+    /// A point on the axis; s = (p - origin) . axis is measured from it.
     vec3<T> origin{};
+    /// \name Bounds
+    ///@{
+
+    /// [lo, hi] along the axis, in s (swapped if lo > hi); outside, the scale is frozen at its end value.
     T lo = -detail::infinity<T>;
     T hi = detail::infinity<T>;
+    ///@}
 
+    /// The tapered point p (all-NaN for a non-finite coordinate or a NaN scale).
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
         const auto frame = detail::cross_section_frame<T>(axis);
         const vec3<T> l = frame.to_local(p - origin);
@@ -246,6 +277,7 @@ struct taper {
         return p + frame.to_world(vec3<T>{l.x * r1, l.y * r1, T(0)});
     }
 
+    /// The Jacobian of apply at p (all-NaN where apply gives NaN); det J = r^2.
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
         const auto frame = detail::cross_section_frame<T>(axis);
         const auto range = detail::make_deform_span(lo, hi);
@@ -272,14 +304,24 @@ struct taper {
 /// det J = f. The centre of curvature is at z_b = 1 / rate (bend_radius); material beyond it folds.
 template <class T>
 struct bend {
+    /// The scalar type T.
     using value_type = T;
-    T rate{0};  // radians per unit length along the axis (the curvature of the neutral line)
+    T rate{0};  ///< radians per unit length along the axis (the curvature of the neutral line)
+    /// The length axis y_b (x, y or z).
     deform_axis axis = deform_axis::z;
+    /// The axis z_b the length axis bends toward; equal to `axis` means the next axis (z -> x, x -> y, y -> z).
     deform_axis toward = deform_axis::x;
+    /// The bend centre: s = 0 of the length axis and the neutral line z_b = 0 pass through it.
     vec3<T> origin{};
+    /// \name Bounds
+    ///@{
+
+    /// [lo, hi] along the length axis, in y_b (swapped if lo > hi); beyond, the shape continues rigidly.
     T lo = -detail::infinity<T>;
     T hi = detail::infinity<T>;
+    ///@}
 
+    /// The bent point p (all-NaN for a non-finite coordinate or angle rate * y^).
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
         const auto frame = detail::bend_frame<T>(axis, toward);
         const vec3<T> l = frame.to_local(p - origin);
@@ -294,6 +336,7 @@ struct bend {
         return p + frame.to_world(vec3<T>{T(0), dy, dz});
     }
 
+    /// The Jacobian of apply at p (all-NaN where apply gives NaN); det J = f = 1 - rate z_b inside the bounds.
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
         const auto frame = detail::bend_frame<T>(axis, toward);
         const auto range = detail::make_deform_span(lo, hi);
@@ -324,9 +367,13 @@ template <class T>
 /// centre of curvature). rate 0: exactly the identity.
 template <class T>
 struct bend_inverse {
+    /// The scalar type T.
     using value_type = T;
+    /// The bend this inverts.
     bend<T> forward{};
 
+    /// The preimage of q under `forward` (one of the preimages where the bend is not one-to-one);
+    /// q itself, exactly, at rate 0.
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& q) const noexcept {
         if (detail::exactly_equal(forward.rate, T(0))) return q;
         const auto frame = detail::bend_frame<T>(forward.axis, forward.toward);
@@ -335,6 +382,7 @@ struct bend_inverse {
         return q + frame.to_world(vec3<T>{T(0), local.y - l.y, local.z - l.z});
     }
 
+    /// The Jacobian of apply at q, J(preimage)^-1 of the forward bend (infinite at the centre of curvature).
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& q) const noexcept {
         const auto frame = detail::bend_frame<T>(forward.axis, forward.toward);
         const auto range = detail::make_deform_span(forward.lo, forward.hi);
@@ -372,10 +420,12 @@ private:
     }
 };
 
+/// The inverse of a bend, a bend_inverse holding it.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bend_inverse<T> inverse(const bend<T>& b) noexcept {
     return {b};
 }
+/// The inverse of a bend_inverse: the bend it holds.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bend<T> inverse(const bend_inverse<T>& b) noexcept {
     return b.forward;
@@ -396,14 +446,24 @@ template <class T>
 /// folds, deform_normal flips); NaN in or out as for the other global deformers.
 template <class T, class Profile = linear_profile<T>>
 struct pivot_bend {
+    /// The scalar type T.
     using value_type = T;
-    Profile angle = Profile{T(0), T(0)};  // radians, as a function of y_b; linear: {0, rate}
+    Profile angle = Profile{T(0), T(0)};  ///< radians, as a function of y_b; linear: {0, rate}
+    /// The length axis y_b (x, y or z).
     deform_axis axis = deform_axis::z;
+    /// The axis z_b the length axis turns toward; equal to `axis` means the next axis (z -> x, x -> y, y -> z).
     deform_axis toward = deform_axis::x;
+    /// The origin of the bend coordinates (x_b, y_b, z_b); the rotation axis x_b passes through it.
     vec3<T> origin{};
+    /// \name Bounds
+    ///@{
+
+    /// [lo, hi] along the length axis, in y_b (swapped if lo > hi); beyond, the angle is frozen.
     T lo = -detail::infinity<T>;
     T hi = detail::infinity<T>;
+    ///@}
 
+    /// The bent point p (all-NaN for a non-finite coordinate or angle).
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
         const auto frame = detail::bend_frame<T>(axis, toward);
         const vec3<T> l = frame.to_local(p - origin);
@@ -414,6 +474,7 @@ struct pivot_bend {
         return p + frame.to_world(vec3<T>{T(0), c1 * l.y - s * l.z, s * l.y + c1 * l.z});
     }
 
+    /// The Jacobian of apply at p (all-NaN where apply gives NaN); det J = 1 - t' z_b.
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
         const auto frame = detail::bend_frame<T>(axis, toward);
         const auto range = detail::make_deform_span(lo, hi);
