@@ -102,16 +102,24 @@ template <class T>
 /// It folds over (det J <= 0 somewhere) unless |t| < fold_free_limit(*this).
 template <class T>
 struct local_translate {
+    /// The scalar type T.
     using value_type = T;
+    /// The centre c of the falloff.
     vec3<T> center{};
+    /// The translation t at the centre (weight 1).
     vec3<T> translation{};
+    /// The falloff size, in the unit of the coordinates (gaussian: the 1/e distance; the others: the radius).
     T sigma{1};
+    /// The falloff shape.
     falloff shape = falloff::gaussian;
 
+    /// w(p), in [0, 1]: 0 for sigma <= 0, NaN for a NaN sigma or a non-finite p - c.
     [[nodiscard]] ROTA_FUNC T weight(const vec3<T>& p) const noexcept {
         return detail::falloff_weight(shape, sigma, p - center).w;
     }
+    /// p + w(p) t.
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept { return p + translation * weight(p); }
+    /// The Jacobian I + t grad(w)^T at p.
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
         return mat3<T>::identity() +
                detail::outer_gradient(translation, detail::falloff_weight(shape, sigma, p - center), sigma);
@@ -147,6 +155,7 @@ template <class T>
             return sigma * std::sqrt(T(0.5) * std::exp(T(1)));
     }
 }
+/// fold_free_limit(d.shape, d.sigma).
 template <class T>
 [[nodiscard]] ROTA_FUNC T fold_free_limit(const local_translate<T>& d) noexcept {
     return fold_free_limit(d.shape, d.sigma);
@@ -173,16 +182,24 @@ template <class T>
 /// J = R(phi) + angle (a x R(phi) v) grad(w)^T.
 template <class T>
 struct local_rotate {
+    /// The scalar type T.
     using value_type = T;
+    /// The centre c, a point on the rotation axis and the centre of the falloff.
     vec3<T> center{};
+    /// The rotation axis direction (any length; normalised when used; zero gives the identity).
     vec3<T> axis{T(0), T(0), T(1)};
+    /// The rotation angle at the centre (weight 1), in radians, right-handed about `axis`.
     T angle{0};
+    /// The falloff size, in the unit of the coordinates (gaussian: the 1/e distance; the others: the radius).
     T sigma{1};
+    /// The falloff shape.
     falloff shape = falloff::gaussian;
 
+    /// w(p), in [0, 1]: 0 for sigma <= 0, NaN for a NaN sigma or a non-finite p - c.
     [[nodiscard]] ROTA_FUNC T weight(const vec3<T>& p) const noexcept {
         return detail::falloff_weight(shape, sigma, p - center).w;
     }
+    /// c + R(w(p) angle) (p - c); exactly p where w(p) angle is 0.
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
         const vec3<T> v = p - center;
         const vec3<T> a = normalize(axis);
@@ -194,6 +211,7 @@ struct local_rotate {
         // (R - I) v = sin(phi) a x v + (1 - cos phi) a x (a x v)   (Rodrigues)
         return p + (av * std::sin(phi) + cross(a, av) * (2 * sh * sh));
     }
+    /// The Jacobian R(phi) + angle (a x R(phi) v) grad(w)^T at p.
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
         const vec3<T> v = p - center;
         const vec3<T> a = normalize(axis);
@@ -210,18 +228,26 @@ struct local_rotate {
 /// J = diag(1 + w (s - 1)) + ((s - 1) * v) grad(w)^T.
 template <class T>
 struct local_scale {
+    /// The scalar type T.
     using value_type = T;
+    /// The centre c of the scale and of the falloff.
     vec3<T> center{};
+    /// The scale factors per axis at the centre (weight 1); (1, 1, 1) is the identity.
     vec3<T> scale{T(1), T(1), T(1)};
+    /// The falloff size, in the unit of the coordinates (gaussian: the 1/e distance; the others: the radius).
     T sigma{1};
+    /// The falloff shape.
     falloff shape = falloff::gaussian;
 
+    /// w(p), in [0, 1]: 0 for sigma <= 0, NaN for a NaN sigma or a non-finite p - c.
     [[nodiscard]] ROTA_FUNC T weight(const vec3<T>& p) const noexcept {
         return detail::falloff_weight(shape, sigma, p - center).w;
     }
+    /// p + w(p) (s - 1) * (p - c), component-wise.
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
         return p + (scale - vec3<T>{T(1), T(1), T(1)}) * (p - center) * weight(p);
     }
+    /// The Jacobian diag(1 + w (s - 1)) + ((s - 1) * v) grad(w)^T at p.
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
         const vec3<T> v = p - center;
         const vec3<T> s1 = scale - vec3<T>{T(1), T(1), T(1)};
