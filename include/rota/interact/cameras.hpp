@@ -45,19 +45,31 @@ template <class T>
 /// members give a NaN view.
 template <class T>
 struct orbit_camera {
+    /// The point the camera orbits and looks at.
     vec3<T> target{};
+    /// The eye's distance from the target (clamped to [min_distance, max_distance] when used).
     T distance{1};
+    /// The azimuth about `up`, in radians: 0 on the +z side (for up = +y), growing toward +x.
     T theta{0};
+    /// The polar angle from `up`, in radians (clamped away from the poles when used); pi/2 is level.
     T phi{half_pi<T>};
+    /// The world up direction the angles are measured from (any length; zero is taken as +y).
     vec3<T> up{T(0), T(1), T(0)};
+    /// \name Limits
+    ///@{
+
+    /// The limits of phi (radians, [0, pi] by default) and of the distance ([0, inf) by default).
     T min_phi{0}, max_phi{pi<T>};
     T min_distance{0}, max_distance{detail::infinity<T>};
+    ///@}
 
+    /// phi clamped to [max(min_phi, margin), min(max_phi, pi - margin)], margin 1e-6 rad (float: sqrt(epsilon)).
     [[nodiscard]] ROTA_FUNC constexpr T clamped_phi() const noexcept {
         const T lo = min_phi > detail::pole_margin<T>() ? min_phi : detail::pole_margin<T>();
         const T hi = max_phi < pi<T> - detail::pole_margin<T>() ? max_phi : pi<T> - detail::pole_margin<T>();
         return rota::clamp(phi, lo, hi);
     }
+    /// distance clamped to [max(min_distance, 0), max_distance].
     [[nodiscard]] ROTA_FUNC constexpr T clamped_distance() const noexcept {
         return rota::clamp(distance, min_distance > T(0) ? min_distance : T(0), max_distance);
     }
@@ -75,7 +87,9 @@ struct orbit_camera {
         const mat3<T> local = mat3<T>::from_cols({ct, T(0), -st}, {-cp * st, sp, -cp * ct}, {sp * st, cp, sp * ct});
         return to_mat3(up_frame()) * local;
     }
+    /// The eye position: target + clamped_distance() times the back axis (column 2 of frame()).
     [[nodiscard]] ROTA_FUNC vec3<T> eye() const noexcept { return target + frame().col[2] * clamped_distance(); }
+    /// The world-to-camera view matrix, look_at(eye(), target, up) to rounding.
     [[nodiscard]] ROTA_FUNC mat4<T> view() const noexcept {
         const mat3<T> f = frame();
         const vec3<T> e = target + f.col[2] * clamped_distance();
@@ -133,10 +147,18 @@ struct orbit_camera {
 /// Degenerate input: none beyond NaN members, which give a NaN view.
 template <class T>
 struct fly_camera {
+    /// The eye position in world space.
     vec3<T> position{};
+    /// \name Angles
+    ///@{
+
+    /// Yaw about world +y, pitch about the camera's right axis, roll about the viewing direction, in radians.
     T yaw{0}, pitch{0}, roll{0};
+    ///@}
+    /// The largest |pitch|, in radians (pi/2 by default; infinity for no limit).
     T pitch_limit{half_pi<T>};
 
+    /// pitch clamped to [-pitch_limit, pitch_limit].
     [[nodiscard]] ROTA_FUNC constexpr T clamped_pitch() const noexcept {
         return rota::clamp(pitch, -pitch_limit, pitch_limit);
     }
@@ -144,9 +166,13 @@ struct fly_camera {
     [[nodiscard]] ROTA_FUNC mat3<T> orientation() const noexcept {
         return to_mat3(rotation_y(yaw) * rotation_x(clamped_pitch()) * rotation_z(roll));
     }
+    /// The camera's right axis in world space (column 0 of orientation()).
     [[nodiscard]] ROTA_FUNC vec3<T> right() const noexcept { return orientation().col[0]; }
+    /// The camera's up axis in world space (column 1 of orientation()).
     [[nodiscard]] ROTA_FUNC vec3<T> up() const noexcept { return orientation().col[1]; }
+    /// The viewing direction in world space (minus column 2 of orientation()).
     [[nodiscard]] ROTA_FUNC vec3<T> forward() const noexcept { return -orientation().col[2]; }
+    /// The world-to-camera view matrix, look_at(position, position + forward(), up()) to rounding.
     [[nodiscard]] ROTA_FUNC mat4<T> view() const noexcept {
         const mat3<T> r = transpose(orientation());
         return to_mat4(r, -(r * position));
