@@ -30,17 +30,25 @@
 
 namespace rota {
 
+/// A dual quaternion real + e dual (e^2 = 0); unit ones are rigid motions. The default is the identity.
 template <class T>
 struct dual_quat {
+    /// The scalar type T.
     using value_type = T;
-    quat<T> real{};            // the rotation (identity by default)
-    quat<T> dual{0, 0, 0, 0};  // 1/2 (t, 0) real
+    quat<T> real{};            ///< the rotation (identity by default)
+    quat<T> dual{0, 0, 0, 0};  ///< 1/2 (t, 0) real, for the translation t (zero by default)
 
+    /// The identity motion (1 + e 0).
     [[nodiscard]] static ROTA_FUNC constexpr dual_quat identity() noexcept { return {}; }
 };
 
+/// \name Dual quaternion aliases
+///@{
+
+/// dual_quat of float (f) and double (d).
 using dual_quatf = dual_quat<float>;
 using dual_quatd = dual_quat<double>;
+///@}
 
 // ---- building and reading ------------------------------------------------------------------------
 
@@ -88,6 +96,9 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr dual_quat<T> operator*(const dual_quat<T>& a, const dual_quat<T>& b) noexcept {
     return {a.real * b.real, a.real * b.dual + a.dual * b.real};
 }
+/// \name Vector-space arithmetic
+///@{
+
 /// Component-wise vector-space operations (for blending).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr dual_quat<T> operator+(const dual_quat<T>& a, const dual_quat<T>& b) noexcept {
@@ -109,6 +120,12 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr dual_quat<T> operator*(T s, const dual_quat<T>& a) noexcept {
     return {s * a.real, s * a.dual};
 }
+///@}
+/// \name Comparison
+///@{
+
+/// Exact component-wise equality of real and dual parts, and its negation (q and -q, the same motion,
+/// compare unequal; NaN is unequal to everything).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool operator==(const dual_quat<T>& a, const dual_quat<T>& b) noexcept {
     return a.real == b.real && a.dual == b.dual;
@@ -117,15 +134,21 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool operator!=(const dual_quat<T>& a, const dual_quat<T>& b) noexcept {
     return !(a == b);
 }
+///@}
+/// True when every component of both parts differs by at most `tolerance` (false if any is NaN).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool approx_equal(const dual_quat<T>& a, const dual_quat<T>& b,
                                                     T tolerance) noexcept {
     return approx_equal(a.real, b.real, tolerance) && approx_equal(a.dual, b.dual, tolerance);
 }
+/// True when no component of either part is NaN or infinite.
 template <class T>
 [[nodiscard]] ROTA_FUNC bool is_finite(const dual_quat<T>& a) noexcept {
     return is_finite(a.real) && is_finite(a.dual);
 }
+
+/// \name Conjugates
+///@{
 
 /// The three conjugates of a dual quaternion (Kenwright, "A Beginners Guide to Dual-Quaternions",
 /// WSCG 2012):
@@ -144,6 +167,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr dual_quat<T> combined_conjugate(const dual_quat<T>& q) noexcept {
     return {conjugate(q.real), -conjugate(q.dual)};
 }
+///@}
 
 /// The inverse motion: q^-1 = r^-1 - e r^-1 d r^-1 (any non-zero r; conjugate(q) for unit q).
 /// A zero real part has no inverse and gives the zero dual quaternion (as quat's inverse).
