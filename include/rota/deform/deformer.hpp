@@ -19,7 +19,9 @@ namespace rota {
 /// A point and the Jacobian of the deformation there (apply_with_jacobian).
 template <class T>
 struct deformed_point {
+    /// The deformed point q = f(p).
     vec3<T> point{};
+    /// The Jacobian J = df/dp at p.
     mat3<T> jacobian{};
 };
 
@@ -31,21 +33,26 @@ template <class T>
     return normalize(cofactor(jacobian) * normal);
 }
 
-// The same for a deformer d at the undeformed point p with normal n.
+/// The same for a deformer d at the undeformed point p with normal n: deform_normal(d.jacobian(p), n).
 ROTA_EXEC_CHECK_DISABLE
 template <class D, class T>
 [[nodiscard]] ROTA_FUNC vec3<T> deform_normal(const D& d, const vec3<T>& p, const vec3<T>& n) noexcept {
     return deform_normal(d.jacobian(p), n);
 }
 
+/// An affine matrix as a deformer: q = M p (the last row is not read), J = the linear part of M everywhere.
 template <class T>
 struct affine_deformer {
+    /// The scalar type T.
     using value_type = T;
+    /// The affine matrix M (identity by default).
     mat4<T> matrix{};
 
+    /// M p as a point: the linear part times p plus the translation.
     [[nodiscard]] ROTA_FUNC constexpr vec3<T> apply(const vec3<T>& p) const noexcept {
         return transform_point(matrix, p);
     }
+    /// The linear part of M (the same at every point).
     [[nodiscard]] ROTA_FUNC constexpr mat3<T> jacobian(const vec3<T>&) const noexcept { return linear_part(matrix); }
 };
 
@@ -57,20 +64,26 @@ template <class First, class Second>
 struct composed {
     static_assert(std::is_same_v<typename First::value_type, typename Second::value_type>,
                   "rota::then: both deformers need the same scalar type");
+    /// The scalar type of both deformers.
     using value_type = typename First::value_type;
+    /// The deformer applied first.
     First first;
+    /// The deformer applied second, to first's result.
     Second second;
 
     ROTA_EXEC_CHECK_DISABLE
+    /// second.apply(first.apply(p)).
     [[nodiscard]] ROTA_FUNC constexpr vec3<value_type> apply(const vec3<value_type>& p) const noexcept {
         return second.apply(first.apply(p));
     }
     ROTA_EXEC_CHECK_DISABLE
+    /// J_second(first(p)) J_first(p), by the chain rule.
     [[nodiscard]] ROTA_FUNC constexpr mat3<value_type> jacobian(const vec3<value_type>& p) const noexcept {
         return second.jacobian(first.apply(p)) * first.jacobian(p);
     }
 };
 
+/// The composed deformer `first`, then `second` (a composed<First, Second>).
 template <class First, class Second>
 [[nodiscard]] ROTA_FUNC constexpr composed<First, Second> then(const First& first, const Second& second) noexcept {
     return {first, second};
@@ -81,18 +94,20 @@ template <class D>
 [[nodiscard]] ROTA_FUNC constexpr D chain(const D& d) noexcept {
     return d;
 }
+/// Two or more deformers, left first: chain(then(a, b), rest...).
 template <class A, class B, class... Rest>
 [[nodiscard]] ROTA_FUNC constexpr auto chain(const A& a, const B& b, const Rest&... rest) noexcept {
     return chain(then(a, b), rest...);
 }
 
-// The point and the Jacobian together (a chain evaluates each intermediate point once).
+/// The point and the Jacobian together, {d.apply(p), d.jacobian(p)}.
 ROTA_EXEC_CHECK_DISABLE
 template <class D>
 [[nodiscard]] ROTA_FUNC deformed_point<typename D::value_type> apply_with_jacobian(
     const D& d, const vec3<typename D::value_type>& p) noexcept {
     return {d.apply(p), d.jacobian(p)};
 }
+/// The same for a composed deformer: each intermediate point is evaluated once, Jacobians multiplied.
 ROTA_EXEC_CHECK_DISABLE
 template <class First, class Second>
 [[nodiscard]] ROTA_FUNC deformed_point<typename First::value_type> apply_with_jacobian(
