@@ -20,36 +20,53 @@
 
 namespace rota {
 
+/// A 2x2 matrix of float, double or long double, column-major like mat3 and mat4 (col[c][r]); the
+/// identity by default.
 template <class T>
 struct mat2 {
     static_assert(std::is_floating_point_v<T>, "rota::mat2<T>: T must be float, double or long double");
+    /// The scalar type T.
     using value_type = T;
+    /// The column type vec2<T>.
     using column_type = vec2<T>;
+    /// The number of rows and columns, 2.
     static constexpr std::size_t dimension = 2;
 
+    /// The two columns (identity by default).
     vec2<T> col[2]{{T(1), T(0)}, {T(0), T(1)}};
 
     /// Element in row r, column c (both < 2).
     [[nodiscard]] ROTA_FUNC constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return col[c][r]; }
+    /// \copydoc operator()(std::size_t, std::size_t)
     [[nodiscard]] ROTA_FUNC constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
         return col[c][r];
     }
 
+    /// The identity matrix.
     [[nodiscard]] static ROTA_FUNC constexpr mat2 identity() noexcept { return {}; }
+    /// The zero matrix.
     [[nodiscard]] static ROTA_FUNC constexpr mat2 zero() noexcept { return diagonal({}); }
+    /// The diagonal matrix diag(d.x, d.y).
     [[nodiscard]] static ROTA_FUNC constexpr mat2 diagonal(const vec2<T>& d) noexcept {
         return {{{d.x, T(0)}, {T(0), d.y}}};
     }
+    /// The matrix with columns c0, c1.
     [[nodiscard]] static ROTA_FUNC constexpr mat2 from_cols(const vec2<T>& c0, const vec2<T>& c1) noexcept {
         return {{c0, c1}};
     }
+    /// The matrix with rows r0, r1.
     [[nodiscard]] static ROTA_FUNC constexpr mat2 from_rows(const vec2<T>& r0, const vec2<T>& r1) noexcept {
         return {{{r0.x, r1.x}, {r0.y, r1.y}}};
     }
 };
 
+/// \name 2x2 matrix aliases
+///@{
+
+/// mat2 of float (f) and double (d).
 using mat2f = mat2<float>;
 using mat2d = mat2<double>;
+///@}
 
 namespace detail {
 /// mat2 takes part in mat.hpp's matrix algebra.

@@ -22,6 +22,11 @@
 
 namespace rota {
 
+/// \name rota to GLM
+///@{
+
+/// The same value as a GLM type (glm::vec, glm::qua, glm::mat with qualifier Q, defaultp unless given),
+/// copied field by field: quaternion x, y, z, w by name, matrices column by column.
 template <glm::qualifier Q = glm::defaultp, class T>
 [[nodiscard]] ROTA_FUNC glm::vec<2, T, Q> to_glm(const vec2<T>& v) noexcept {
     return glm::vec<2, T, Q>(v.x, v.y);
@@ -55,7 +60,13 @@ template <glm::qualifier Q = glm::defaultp, class T>
     for (glm::length_t c = 0; c < 4; ++c) g[c] = to_glm<Q>(m.col[c]);
     return g;
 }
+///@}
 
+/// \name GLM to rota
+///@{
+
+/// The same value as a rota type (vec2/3/4, quat, mat3, mat4 of the same scalar), copied field by
+/// field: quaternion x, y, z, w by name, matrices column by column.
 template <class T, glm::qualifier Q>
 [[nodiscard]] ROTA_FUNC vec2<T> from_glm(const glm::vec<2, T, Q>& v) noexcept {
     return {v.x, v.y};
@@ -80,5 +91,6 @@ template <class T, glm::qualifier Q>
 [[nodiscard]] ROTA_FUNC mat4<T> from_glm(const glm::mat<4, 4, T, Q>& g) noexcept {
     return mat4<T>::from_cols(from_glm(g[0]), from_glm(g[1]), from_glm(g[2]), from_glm(g[3]));
 }
+///@}
 
 }  // namespace rota
