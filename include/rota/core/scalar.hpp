@@ -124,10 +124,16 @@ using non_deduced_t = typename non_deduced<T>::type;
 /// value, and whether a documented fallback had to be used for degenerate input.
 template <class V>
 struct checked {
+    /// The plain function's result (with the fallback applied where `degenerate`).
     V value{};
+    /// True when the input was degenerate and `value` is the documented fallback.
     bool degenerate{false};
 };
 
+/// \name Constants
+///@{
+
+/// pi, pi/2, 2 pi, sqrt(2) and 1/sqrt(2) in T (from 36-digit long double literals).
 template <class T>
 inline constexpr T pi = T(3.141592653589793238462643383279502884L);
 template <class T>
@@ -138,23 +144,27 @@ template <class T>
 inline constexpr T sqrt2 = T(1.414213562373095048801688724209698079L);
 template <class T>
 inline constexpr T inv_sqrt2 = T(0.707106781186547524400844362104849039L);
+///@}
 
 /// Machine epsilon: the distance from 1 to the next larger T.
 template <class T>
 inline constexpr T epsilon = std::numeric_limits<T>::epsilon();
 
+/// An angle in degrees converted to radians: degrees * (pi / 180).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T radians(T degrees) noexcept {
     static_assert(detail::is_scalar_v<T>, "rota: radians() takes a floating-point angle");
     return degrees * (pi<T> / T(180));
 }
 
+/// An angle in radians converted to degrees: radians * (180 / pi).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T degrees(T radians) noexcept {
     static_assert(detail::is_scalar_v<T>, "rota: degrees() takes a floating-point angle");
     return radians * (T(180) / pi<T>);
 }
 
+/// x * x.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T square(T x) noexcept {
     return x * x;
@@ -165,6 +175,9 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T clamp(T x, T lo, T hi) noexcept {
     return x < lo ? lo : (x > hi ? hi : x);
 }
+
+/// \name Clamped inverse cosine and sine
+///@{
 
 /// acos and asin with the argument clamped to [-1, 1]: rounding never turns them into NaN.
 /// They lose precision near |x| = 1 (acos(1 - e) ~ sqrt(2e)); rota's own code uses atan2 there.
@@ -177,6 +190,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC T safe_asin(T x) noexcept {
     return std::asin(clamp(x, T(-1), T(1)));
 }
+///@}
 
 /// sqrt of max(x, 0): for quantities that are >= 0 in exact arithmetic but may round below.
 template <class T>
