@@ -54,18 +54,30 @@ enum class arcball_constraint {
 /// drag; a constraint axis parallel to the press point is handled by constrain_to_axis.
 template <class T>
 struct arcball {
-    /// settings
+    // settings
+    /// The projection and rotation rule (trackball by default).
     arcball_style style{arcball_style::trackball};
+    /// The ball radius, in ball coordinates (pixel_to_ball's unit).
     T radius{1};
+    /// Compose the rotations between successive samples instead of press-to-current (path dependent).
     bool incremental{false};
+    /// The constraint set the drag axis is chosen from at begin() (none by default).
     arcball_constraint constraint{arcball_constraint::none};
+    /// The axes of arcball_constraint::custom_axes, in camera space (any length; zero ones are skipped).
     vec3<T> custom_axes[3]{{T(1), T(0), T(0)}, {T(0), T(1), T(0)}, {T(0), T(0), T(1)}};
+    /// How many of custom_axes are used (at most 3).
     std::size_t custom_axis_count{0};
-    /// state
-    quat<T> orientation{};    // committed by the last end()
-    quat<T> drag_rotation{};  // of the current drag; identity when not dragging
-    vec2<T> press{}, last{};  // the press point and the last sample
-    vec3<T> axis{};           // the constraint axis of the current drag (zero: unconstrained)
+    // state
+    quat<T> orientation{};    ///< committed by the last end()
+    quat<T> drag_rotation{};  ///< of the current drag; identity when not dragging
+    /// \name Drag points
+    ///@{
+
+    /// The press point and the last sample, in ball coordinates.
+    vec2<T> press{}, last{};
+    ///@}
+    vec3<T> axis{};  ///< the constraint axis of the current drag (zero: unconstrained)
+    /// True between begin() and end().
     bool dragging{false};
 
     /// The ball point of p for this style (on the sphere of radius `radius` or its hyperbola).
@@ -88,6 +100,8 @@ struct arcball {
         return rotation_between(a, b);
     }
 
+    /// Starts a drag at p: resets drag_rotation and, with a constraint, picks the axis of the set whose
+    /// constrained point is nearest to p's ball point. A non-finite p is ignored.
     ROTA_FUNC void begin(const vec2<T>& p) noexcept {
         if (!is_finite(p)) return;
         press = last = p;
@@ -129,6 +143,7 @@ struct arcball {
         return current();
     }
 
+    /// Ends the drag: commits current() to orientation and resets drag_rotation (nothing without a drag).
     ROTA_FUNC void end() noexcept {
         if (!dragging) return;
         orientation = current();
