@@ -28,14 +28,22 @@ namespace rota {
 /// identity (t = 0) instead, so one bad frame never destroys a mesh.
 template <class T>
 struct drag_deformer {
+    /// The scalar type T.
     using value_type = T;
+    /// The picked surface point c, in world coordinates: the centre of the falloff.
     vec3<T> center{};
+    /// The falloff's sigma, in world units.
     T radius{1};
+    /// The falloff shape.
     falloff shape = falloff::gaussian;
+    /// The view matrix (world to camera) at the press.
     mat4<T> view{};
+    /// The projection matrix at the press.
     mat4<T> projection{};
-    vec4<T> viewport{T(0), T(0), T(1), T(1)};  // (x, y, w, h), pixels, y down (camera.hpp)
+    vec4<T> viewport{T(0), T(0), T(1), T(1)};  ///< (x, y, w, h), pixels, y down (camera.hpp)
+    /// The mouse position at the press, in pixels (y down).
     vec2<T> pressed{};
+    /// Limit |t| with clamp_fold_free, so the drag never folds the surface over (false by default).
     bool fold_free = false;
 
     /// The world displacement for the mouse at `mouse` (y down).
@@ -50,6 +58,8 @@ struct drag_deformer {
     }
 };
 
+/// The drag_deformer of a press at pixel `pressed` on the surface point `center`, with the falloff
+/// radius (sigma, world units) and shape, and the camera at the press; fold_free is false.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr drag_deformer<T> begin_drag(const vec3<T>& center, T radius, const mat4<T>& view,
                                                               const mat4<T>& projection, const vec4<T>& viewport,

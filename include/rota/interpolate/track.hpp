@@ -66,10 +66,15 @@ struct track_scalar<V, std::enable_if_t<std::is_floating_point_v<V>>> {
 /// (vec2, vec3, vec4) or a rotation (quat).
 template <class V>
 struct track {
+    /// The scalar type of the key times: V itself for a scalar track, else V::value_type.
     using scalar_type = typename detail::track_scalar<V>::type;
+    /// The `count` key times, strictly increasing (seconds or any unit).
     const scalar_type* times = nullptr;
+    /// The key values: `count` of them, or 3 count (in-tangent, value, out-tangent per key) for cubic_spline.
     const V* values = nullptr;
+    /// The number of keys.
     std::size_t count = 0;
+    /// How the track interpolates between keys (linear by default).
     track_interpolation interpolation = track_interpolation::linear;
 };
 
@@ -78,13 +83,23 @@ struct track {
 /// all zero is Catmull-Rom.
 template <class T>
 struct tcb_parameters {
+    /// \name Parameters
+    ///@{
+
+    /// Tension, continuity and bias, usually in [-1, 1] (0 by default).
     T tension{0}, continuity{0}, bias{0};
+    ///@}
 };
 
 /// The in- and out-tangents of one key, per unit time (glTF's a_k and b_k).
 template <class V>
 struct hermite_tangents {
+    /// \name Tangents
+    ///@{
+
+    /// The in-tangent a_k (arriving at the key) and the out-tangent b_k (leaving it), per unit time.
     V in{}, out{};
+    ///@}
 };
 
 namespace detail {
