@@ -22,6 +22,11 @@
 
 namespace rota {
 
+/// \name rota vectors and quaternions to Eigen
+///@{
+
+/// The same value as an Eigen column vector (Matrix<T, N, 1>) or Eigen::Quaternion<T>, copied field
+/// by field (quaternion x, y, z, w by name).
 template <class T>
 [[nodiscard]] ROTA_FUNC Eigen::Matrix<T, 2, 1> to_eigen(const vec2<T>& v) noexcept {
     return Eigen::Matrix<T, 2, 1>(v.x, v.y);
@@ -43,6 +48,7 @@ template <class T>
     e.w() = q.w;
     return e;
 }
+///@}
 namespace detail {
 /// The N x N Eigen matrix of a mat3 or mat4, element by element.
 template <int N, class M>
@@ -53,6 +59,10 @@ template <int N, class M>
     return e;
 }
 }  // namespace detail
+/// \name rota matrices to Eigen
+///@{
+
+/// The same matrix as an Eigen::Matrix<T, N, N> (column-major), element by element.
 template <class T>
 [[nodiscard]] ROTA_FUNC Eigen::Matrix<T, 3, 3> to_eigen(const mat3<T>& m) noexcept {
     return detail::to_eigen_square<3>(m);
@@ -61,7 +71,9 @@ template <class T>
 [[nodiscard]] ROTA_FUNC Eigen::Matrix<T, 4, 4> to_eigen(const mat4<T>& m) noexcept {
     return detail::to_eigen_square<4>(m);
 }
+///@}
 
+/// The same rotation as a rota quat, copied field by field (x, y, z, w by name).
 template <class Derived>
 [[nodiscard]] ROTA_FUNC quat<typename Derived::Scalar> from_eigen(const Eigen::QuaternionBase<Derived>& e) noexcept {
     return {e.x(), e.y(), e.z(), e.w()};

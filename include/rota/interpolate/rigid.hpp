@@ -23,13 +23,19 @@ namespace rota {
 /// which rotates about the object's origin first, then moves it.
 template <class T>
 struct rigid_pose {
-    vec3<T> position{};
-    quat<T> orientation{};
+    vec3<T> position{};     ///< the object's origin, in world coordinates
+    quat<T> orientation{};  ///< the rotation about that origin (unit; identity by default)
 };
 
+/// \name Rigid pose aliases
+///@{
+
+/// rigid_pose of float (f) and double (d).
 using rigid_posef = rigid_pose<float>;
 using rigid_posed = rigid_pose<double>;
+///@}
 
+/// The transform T(position) R(orientation) of a pose: to_mat4(pose.orientation, pose.position).
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> to_mat4(const rigid_pose<T>& pose) noexcept {
     return to_mat4(pose.orientation, pose.position);
@@ -44,6 +50,7 @@ template <class T>
                                                         const quat<T>& q2, T t) noexcept {
     return {lerp(p1, p2, t), slerp(q1, q2, t)};
 }
+/// The same for two poses: interpolate_rigid(a.position, a.orientation, b.position, b.orientation, t).
 template <class T>
 [[nodiscard]] ROTA_FUNC rigid_pose<T> interpolate_rigid(const rigid_pose<T>& a, const rigid_pose<T>& b, T t) noexcept {
     return interpolate_rigid(a.position, a.orientation, b.position, b.orientation, t);

@@ -26,10 +26,11 @@
 
 namespace rota {
 
+/// A rotation as a unit axis and an angle about it (right-handed); the identity by default.
 template <class T>
 struct axis_angle {
-    vec3<T> axis{0, 0, 1};  // unit
-    T angle{0};             // radians
+    vec3<T> axis{0, 0, 1};  ///< unit
+    T angle{0};             ///< radians
 };
 
 namespace detail {
@@ -85,6 +86,7 @@ template <class T>
                               {xz - sn.y, yz + sn.x, T(1) - v * (n.x * n.x + n.y * n.y)});
 }
 
+/// The rotation matrix of an axis_angle value: to_mat3(a.axis, a.angle), with its precondition and results.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const axis_angle<T>& a) noexcept {
     return to_mat3(a.axis, a.angle);
@@ -208,10 +210,12 @@ template <class T>
 
 // ---- swing-twist decomposition ------------------------------------------------------------------
 
+/// A rotation split as swing * twist: the twist about a given axis, then the swing about an axis
+/// perpendicular to it.
 template <class T>
 struct swing_twist_result {
-    quat<T> swing{};  // a rotation about an axis perpendicular to the twist axis (w >= 0)
-    quat<T> twist{};  // a unit rotation about the twist axis
+    quat<T> swing{};  ///< a rotation about an axis perpendicular to the twist axis (w >= 0)
+    quat<T> twist{};  ///< a unit rotation about the twist axis
 };
 
 /// Splits q into q = swing * twist: first the twist about `axis`, then the swing about an axis

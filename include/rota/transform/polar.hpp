@@ -72,9 +72,9 @@ namespace rota {
 /// M = sign * rotation * stretch (see the header comment).
 template <class T>
 struct polar_result {
-    mat3<T> rotation{};  // in SO(3)
-    mat3<T> stretch{};   // symmetric positive semi-definite
-    T sign = T(1);       // -1 if det M < 0, else +1
+    mat3<T> rotation{};  ///< in SO(3)
+    mat3<T> stretch{};   ///< symmetric positive semi-definite
+    T sign = T(1);       ///< -1 if det M < 0, else +1
 };
 
 /// M = u * diag(singular_values) * v^T with u, v rotations (det +1) and
@@ -82,9 +82,9 @@ struct polar_result {
 /// SVD" that geometry code wants (the sign of det M sits in s3 instead of in a reflected u or v).
 template <class T>
 struct svd_result {
-    mat3<T> u{};
-    vec3<T> singular_values{};
-    mat3<T> v{};
+    mat3<T> u{};                ///< a rotation (det +1): the left singular vectors as columns
+    vec3<T> singular_values{};  ///< (s1, s2, s3), s1 >= s2 >= |s3|; s3 < 0 exactly when det M < 0
+    mat3<T> v{};                ///< a rotation (det +1): the right singular vectors as columns
 };
 
 /// How polar(M, method) computes the factors (see the header comment).
