@@ -24,6 +24,11 @@ std::ostream& print_components(std::ostream& out, const V& v, char open, char cl
 }
 }  // namespace detail
 
+/// \name Stream output
+///@{
+
+/// Writes a vector as {x, y, ...}, a quaternion as {x, y, z, w} and a matrix row by row as
+/// [[m00, m01, ...], [m10, ...], ...], with the stream's formatting for each number.
 template <class V, detail::enable_if_vector<V> = 0>
 std::ostream& operator<<(std::ostream& out, const V& v) {
     return detail::print_components(out, v, '{', '}');
@@ -41,5 +46,6 @@ std::ostream& operator<<(std::ostream& out, const M& m) {
         detail::print_components(out << (r ? ", " : ""), row(m, r), '[', ']');
     return out << ']';
 }
+///@}
 
 }  // namespace rota

@@ -8,8 +8,14 @@
 
 namespace rota {
 
+/// A library version, major.minor.patch.
 struct version_info {
+    /// \name Version numbers
+    ///@{
+
+    /// The major, minor and patch numbers.
     int major, minor, patch;
+    ///@}
 };
 
 /// The version of the headers this translation unit was compiled against.

@@ -39,10 +39,12 @@ namespace rota {
 
 // ---- conversions --------------------------------------------------------------------------------------
 
+/// The same vector as an OpenMesh::VectorT<T, 3> (OpenMesh::Vec3f, Vec3d).
 template <class T>
 [[nodiscard]] ROTA_FUNC OpenMesh::VectorT<T, 3> to_openmesh(const vec3<T>& v) noexcept {
     return OpenMesh::VectorT<T, 3>(v.x, v.y, v.z);
 }
+/// The same vector as a rota vec3<T>.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> from_openmesh(const OpenMesh::VectorT<T, 3>& v) noexcept {
     return {v[0], v[1], v[2]};

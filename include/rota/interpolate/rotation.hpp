@@ -100,6 +100,11 @@ template <class T>
 }
 }  // namespace detail
 
+/// Spherical linear interpolation on the shortest path: q1 (q1^-1 q2')^t, q2' = +-q2 on q1's side, at
+/// constant angular speed. Exactly q1 at t = 0 and q2' at t = 1; no NaN or division blow-up for
+/// q2 = +-q1, tiny or 180-degree angles; t outside [0, 1] extrapolates along the same great circle;
+/// NaN in q1, q2 or t gives NaN. Precondition: unit q1 and q2 (ROTA_ASSERT); with assertions off,
+/// finite non-unit inputs give finite results about as far from unit length as the inputs.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> slerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q1) && detail::unit_or_not_finite(q2), "rota::slerp: q1 or q2 is not unit");

@@ -49,6 +49,7 @@ class rotation_spline {
 public:
     rotation_spline() = default;
 
+    /// The spline through the n keys at the n times (copied; strictly increasing for a valid spline).
     rotation_spline(const T* times, const quat<T>* keys, std::size_t n) {
         if (n == 0) return;
         times_.assign(times, times + n);
@@ -63,6 +64,7 @@ public:
         solve();
     }
 
+    /// True when the times are finite and strictly increasing (else every evaluation is NaN).
     [[nodiscard]] bool valid() const noexcept { return valid_; }
     /// True when the angular-rate equations were solved, so that the angular acceleration is
     /// continuous at the knots (C2). False when no solution was found, for extreme keys (turns near
@@ -70,7 +72,9 @@ public:
     /// from the rates of smallest residual, and its acceleration jumps at some knots. True for 0, 1
     /// and 2 keys; false when not valid().
     [[nodiscard]] bool is_c2() const noexcept { return valid_ && c2_; }
+    /// The number of keys.
     [[nodiscard]] std::size_t size() const noexcept { return keys_.size(); }
+    /// The key times, as given.
     [[nodiscard]] const std::vector<T>& times() const noexcept { return times_; }
     /// The keys as the spline passes through them (normalised, signs made continuous).
     [[nodiscard]] const std::vector<quat<T>>& keys() const noexcept { return keys_; }

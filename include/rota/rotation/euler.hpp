@@ -96,8 +96,8 @@ enum class euler_order {
 /// at gimbal lock (then a2 = 0 and a0 holds the free angle).
 template <class T>
 struct euler_result {
-    vec3<T> angles{};
-    bool gimbal_lock{false};
+    vec3<T> angles{};         ///< (a0, a1, a2) in radians, the angles about the order's first, second and third axis
+    bool gimbal_lock{false};  ///< true when a1 is within the lock tolerance of a lock value (then a2 = 0)
 };
 
 /// The default gimbal-lock tolerance of to_euler, in radians of a1 from the lock (see the header
@@ -479,6 +479,7 @@ template <class T>
     return detail::euler_from_product(f, alpha, beta, gamma, lock);
 }
 
+/// to_euler(r, order, euler_lock_tolerance<T>).
 template <class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler(const mat3<T>& r, euler_order order) noexcept {
     return to_euler(r, order, euler_lock_tolerance<T>);
@@ -541,6 +542,7 @@ template <class T>
     return detail::euler_from_product(f, alpha, beta, gamma, lock);
 }
 
+/// to_euler(q, order, euler_lock_tolerance<T>).
 template <class T>
 [[nodiscard]] ROTA_FUNC euler_result<T> to_euler(const quat<T>& q, euler_order order) noexcept {
     return to_euler(q, order, euler_lock_tolerance<T>);

@@ -65,6 +65,7 @@ template <class T>
     const quat<T> relative = frame == velocity_frame::body ? conjugate(a) * b : b * conjugate(a);
     return to_rotvec(relative) / dt;
 }
+/// angular_velocity(q0, q1, dt, velocity_frame::world).
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> angular_velocity(const quat<T>& q0, const quat<T>& q1, T dt) noexcept {
     return angular_velocity(q0, q1, dt, velocity_frame::world);
@@ -109,6 +110,7 @@ template <class T>
     const quat<T> step = from_rotvec(omega * dt);
     return normalize(frame == velocity_frame::body ? a * step : step * a);
 }
+/// integrate(q, omega, dt, velocity_frame::world).
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> integrate(const quat<T>& q, const vec3<T>& omega, T dt) noexcept {
     return integrate(q, omega, dt, velocity_frame::world);

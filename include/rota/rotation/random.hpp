@@ -83,10 +83,10 @@ template <class T, class URBG>
 
 }  // namespace detail
 
-// A uniformly distributed random rotation (the Haar measure on SO(3)) by Shoemake's method (see the
-// header comment): three uniform numbers from g, two sin/cos pairs and two square roots; the result
-// is unit to within 4 u (u = epsilon / 2) and covers both signs q, -q. Call it as
-// random_rotation<float>(g). Reproducible for a given generator and seed (see the header comment).
+/// A uniformly distributed random rotation (the Haar measure on SO(3)) by Shoemake's method (see the
+/// header comment): three uniform numbers from g, two sin/cos pairs and two square roots; the result
+/// is unit to within 4 u (u = epsilon / 2) and covers both signs q, -q. Call it as
+/// random_rotation<float>(g). Reproducible for a given generator and seed (see the header comment).
 ROTA_EXEC_CHECK_DISABLE
 template <class T, class URBG>
 [[nodiscard]] ROTA_FUNC quat<T> random_rotation(URBG& g) noexcept {
@@ -99,10 +99,10 @@ template <class T, class URBG>
     return {a * std::sin(t2), a * std::cos(t2), b * std::sin(t3), b * std::cos(t3)};
 }
 
-// A uniformly distributed random unit vector, by Archimedes' hat-box theorem (see the header
-// comment): z = 1 - 2 u1 uniform in (-1, 1], r = sqrt(1 - z^2) computed as 2 sqrt(u1 (1 - u1))
-// (no cancellation near the poles), azimuth 2 pi u2: (r cos, r sin, z), unit to within 4 u. Call it
-// as random_unit_vector<double>(g).
+/// A uniformly distributed random unit vector, by Archimedes' hat-box theorem (see the header
+/// comment): z = 1 - 2 u1 uniform in (-1, 1], r = sqrt(1 - z^2) computed as 2 sqrt(u1 (1 - u1))
+/// (no cancellation near the poles), azimuth 2 pi u2: (r cos, r sin, z), unit to within 4 u. Call it
+/// as random_unit_vector<double>(g).
 ROTA_EXEC_CHECK_DISABLE
 template <class T, class URBG>
 [[nodiscard]] ROTA_FUNC vec3<T> random_unit_vector(URBG& g) noexcept {

@@ -62,10 +62,10 @@ enum class handedness { right, left };
 /// meters (see the header comment). Valid when the three axes are different axes (is_valid). The
 /// default is rota's own camera convention (right +X, up +Y, forward -Z, look_rotation's), in meters.
 struct coordinate_system {
-    signed_axis right = signed_axis::pos_x;
-    signed_axis up = signed_axis::pos_y;
-    signed_axis forward = signed_axis::neg_z;
-    double meters_per_unit = 1.0;
+    signed_axis right = signed_axis::pos_x;    ///< the axis an object's right points along (+X by default)
+    signed_axis up = signed_axis::pos_y;       ///< the axis an object's up points along (+Y by default)
+    signed_axis forward = signed_axis::neg_z;  ///< the axis an object's forward points along (-Z by default)
+    double meters_per_unit = 1.0;              ///< the length of one unit, in meters
 };
 
 // The presets of the header comment, with their sources there.
@@ -184,6 +184,8 @@ template <class T>
                                                            const coordinate_system& to) noexcept {
     return convert_rotation(change_of_basis<T>(from, to), q);
 }
+/// A rotation matrix of `from` in `to`: C r C^T with C = change_of_basis(from, to), exact (C is a
+/// signed permutation).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> convert_rotation(const mat3<T>& r, const coordinate_system& from,
                                                            const coordinate_system& to) noexcept {

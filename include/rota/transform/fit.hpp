@@ -51,10 +51,10 @@ namespace rota {
 /// weighted RMSD sqrt(sum w_i |a_i - R b_i|^2 / sum w_i), translation 0, scale 1).
 template <class T>
 struct rigid_fit {
-    quat<T> rotation{};
-    vec3<T> translation{};
-    T scale{1};
-    T rms{0};
+    quat<T> rotation{};     ///< the rotation R (unit)
+    vec3<T> translation{};  ///< the translation, in dst's units
+    T scale{1};             ///< the uniform scale (1 for a rigid fit)
+    T rms{0};               ///< the root-mean-square residual, in dst's units
 };
 
 namespace detail {

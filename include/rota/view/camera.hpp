@@ -121,6 +121,9 @@ template <class T>
     return -vec3<T>{dot(xyz(view.col[0]), t), dot(xyz(view.col[1]), t), dot(xyz(view.col[2]), t)};
 }
 
+/// \name Camera axes
+///@{
+
 /// The camera's axes in world space: rows 0, 1, 2 of the view's rotation. camera_forward is the
 /// viewing direction of a right-handed view (-row 2); camera_back is row 2 (the lecture's "back"),
 /// which is the viewing direction of a left-handed view (look_at(..., handedness::left)).
@@ -140,5 +143,6 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> camera_forward(const mat4<T>& view) noexcept {
     return -camera_back(view);
 }
+///@}
 
 }  // namespace rota

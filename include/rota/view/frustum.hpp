@@ -52,14 +52,14 @@ namespace rota {
 /// The half-space dot(normal, p) + d >= 0 (inside), with |normal| = 1 (or 0: see the header comment).
 template <class T>
 struct plane {
-    vec3<T> normal{0, 0, 1};
-    T d{0};
+    vec3<T> normal{0, 0, 1};  ///< the unit normal, pointing inside (zero for a degenerate plane)
+    T d{0};                   ///< the offset: dot(normal, p) + d is the signed distance of p
 };
 
 /// The six planes of a frustum, in the order left, right, bottom, top, near, far.
 template <class T>
 struct view_frustum {
-    plane<T> planes[6]{};
+    plane<T> planes[6]{};  ///< left, right, bottom, top, near, far
 };
 
 /// The signed distance dot(normal, p) + d of p from a normalised plane (positive inside).

@@ -96,8 +96,8 @@ template <class T>
 /// A half-line origin + s direction (s >= 0), direction unit.
 template <class T>
 struct ray {
-    vec3<T> origin{};
-    vec3<T> direction{T(0), T(0), T(-1)};
+    vec3<T> origin{};                      ///< the start point
+    vec3<T> direction{T(0), T(0), T(-1)};  ///< the unit direction (-z by default)
 };
 
 namespace detail {
