@@ -348,6 +348,9 @@ const bool registered = [] {
         "quat_to_mat4", "rota", rota_types, [](const rota::quatf& q) { return rota::to_mat4(q); }, ref.quat_to_mat4,
         absolute, d.a);
     add_lib(
+        "quat_to_mat4", "rota_unit", rota_types, [](const rota::quatf& q) { return rota::to_mat4_unit(q); },
+        ref.quat_to_mat4, absolute, d.a);
+    add_lib(
         "quat_to_mat4", "glm", glm_types, [](const glm::quat& q) { return glm::mat4_cast(q); }, ref.quat_to_mat4,
         absolute, d.a);
     add_lib(
@@ -359,6 +362,10 @@ const bool registered = [] {
         "trs", "rota", rota_types,
         [](const rota::vec3f& t, const rota::quatf& q, const rota::vec3f& s) { return rota::trs(t, q, s); }, ref.trs,
         relative, d.v, d.a, d.s);
+    add_lib(
+        "trs", "rota_unit", rota_types,
+        [](const rota::vec3f& t, const rota::quatf& q, const rota::vec3f& s) { return rota::trs_unit(t, q, s); },
+        ref.trs, relative, d.v, d.a, d.s);
     add_lib(
         "trs", "glm", glm_types,
         // the scaled columns of mat4_cast, then the translation: glm::translate(glm::scale(...)) would

@@ -29,6 +29,7 @@
 //                 NEON; double only with AVX's 32-byte vectors), else 0.
 //   ROTA_SIMD_MAT3_INVERSE  1 where inverse(mat3f) uses registers: ROTA_SIMD_PACKED4_FLOAT with
 //                 clang++ (g++ runs the scalar form faster), else 0.
+//   ROTA_SIMD_MAT4_INVERSE  1 where inverse(mat4f) uses registers: ROTA_SIMD_PACKED4_FLOAT, else 0.
 //   ROTA_DEVICE_PASS  1 while nvcc or hipcc compiles device code, else 0: no SIMD path exists there.
 //                 Define ROTA_NO_SIMD to turn every SIMD path off (portable loops and plain scalar
 //                 code everywhere; the results stay within the same bounds). Only rota/detail/simd.hpp
@@ -192,6 +193,13 @@ using widest_float = long double;
 #define ROTA_SIMD_MAT3_INVERSE 1
 #else
 #define ROTA_SIMD_MAT3_INVERSE 0
+#endif
+
+// inverse(mat4f) in registers (the cofactor form of GLM's SSE path) wherever 16-byte float vectors are.
+#if ROTA_SIMD_PACKED4_FLOAT
+#define ROTA_SIMD_MAT4_INVERSE 1
+#else
+#define ROTA_SIMD_MAT4_INVERSE 0
 #endif
 
 #ifndef ROTA_HAS_BIT_CAST

@@ -511,6 +511,7 @@ ROTA_FUNC void calls_rotation(const inputs<T>& x, sink<T>& out) noexcept {
     ROTA_CALL(out, to_mat3(q));
     ROTA_CALL(out, to_mat3(x.g));
     ROTA_CALL(out, to_mat3_unit(q));
+    ROTA_CALL(out, to_mat4_unit(q, u));
     ROTA_CALL(out, to_mat4(q));
     ROTA_CALL(out, to_mat4(q, u));
     ROTA_CALL(out, to_quat(rm));
@@ -625,6 +626,8 @@ ROTA_FUNC void calls_transform(const inputs<T>& x, sink<T>& out) noexcept {
     ROTA_CALL(out, trs(u, rm, s));
     ROTA_CALL(out, trs(u, q, s));
     ROTA_CALL(out, trs(u, q, a));
+    ROTA_CALL(out, trs_unit(u, q, s));
+    ROTA_CALL(out, trs_unit(u, q, a));
     ROTA_CALL(out, trs_inverse(u, rm, s));
     ROTA_CALL(out, trs_inverse(u, q, s));
     ROTA_CALL(out, rotation_about(rm, u));

@@ -126,6 +126,26 @@ TEST_CASE_TEMPLATE("to_mat3 of a non-unit quaternion is the rotation of q/|q|; z
     CHECK(std::isnan(to_mat3(quat<T>{std::numeric_limits<T>::quiet_NaN(), 0, 0, 1})(0, 0)));
 }
 
+TEST_CASE_TEMPLATE("to_mat3_unit and to_mat4_unit: the lecture's formula on unit q, to_mat3's result; NaN gives NaN", T,
+                   ROTA_TEST_SCALARS) {
+    rng g(0x51b);
+    for (int i = 0; i < 1000; ++i) {
+        const quat<T> q = g.unit_quat<T>();
+        const vec3<T> t{g.uniform(T(-10), T(10)), g.uniform(T(-10), T(10)), g.uniform(T(-10), T(10))};
+        const mat3<T> r = to_mat3_unit(q);
+        CHECK(max_error(r, to_mat3(q)) <= 4 * gamma<T>(6));
+        const mat4<T> m = to_mat4_unit(q, t);
+        CHECK(linear_part(m) == r);  // the same products and sums, whichever form the build uses
+        CHECK(m.col[3] == vec4<T>{t.x, t.y, t.z, T(1)});
+        CHECK((m(3, 0) == T(0) && m(3, 1) == T(0) && m(3, 2) == T(0)));
+        CHECK(to_mat4_unit(q) == to_mat4(r));
+        CHECK(max_error(to_mat4_unit(q, t), to_mat4(q, t)) <= 4 * gamma<T>(6));
+    }
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    CHECK(std::isnan(to_mat3_unit(quat<T>{nan, 0, 0, 1})(1, 0)));  // x y + w z
+    CHECK(std::isnan(to_mat4_unit(quat<T>{nan, 0, 0, 1})(1, 0)));
+}
+
 TEST_CASE_TEMPLATE("to_quat inverts to_mat3 for every trace, including 64 half-turns", T, ROTA_TEST_SCALARS) {
     rng g(0x5aa);
     for (int i = 0; i < 10000; ++i) {

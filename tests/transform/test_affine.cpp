@@ -103,7 +103,13 @@ TEST_CASE_TEMPLATE("builders: translation, scaling, rotation, trs match GLM", T,
         CHECK(max_error(m, expected) <= 8 * epsilon<T> * 3);
         CHECK(m == translation(t) * to_mat4(q) * scaling(s));  // the products are exact here
         CHECK(trs(t, q, s.x) == trs(t, q, vec3<T>{s.x, s.x, s.x}));
+        // trs_unit: the columns of to_mat3_unit(q) times s, whichever form the build uses
+        CHECK(trs_unit(t, q, s) == trs(t, to_mat3_unit(q), s));
+        CHECK(trs_unit(t, q, s.x) == trs_unit(t, q, vec3<T>{s.x, s.x, s.x}));
+        CHECK(max_error(trs_unit(t, q, s), m) <= 3 * 4 * rota_test::gamma<T>(6));
     }
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    CHECK(std::isnan(trs_unit(vec3<T>{}, quat<T>{nan, 0, 0, 1}, vec3<T>{1, 1, 1})(1, 0)));
 }
 
 TEST_CASE_TEMPLATE("order cautions: T R rotates then translates, R T translates then rotates", T, ROTA_TEST_SCALARS) {

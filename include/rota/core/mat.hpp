@@ -426,23 +426,47 @@ template <class T>
     return detail::determinant(detail::minors(m));
 }
 
-// M^-1 by the Laplace expansion in 2x2 minors. Singular or non-finite input gives all-NaN elements.
-// For transforms whose last row is (0, 0, 0, 1) prefer affine_inverse / rigid_inverse.
+// M^-1 by cofactors from 2x2 minors (GLM's form, in its SSE path's grouping). Singular or
+// non-finite input gives all-NaN elements. For transforms whose last row is (0, 0, 0, 1) prefer
+// affine_inverse / rigid_inverse. In registers where ROTA_SIMD_MAT4_INVERSE (float): the same
+// products and sums in the same order (detail/simd_core.hpp's mat4_inverse), so both give the
+// same bits.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat4<T> inverse(const mat4<T>& a) noexcept {
-    const detail::laplace_minors<T> k = detail::minors(a);
-    const T det = detail::determinant(k);
+#if ROTA_SIMD_MAT4_INVERSE
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            mat4<T> r;
+            detail::simd4::mat4_inverse(&a, &r);
+            return r;
+        }
+    }
+#endif
+    const vec4<T>&c0 = a.col[0], &c1 = a.col[1], &c2 = a.col[2], &c3 = a.col[3];
+    // the four lanes of simd4::minors4<I, J>
+    const auto minors = [&](std::size_t i, std::size_t j) ROTA_KERNEL_LAMBDA {
+        const T m23 = c2[i] * c3[j] - c3[i] * c2[j];
+        return vec4<T>{m23, m23, c1[i] * c3[j] - c3[i] * c1[j], c1[i] * c2[j] - c2[i] * c1[j]};
+    };
+    const vec4<T> f0 = minors(2, 3), f1 = minors(1, 3), f2 = minors(1, 2), f3 = minors(0, 3), f4 = minors(0, 2),
+                  f5 = minors(0, 1);
+    const auto v = [&](std::size_t k) ROTA_KERNEL_LAMBDA { return vec4<T>{c1[k], c0[k], c0[k], c0[k]}; };
+    const vec4<T> v0 = v(0), v1 = v(1), v2 = v(2), v3 = v(3);
+    const auto column = [](const vec4<T>& p, const vec4<T>& q, const vec4<T>& r, const vec4<T>& fp, const vec4<T>& fq,
+                           const vec4<T>& fr, bool even) ROTA_KERNEL_LAMBDA {
+        vec4<T> c;
+        for (std::size_t l = 0; l < 4; ++l) {
+            const T x = (p[l] * fp[l] - q[l] * fq[l]) + r[l] * fr[l];
+            c[l] = ((l % 2 == 0) == even) ? x : -x;
+        }
+        return c;
+    };
+    const vec4<T> a0 = column(v1, v2, v3, f0, f1, f2, true), a1 = column(v0, v2, v3, f0, f3, f4, false);
+    const vec4<T> a2 = column(v0, v1, v3, f1, f3, f5, true), a3 = column(v0, v1, v2, f2, f4, f5, false);
+    const T det = (c0.x * a0.x + c0.y * a1.x) + (c0.z * a2.x + c0.w * a3.x);
     if (det == T(0) || !detail::is_finite(det)) return detail::all_nan<mat4<T>>();
-    const mat4<T> adj = mat4<T>::from_rows(
-        {a(1, 1) * k.c5 - a(1, 2) * k.c4 + a(1, 3) * k.c3, -a(0, 1) * k.c5 + a(0, 2) * k.c4 - a(0, 3) * k.c3,
-         a(3, 1) * k.s5 - a(3, 2) * k.s4 + a(3, 3) * k.s3, -a(2, 1) * k.s5 + a(2, 2) * k.s4 - a(2, 3) * k.s3},
-        {-a(1, 0) * k.c5 + a(1, 2) * k.c2 - a(1, 3) * k.c1, a(0, 0) * k.c5 - a(0, 2) * k.c2 + a(0, 3) * k.c1,
-         -a(3, 0) * k.s5 + a(3, 2) * k.s2 - a(3, 3) * k.s1, a(2, 0) * k.s5 - a(2, 2) * k.s2 + a(2, 3) * k.s1},
-        {a(1, 0) * k.c4 - a(1, 1) * k.c2 + a(1, 3) * k.c0, -a(0, 0) * k.c4 + a(0, 1) * k.c2 - a(0, 3) * k.c0,
-         a(3, 0) * k.s4 - a(3, 1) * k.s2 + a(3, 3) * k.s0, -a(2, 0) * k.s4 + a(2, 1) * k.s2 - a(2, 3) * k.s0},
-        {-a(1, 0) * k.c3 + a(1, 1) * k.c1 - a(1, 2) * k.c0, a(0, 0) * k.c3 - a(0, 1) * k.c1 + a(0, 2) * k.c0,
-         -a(3, 0) * k.s3 + a(3, 1) * k.s1 - a(3, 2) * k.s0, a(2, 0) * k.s3 - a(2, 1) * k.s1 + a(2, 2) * k.s0});
-    return adj * (T(1) / det);  // one division (as GLM): within the bound of docs/accuracy.md
+    const T r = T(1) / det;  // one division (as GLM): within the bound of docs/accuracy.md
+    return {{a0 * r, a1 * r, a2 * r, a3 * r}};
 }
 
 // The upper-left 3x3 block: the linear part L of an affine transform [L t; 0 1].

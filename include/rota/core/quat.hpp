@@ -119,7 +119,7 @@ template <class T>
         return detail::inverse_rare(q);
     }
 #endif
-    const T n2 = dot(q, q);
+    const T n2 = (q.x * q.x + q.y * q.y) + (q.z * q.z + q.w * q.w);  // the register form's order
     if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::divide(conjugate(q), n2);
     return detail::inverse_rare(q);
 }

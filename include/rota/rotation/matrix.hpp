@@ -126,6 +126,23 @@ template <class T>
     return to_mat4(to_mat3(q), translation);
 }
 
+// to_mat4 for a quaternion that is already unit: [to_mat3_unit(q) t; 0 1], without to_mat3's
+// division by |q|^2. Precondition: |q| = 1 (ROTA_ASSERT, as to_mat3_unit); with assertions off,
+// another q gives the lecture's formula evaluated on it, which is not orthonormal. A NaN
+// component gives NaN in the elements that involve it.
+template <class T>
+[[nodiscard]] ROTA_KERNEL mat4<T> to_mat4_unit(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
+    ROTA_ASSERT(detail::unit_or_not_finite(q), "rota::to_mat4_unit: q is not unit");
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        mat4<T> m;
+        detail::simd4::store_rigid(&m, detail::simd4::quat_to_columns_unit(&q), translation);
+        return m;
+    }
+#endif
+    return to_mat4(detail::scaled_rotation_matrix(q, T(2)), translation);
+}
+
 // The unit quaternion of a rotation matrix, with w >= 0 (canonical). Shepperd's method
 // (J. Guidance and Control 1(3), 1978): the largest of 4w^2, 4x^2, 4y^2, 4z^2 is taken from the
 // trace or a diagonal element and the other three components from sums and differences of

@@ -92,6 +92,26 @@ template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> trs(const vec3<T>& t, const quat<T>& r, T s) noexcept {
     return trs(t, to_mat3(r), vec3<T>{s, s, s});
 }
+// trs for a rotation quaternion that is already unit: trs(t, to_mat3_unit(r), s), without
+// to_mat3's division by |r|^2. Precondition: |r| = 1 (ROTA_ASSERT, as to_mat3_unit); with
+// assertions off, another r gives the lecture's formula evaluated on it. A NaN component
+// gives NaN in the elements that involve it.
+template <class T>
+[[nodiscard]] ROTA_KERNEL mat4<T> trs_unit(const vec3<T>& t, const quat<T>& r, const vec3<T>& s) noexcept {
+    ROTA_ASSERT(detail::unit_or_not_finite(r), "rota::trs_unit: r is not unit");
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        mat4<T> m;
+        detail::simd4::store_affine(&m, detail::simd4::quat_to_columns_unit(&r), s, t);
+        return m;
+    }
+#endif
+    return trs(t, detail::scaled_rotation_matrix(r, T(2)), s);
+}
+template <class T>
+[[nodiscard]] ROTA_FUNC mat4<T> trs_unit(const vec3<T>& t, const quat<T>& r, T s) noexcept {
+    return trs_unit(t, r, vec3<T>{s, s, s});
+}
 
 // ---- the lecture's exercises ------------------------------------------------------------------------
 
