@@ -24,6 +24,10 @@ endif()
 
 add_executable(header_check ${rota_header_sources})
 target_link_libraries(header_check PRIVATE ${rota_header_libraries})
+# Consumers may build with -Wfloat-equal: the headers compare floating-point values exactly only
+# through detail::exactly_equal / equal_mask (templates are checked where the tests instantiate them
+# and by package.readme's consumer builds).
+target_compile_options(header_check PRIVATE -Wfloat-equal)
 add_test(NAME headers COMMAND header_check)
 
 # The layering rule (docs/design.md, "Layers"): a header includes only its own layer or lower ones.

@@ -386,7 +386,7 @@ template <class T>
 #endif
     const mat3<T> adj = adjugate(m);
     const T det = dot(m.col[0], vec3<T>{adj.col[0].x, adj.col[1].x, adj.col[2].x});  // row 0 of adj
-    if (det == T(0) || !detail::is_finite(det)) return detail::all_nan<mat3<T>>();
+    if (detail::exactly_equal(det, T(0)) || !detail::is_finite(det)) return detail::all_nan<mat3<T>>();
     const T r = T(1) / det;
     return {{adj.col[0] * r, adj.col[1] * r, adj.col[2] * r}};
 }
@@ -464,7 +464,7 @@ template <class T>
     const vec4<T> a0 = column(v1, v2, v3, f0, f1, f2, true), a1 = column(v0, v2, v3, f0, f3, f4, false);
     const vec4<T> a2 = column(v0, v1, v3, f1, f3, f5, true), a3 = column(v0, v1, v2, f2, f4, f5, false);
     const T det = (c0.x * a0.x + c0.y * a1.x) + (c0.z * a2.x + c0.w * a3.x);
-    if (det == T(0) || !detail::is_finite(det)) return detail::all_nan<mat4<T>>();
+    if (detail::exactly_equal(det, T(0)) || !detail::is_finite(det)) return detail::all_nan<mat4<T>>();
     const T r = T(1) / det;  // one division (as GLM): within the bound of docs/accuracy.md
     return {{a0 * r, a1 * r, a2 * r, a3 * r}};
 }
@@ -552,7 +552,7 @@ template <class T>
     if (!is_finite(r)) return true;
     const mat3<T> g = transpose(r) * r;
     const T c2 = trace(g) / T(3);
-    if (c2 == T(0)) return true;  // the zero matrix: no rotation, a documented input
+    if (detail::exactly_equal(c2, T(0))) return true;  // the zero matrix: no rotation, a documented input
     return c2 > T(0) && determinant(r) > T(0) &&
            approx_equal(g, mat3<T>::diagonal({c2, c2, c2}), T(2) * sqrt_epsilon<T> * c2);
 }

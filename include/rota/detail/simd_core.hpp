@@ -311,7 +311,7 @@ ROTA_KERNEL void store_rigid(void* out, const m3& col, const V3& t) noexcept {
     const f4 r0 = cross(c1, c2), r1 = cross(c2, c0), r2 = cross(c0, c1);
     const f4 p = c0 * r0;
     const float det = (p[0] + p[1]) + p[2];
-    const bool ok = !(det == 0.0f || !is_finite(det));
+    const bool ok = !(exactly_equal(det, 0.0f) || !is_finite(det));
     // The all-NaN result otherwise, selected after the products (not branched): under -ffast-math a
     // product with a NaN operand may be assumed away, a select of the NaN constant may not.
     const f4 inv = splat(1.0f / det), nan4 = splat(nan<float>);
@@ -376,7 +376,7 @@ ROTA_KERNEL void mat4_inverse(const void* m, void* out) noexcept {
     const f4 row0 = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 4, 0, 4),
                                             __builtin_shufflevector(a2, a3, 0, 4, 0, 4), 0, 1, 4, 5);
     const f4 det = pair_sum(c0 * row0);
-    const bool ok = !(det[0] == 0.0f || !is_finite(det[0]));
+    const bool ok = !(exactly_equal(float(det[0]), 0.0f) || !is_finite(det[0]));
     const f4 r = splat(1.0f) / det, nan4 = splat(nan<float>);
     char* po = static_cast<char*>(out);
     store(po, ok ? a0 * r : nan4);

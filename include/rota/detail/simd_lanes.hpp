@@ -94,6 +94,15 @@ struct vequal {
     const vlanes<T, N>& a;
     const vlanes<T, N>& b;
 };
+// a == b lane by lane on raw vector registers: exactly_equal's lane form (an exact comparison is
+// meant), without the -Wfloat-equal warning a consumer may have enabled.
+template <class R>
+ROTA_KERNEL auto equal_mask(const R& a, const R& b) noexcept {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wfloat-equal"
+    return a == b;
+#pragma GCC diagnostic pop
+}
 template <class T, std::size_t N>
 ROTA_KERNEL vequal<T, N> operator==(const vlanes<T, N>& a, const vlanes<T, N>& b) noexcept {
     return {a, b};
@@ -120,7 +129,7 @@ ROTA_KERNEL vlanes<T, N> mul_add(const vlanes<T, N>& a, const vlanes<T, N>& b, c
 template <class T, std::size_t N>
 ROTA_KERNEL vlanes<T, N> snap_where(const vequal<T, N>& replace, const vlanes<T, N>& value,
                                     const vlanes<T, N>& x) noexcept {
-    return vlanes<T, N>(replace.a.v == replace.b.v ? value.v : x.v);
+    return vlanes<T, N>(equal_mask(replace.a.v, replace.b.v) ? value.v : x.v);
 }
 template <class T, std::size_t N>
 ROTA_KERNEL vlanes<T, N> select_less(const vlanes<T, N>& x, const vlanes<T, N>& y, const vlanes<T, N>& a,
@@ -169,7 +178,7 @@ ROTA_KERNEL unsigned lanes_outside(const vlanes<T, N>& x, T lo, T hi) noexcept {
     const R low = lo - R{}, high = hi - R{}, zero = R{}, one = T(1) - R{};
     R clamped = x.v < low ? low : x.v;
     clamped = clamped > high ? high : clamped;
-    const R flags = clamped != x.v ? one : zero;
+    const R flags = equal_mask(clamped, x.v) ? zero : one;
     return exactly_equal(sum_fold<N / 2, N>(flags)[0], T(0)) ? 0u : 1u;
 }
 template <class T, std::size_t N>
@@ -178,7 +187,7 @@ ROTA_KERNEL unsigned lanes_outside_unit_interval(const vlanes<T, N>& t) noexcept
     const R zero = R{}, one = T(1) - R{};
     R clamped = t.v < zero ? zero : t.v;
     clamped = clamped > one ? one : clamped;
-    const R flags = clamped != t.v ? one : zero;
+    const R flags = equal_mask(clamped, t.v) ? zero : one;
     return exactly_equal(sum_fold<N / 2, N>(flags)[0], T(0)) ? 0u : 1u;
 }
 
