@@ -29,7 +29,7 @@ struct mat3 {
 
     vec3<T> col[3]{{T(1), T(0), T(0)}, {T(0), T(1), T(0)}, {T(0), T(0), T(1)}};
 
-    // Element in row r, column c (both < 3).
+    /// Element in row r, column c (both < 3).
     [[nodiscard]] ROTA_FUNC constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return col[c][r]; }
     [[nodiscard]] ROTA_FUNC constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
         return col[c][r];
@@ -119,7 +119,7 @@ template <class U, class M, std::size_t... C>
     return {{rota::cast<U>(a.col[C])...}};
 }
 
-// The all-NaN matrix (vec.hpp's all_nan for vectors and quaternions).
+/// The all-NaN matrix (vec.hpp's all_nan for vectors and quaternions).
 template <class M, enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr M all_nan() noexcept {
     return map_columns(M{}, [](const auto&) { return all_nan<typename M::column_type>(); });
@@ -155,12 +155,12 @@ template <class M, detail::enable_if_matrix<M> = 0>
 }
 
 namespace detail {
-// The products written out component by component, always inline (ROTA_KERNEL): g++ -O2 left the
-// generic column loops above as calls, several per mat4 product (issue 19). Each component is the
-// column sum col[0] v.x + col[1] v.y + ... evaluated left to right, GLM's order, in every form:
-// mat4f goes through one 16-byte register per column where the build has vector extensions
-// (detail/simd_core.hpp), with the same bits.
-// Any other matrix type (mat2): the column sum as a fold, in the same order.
+/// The products written out component by component, always inline (ROTA_KERNEL): g++ -O2 left the
+/// generic column loops above as calls, several per mat4 product (issue 19). Each component is the
+/// column sum col[0] v.x + col[1] v.y + ... evaluated left to right, GLM's order, in every form:
+/// mat4f goes through one 16-byte register per column where the build has vector extensions
+/// (detail/simd_core.hpp), with the same bits.
+/// Any other matrix type (mat2): the column sum as a fold, in the same order.
 template <class M, std::size_t... C>
 [[nodiscard]] ROTA_KERNEL constexpr typename M::column_type times(const M& m, const typename M::column_type& v,
                                                                   std::index_sequence<C...>) noexcept {
@@ -175,7 +175,7 @@ template <class M>
 [[nodiscard]] ROTA_KERNEL constexpr M mat_product(const M& a, const M& b) noexcept {
     return map_columns(b, [&a](const auto& column) { return mat_times(a, column); });
 }
-// The scalar form, also for a matrix just computed in registers (the register form reads memory).
+/// The scalar form, also for a matrix just computed in registers (the register form reads memory).
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr vec3<T> mat_times_scalar(const mat3<T>& m, const vec3<T>& v) noexcept {
     return {(m.col[0].x * v.x + m.col[1].x * v.y) + m.col[2].x * v.z,
@@ -246,13 +246,13 @@ template <class T>
 }
 }  // namespace detail
 
-// Matrix times column vector.
+/// Matrix times column vector.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_KERNEL constexpr typename M::column_type operator*(const M& m,
                                                                       const typename M::column_type& v) noexcept {
     return detail::mat_times(m, v);
 }
-// Matrix product: (a * b) * v == a * (b * v); b is applied first.
+/// Matrix product: (a * b) * v == a * (b * v); b is applied first.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_KERNEL constexpr M operator*(const M& a, const M& b) noexcept {
     return detail::mat_product(a, b);
@@ -270,7 +270,7 @@ template <class M, detail::enable_if_matrix<M> = 0>
 ROTA_FUNC constexpr M& operator*=(M& a, typename M::value_type s) noexcept {
     return a = a * s;
 }
-// a *= b is a = a * b (b applied first, as for GLM).
+/// a *= b is a = a * b (b applied first, as for GLM).
 template <class M, detail::enable_if_matrix<M> = 0>
 ROTA_FUNC constexpr M& operator*=(M& a, const M& b) noexcept {
     return a = a * b;
@@ -286,7 +286,7 @@ template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool operator!=(const M& a, const M& b) noexcept {
     return !(a == b);
 }
-// True when every element differs by at most `tolerance` (false if any is NaN).
+/// True when every element differs by at most `tolerance` (false if any is NaN).
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool approx_equal(const M& a, const M& b, typename M::value_type tolerance) noexcept {
     for (std::size_t c = 0; c < M::dimension; ++c)
@@ -300,13 +300,13 @@ template <class M, detail::enable_if_matrix<M> = 0>
     return true;
 }
 
-// The same matrix with scalar type U: cast<double>(mat3f{...}) is a mat3d.
+/// The same matrix with scalar type U: cast<double>(mat3f{...}) is a mat3d.
 template <class U, class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr typename detail::rebind<M, U>::type cast(const M& a) noexcept {
     return detail::cast_columns<U>(a, detail::indices<M>{});
 }
 
-// Row r as a vector.
+/// Row r as a vector.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr typename M::column_type row(const M& m, std::size_t r) noexcept {
     typename M::column_type result{};
@@ -328,7 +328,7 @@ template <class M, detail::enable_if_matrix<M> = 0>
     return sum;
 }
 
-// sqrt of the sum of squared elements.
+/// sqrt of the sum of squared elements.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC typename M::value_type frobenius_norm(const M& m) noexcept {
     typename M::value_type sum = 0;
@@ -336,11 +336,11 @@ template <class M, detail::enable_if_matrix<M> = 0>
     return std::sqrt(sum);
 }
 
-// (1 - t) M1 + t M2, component-wise. Exactly M1 at t = 0 and M2 at t = 1. Between two rotations
-// the result is NOT a rotation: it shrinks and shears (det = cos^2(a/2) half-way between two
-// rotations a apart, so half-way between R and R followed by any half-turn it is singular). Use
-// slerp on quaternions for rotations and interpolate_affine (interpolate/rigid.hpp) for general
-// transforms.
+/// (1 - t) M1 + t M2, component-wise. Exactly M1 at t = 0 and M2 at t = 1. Between two rotations
+/// the result is NOT a rotation: it shrinks and shears (det = cos^2(a/2) half-way between two
+/// rotations a apart, so half-way between R and R followed by any half-turn it is singular). Use
+/// slerp on quaternions for rotations and interpolate_affine (interpolate/rigid.hpp) for general
+/// transforms.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr M lerp(const M& m1, const M& m2, typename M::value_type t) noexcept {
     using T = typename M::value_type;
@@ -349,30 +349,30 @@ template <class M, detail::enable_if_matrix<M> = 0>
 
 // ---- 3x3 specifics ------------------------------------------------------------------------------------
 
-// det = c0 . (c1 x c2), the scalar triple product of the columns.
+/// det = c0 . (c1 x c2), the scalar triple product of the columns.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T determinant(const mat3<T>& m) noexcept {
     return dot(m.col[0], cross(m.col[1], m.col[2]));
 }
 
-// The cofactor matrix det(M) M^-T, columns c1 x c2, c2 x c0, c0 x c1. Defined for singular M too:
-// it is how normals follow a deformation with Jacobian M (Barr 1984) and the step of polar Newton.
+/// The cofactor matrix det(M) M^-T, columns c1 x c2, c2 x c0, c0 x c1. Defined for singular M too:
+/// it is how normals follow a deformation with Jacobian M (Barr 1984) and the step of polar Newton.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> cofactor(const mat3<T>& m) noexcept {
     return mat3<T>::from_cols(cross(m.col[1], m.col[2]), cross(m.col[2], m.col[0]), cross(m.col[0], m.col[1]));
 }
 
-// The adjugate det(M) M^-1 = transpose(cofactor(M)).
+/// The adjugate det(M) M^-1 = transpose(cofactor(M)).
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat3<T> adjugate(const mat3<T>& m) noexcept {
     return mat3<T>::from_rows(cross(m.col[1], m.col[2]), cross(m.col[2], m.col[0]), cross(m.col[0], m.col[1]));
 }
 
-// M^-1 = adjugate(M) / det(M). A singular matrix (det = 0) or one with non-finite elements gives
-// all-NaN elements, never a mix of huge and infinite values.
-// One division, 1 / det, and nine products (GLM's and Eigen's form; nine divisions cost 3x the
-// whole product, issue 19): each element is rounded once more, within the accuracy bound of
-// docs/accuracy.md. In registers where ROTA_SIMD_MAT3_INVERSE (clang++; config.hpp says why).
+/// M^-1 = adjugate(M) / det(M). A singular matrix (det = 0) or one with non-finite elements gives
+/// all-NaN elements, never a mix of huge and infinite values.
+/// One division, 1 / det, and nine products (GLM's and Eigen's form; nine divisions cost 3x the
+/// whole product, issue 19): each element is rounded once more, within the accuracy bound of
+/// docs/accuracy.md. In registers where ROTA_SIMD_MAT3_INVERSE (clang++; config.hpp says why).
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
 #if ROTA_SIMD_MAT3_INVERSE
@@ -391,7 +391,7 @@ template <class T>
     return {{adj.col[0] * r, adj.col[1] * r, adj.col[2] * r}};
 }
 
-// The outer product a b^T.
+/// The outer product a b^T.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> outer(const vec3<T>& a, const vec3<T>& b) noexcept {
     return mat3<T>::from_cols(a * b.x, a * b.y, a * b.z);
@@ -400,8 +400,8 @@ template <class T>
 // ---- 4x4 specifics ------------------------------------------------------------------------------------
 
 namespace detail {
-// The 2x2 minors of rows 0-1 (s) and rows 2-3 (c) used by the Laplace expansion of a 4x4 matrix
-// (D. Eberly, "The Laplace Expansion Theorem: Computing the Determinants and Inverses of Matrices").
+/// The 2x2 minors of rows 0-1 (s) and rows 2-3 (c) used by the Laplace expansion of a 4x4 matrix
+/// (D. Eberly, "The Laplace Expansion Theorem: Computing the Determinants and Inverses of Matrices").
 template <class T>
 struct laplace_minors {
     T s0, s1, s2, s3, s4, s5, c0, c1, c2, c3, c4, c5;
@@ -426,11 +426,11 @@ template <class T>
     return detail::determinant(detail::minors(m));
 }
 
-// M^-1 by cofactors from 2x2 minors (GLM's form, in its SSE path's grouping). Singular or
-// non-finite input gives all-NaN elements. For transforms whose last row is (0, 0, 0, 1) prefer
-// affine_inverse / rigid_inverse. In registers where ROTA_SIMD_MAT4_INVERSE (float): the same
-// products and sums in the same order (detail/simd_core.hpp's mat4_inverse), so both give the
-// same bits.
+/// M^-1 by cofactors from 2x2 minors (GLM's form, in its SSE path's grouping). Singular or
+/// non-finite input gives all-NaN elements. For transforms whose last row is (0, 0, 0, 1) prefer
+/// affine_inverse / rigid_inverse. In registers where ROTA_SIMD_MAT4_INVERSE (float): the same
+/// products and sums in the same order (detail/simd_core.hpp's mat4_inverse), so both give the
+/// same bits.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat4<T> inverse(const mat4<T>& a) noexcept {
 #if ROTA_SIMD_MAT4_INVERSE
@@ -469,26 +469,26 @@ template <class T>
     return {{a0 * r, a1 * r, a2 * r, a3 * r}};
 }
 
-// The upper-left 3x3 block: the linear part L of an affine transform [L t; 0 1].
+/// The upper-left 3x3 block: the linear part L of an affine transform [L t; 0 1].
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat3<T> linear_part(const mat4<T>& m) noexcept {
     return mat3<T>::from_cols(xyz(m.col[0]), xyz(m.col[1]), xyz(m.col[2]));
 }
-// The last column's x, y, z: the translation t of an affine transform [L t; 0 1].
+/// The last column's x, y, z: the translation t of an affine transform [L t; 0 1].
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> translation_part(const mat4<T>& m) noexcept {
     return xyz(m.col[3]);
 }
 
-// The affine transform with linear part `linear` and translation `translation`.
+/// The affine transform with linear part `linear` and translation `translation`.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat4<T> to_mat4(const mat3<T>& linear, const vec3<T>& translation = {}) noexcept {
     return mat4<T>::from_cols(to_vec4(linear.col[0], T(0)), to_vec4(linear.col[1], T(0)), to_vec4(linear.col[2], T(0)),
                               to_vec4(translation, T(1)));
 }
 
-// M * (p, 1) without the last row: a point moved by an affine transform.
-// Written out and always inline (issue 19), in the same order: ((c0 p.x + c1 p.y) + c2 p.z) + c3.
+/// M * (p, 1) without the last row: a point moved by an affine transform.
+/// Written out and always inline (issue 19), in the same order: ((c0 p.x + c1 p.y) + c2 p.z) + c3.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr vec3<T> transform_point(const mat4<T>& m, const vec3<T>& p) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
@@ -504,7 +504,7 @@ template <class T>
             ((m.col[0].y * p.x + m.col[1].y * p.y) + m.col[2].y * p.z) + m.col[3].y,
             ((m.col[0].z * p.x + m.col[1].z * p.y) + m.col[2].z * p.z) + m.col[3].z};
 }
-// M * (v, 0): a direction, which translation does not move.
+/// M * (v, 0): a direction, which translation does not move.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr vec3<T> transform_vector(const mat4<T>& m, const vec3<T>& v) noexcept {
     return {(m.col[0].x * v.x + m.col[1].x * v.y) + m.col[2].x * v.z,
@@ -512,8 +512,8 @@ template <class T>
             (m.col[0].z * v.x + m.col[1].z * v.y) + m.col[2].z * v.z};
 }
 
-// Inverse of an affine transform [L t; 0 1] as [L^-1, -L^-1 t; 0 1]. The last row of `m` is
-// assumed to be (0, 0, 0, 1) and is not read. Singular L gives all-NaN elements.
+/// Inverse of an affine transform [L t; 0 1] as [L^-1, -L^-1 t; 0 1]. The last row of `m` is
+/// assumed to be (0, 0, 0, 1) and is not read. Singular L gives all-NaN elements.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat4<T> affine_inverse(const mat4<T>& m) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
@@ -529,9 +529,9 @@ template <class T>
     return to_mat4(linear_inverse, -detail::mat_times_scalar(linear_inverse, xyz(m.col[3])));
 }
 
-// True when R^T R = I and det R = 1 within `tolerance` (each element of R^T R - I and det - 1).
-// The default, 128 epsilon, accepts the rounding of any rota-built rotation and rejects anything
-// visibly scaled, sheared or mirrored. A NaN or infinite element gives false.
+/// True when R^T R = I and det R = 1 within `tolerance` (each element of R^T R - I and det - 1).
+/// The default, 128 epsilon, accepts the rounding of any rota-built rotation and rejects anything
+/// visibly scaled, sheared or mirrored. A NaN or infinite element gives false.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool is_rotation(const mat3<T>& r, T tolerance = T(128) * epsilon<T>) noexcept {
     return approx_equal(transpose(r) * r, mat3<T>::identity(), tolerance) &&
@@ -539,14 +539,14 @@ template <class T>
 }
 
 namespace detail {
-// The "rotation matrix" precondition of rota's functions (docs/design.md, bad-input policy): a
-// rotation to 2 sqrt(epsilon), or not finite (which has its own documented result, NaN).
+/// The "rotation matrix" precondition of rota's functions (docs/design.md, bad-input policy): a
+/// rotation to 2 sqrt(epsilon), or not finite (which has its own documented result, NaN).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool rotation_or_not_finite(const mat3<T>& r) noexcept {
     return !is_finite(r) || is_rotation(r, T(2) * sqrt_epsilon<T>);
 }
-// The same for functions that accept any positive multiple c R of a rotation (every formula of
-// theirs is a ratio): R^T R = c^2 I to 2 sqrt(epsilon) relative, and det > 0.
+/// The same for functions that accept any positive multiple c R of a rotation (every formula of
+/// theirs is a ratio): R^T R = c^2 I to 2 sqrt(epsilon) relative, and det > 0.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool scaled_rotation_or_not_finite(const mat3<T>& r) noexcept {
     if (!is_finite(r)) return true;
@@ -558,9 +558,9 @@ template <class T>
 }
 }  // namespace detail
 
-// Inverse of a rigid transform [R t; 0 1] (R a rotation) as [R^T, -R^T t; 0 1]: no division.
-// Precondition: R is a rotation (is_rotation with a tolerance of 2 sqrt(epsilon), checked by
-// ROTA_ASSERT); with assertions off any other R gives [R^T, -R^T t; 0 1] as computed.
+/// Inverse of a rigid transform [R t; 0 1] (R a rotation) as [R^T, -R^T t; 0 1]: no division.
+/// Precondition: R is a rotation (is_rotation with a tolerance of 2 sqrt(epsilon), checked by
+/// ROTA_ASSERT); with assertions off any other R gives [R^T, -R^T t; 0 1] as computed.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> rigid_inverse(const mat4<T>& m) noexcept {
     ROTA_ASSERT(detail::rotation_or_not_finite(linear_part(m)),

@@ -33,11 +33,11 @@ struct quat {
     T x{0}, y{0}, z{0}, w{1};
 
     [[nodiscard]] static ROTA_FUNC constexpr quat identity() noexcept { return {}; }
-    // For code written against GLM's or Eigen's (w, x, y, z) constructors.
+    /// For code written against GLM's or Eigen's (w, x, y, z) constructors.
     [[nodiscard]] static ROTA_FUNC constexpr quat from_wxyz(T w_, T x_, T y_, T z_) noexcept {
         return {x_, y_, z_, w_};
     }
-    // The lecture's vector form q = (s, w).
+    /// The lecture's vector form q = (s, w).
     [[nodiscard]] static ROTA_FUNC constexpr quat from_parts(const vec3<T>& s, T w_) noexcept {
         return {s.x, s.y, s.z, w_};
     }
@@ -51,22 +51,22 @@ template <class T>
 struct is_linear<quat<T>> : std::true_type {};
 }  // namespace detail
 
-// The vector (imaginary) part s = (x, y, z) of q = (s, w).
+/// The vector (imaginary) part s = (x, y, z) of q = (s, w).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> vector_part(const quat<T>& q) noexcept {
     return {q.x, q.y, q.z};
 }
 
-// The pure quaternion (v, 0) that stands for the vector v in q v q* (the lecture's q_v).
+/// The pure quaternion (v, 0) that stands for the vector v in q v q* (the lecture's q_v).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr quat<T> pure_quat(const vec3<T>& v) noexcept {
     return {v.x, v.y, v.z, T(0)};
 }
 
-// Hamilton product (lecture, "Quaternion product"):
-//   q1 q2 = (s1 w2 + s2 w1 + s1 x s2,  w1 w2 - s1 . s2).
-// Always inline; quatf in one 16-byte register with shuffles where the build has vector extensions
-// (detail/simd_core.hpp: the same products summed in the same order, the same bits; issue 19).
+/// Hamilton product (lecture, "Quaternion product"):
+///   q1 q2 = (s1 w2 + s2 w1 + s1 x s2,  w1 w2 - s1 . s2).
+/// Always inline; quatf in one 16-byte register with shuffles where the build has vector extensions
+/// (detail/simd_core.hpp: the same products summed in the same order, the same bits; issue 19).
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
@@ -81,13 +81,13 @@ template <class T>
     return {a.x * b.w + a.w * b.x + a.y * b.z - a.z * b.y, a.y * b.w + a.w * b.y + a.z * b.x - a.x * b.z,
             a.z * b.w + a.w * b.z + a.x * b.y - a.y * b.x, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
 }
-// a *= b is a = a * b (b applied first).
+/// a *= b is a = a * b (b applied first).
 template <class T>
 ROTA_FUNC constexpr quat<T>& operator*=(quat<T>& a, const quat<T>& b) noexcept {
     return a = a * b;
 }
 
-// q* = (-s, w). For a unit quaternion it is the inverse rotation.
+/// q* = (-s, w). For a unit quaternion it is the inverse rotation.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr quat<T> conjugate(const quat<T>& q) noexcept {
     return {-q.x, -q.y, -q.z, q.w};
@@ -100,8 +100,8 @@ template <class T>
 // inverse and gives the zero quaternion (its pseudo-inverse), never NaN; NaN or infinite input
 // gives NaN.
 namespace detail {
-// Zero, |q|^2 out of range, or non-finite: q^-1 = conj(u) / |q| with u = q / |q| found robustly
-// (out of line: the common case inlines).
+/// Zero, |q|^2 out of range, or non-finite: q^-1 = conj(u) / |q| with u = q / |q| found robustly
+/// (out of line: the common case inlines).
 template <class T>
 [[nodiscard]] ROTA_NOINLINE quat<T> inverse_rare(const quat<T>& q) noexcept {
     const quat<T> unit = normalize(q);
@@ -124,8 +124,8 @@ template <class T>
     return detail::inverse_rare(q);
 }
 
-// The representative of q's rotation with w >= 0 (and, when w = 0, with the first non-zero of
-// x, y, z positive), so that equal rotations get equal components. NaN stays NaN.
+/// The representative of q's rotation with w >= 0 (and, when w = 0, with the first non-zero of
+/// x, y, z positive), so that equal rotations get equal components. NaN stays NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr quat<T> canonical(const quat<T>& q) noexcept {
     if (q.w > T(0)) return q;
@@ -137,9 +137,9 @@ template <class T>
     return flip ? quat<T>{-q.x, -q.y, -q.z, T(0)} : quat<T>{q.x, q.y, q.z, T(0)};
 }
 
-// v rotated by the unit quaternion q: q (v, 0) q* in the fast form v + 2w (s x v) + 2 s x (s x v)
-// (lecture, "Relation between quaternion and rotation": ((w^2 - s^2) v + 2 (s . v) s + 2w (s x v))).
-// Precondition: |q| = 1 (checked by ROTA_ASSERT); for any other q use rotate(normalize(q), v).
+/// v rotated by the unit quaternion q: q (v, 0) q* in the fast form v + 2w (s x v) + 2 s x (s x v)
+/// (lecture, "Relation between quaternion and rotation": ((w^2 - s^2) v + 2 (s . v) s + 2w (s x v))).
+/// Precondition: |q| = 1 (checked by ROTA_ASSERT); for any other q use rotate(normalize(q), v).
 template <class T>
 [[nodiscard]] ROTA_KERNEL vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q), "rota::rotate(q, v): q is not a unit quaternion");
@@ -155,16 +155,16 @@ template <class T>
     return v + q.w * t + cross(s, t);
 }
 
-// The rotation angle of q in [0, pi]: 2 atan2(|s|, |w|), accurate for tiny and near-half-turn
-// angles alike (acos(w) is not). q need not be unit; the zero quaternion gives 0.
+/// The rotation angle of q in [0, pi]: 2 atan2(|s|, |w|), accurate for tiny and near-half-turn
+/// angles alike (acos(w) is not). q need not be unit; the zero quaternion gives 0.
 template <class T>
 [[nodiscard]] ROTA_FUNC T angle(const quat<T>& q) noexcept {
     return T(2) * std::atan2(length(vector_part(q)), detail::abs(q.w));
 }
 
-// The rotation axis of q, a unit vector, oriented so that the angle is angle(q) in [0, pi]
-// (the axis of canonical(q)). Without rotation (s = 0) there is no axis: the result is (0, 0, 1),
-// as in GLM.
+/// The rotation axis of q, a unit vector, oriented so that the angle is angle(q) in [0, pi]
+/// (the axis of canonical(q)). Without rotation (s = 0) there is no axis: the result is (0, 0, 1),
+/// as in GLM.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> axis(const quat<T>& q) noexcept {
     const vec3<T> s = vector_part(q.w < T(0) ? -q : q);
@@ -172,10 +172,10 @@ template <class T>
     return n == vec3<T>{} ? vec3<T>{0, 0, 1} : n;
 }
 
-// The angle in [0, pi] of the rotation taking q1 to q2 (the geodesic distance on SO(3)), taking
-// the double cover into account. For unit quaternions 4D-apart by phi, |q1 - q2| = 2 sin(phi/2)
-// and |q1 + q2| = 2 cos(phi/2), and the rotation angle is 2 min(phi, pi - phi):
-// 4 atan2(min(|q1 - q2|, |q1 + q2|), max(...)), accurate at every distance (2 acos|q1 . q2| is not).
+/// The angle in [0, pi] of the rotation taking q1 to q2 (the geodesic distance on SO(3)), taking
+/// the double cover into account. For unit quaternions 4D-apart by phi, |q1 - q2| = 2 sin(phi/2)
+/// and |q1 + q2| = 2 cos(phi/2), and the rotation angle is 2 min(phi, pi - phi):
+/// 4 atan2(min(|q1 - q2|, |q1 + q2|), max(...)), accurate at every distance (2 acos|q1 . q2| is not).
 template <class T>
 [[nodiscard]] ROTA_FUNC T angle_between(const quat<T>& q1, const quat<T>& q2) noexcept {
     const T minus = length(q1 - q2), plus = length(q1 + q2);
@@ -201,8 +201,8 @@ template <class T>
 
 namespace detail {
 
-// ln |q| for finite q, rescaled when |q|^2 is not a normal number; ln 0 = -inf. For |q| near 1 the
-// error is absolute: <= 2.5 u (the rounding of |q|^2) plus the rounding of the logarithm.
+/// ln |q| for finite q, rescaled when |q|^2 is not a normal number; ln 0 = -inf. For |q| near 1 the
+/// error is absolute: <= 2.5 u (the rounding of |q|^2) plus the rounding of the logarithm.
 template <class T>
 [[nodiscard]] ROTA_FUNC T log_norm(const quat<T>& q) noexcept {
     const T n2 = dot(q, q);
@@ -213,11 +213,11 @@ template <class T>
     return std::log(largest) + T(0.5) * std::log(dot(scaled, scaled));
 }
 
-// The vector part of log(u) for a unit quaternion u = (v, w): v / |v| * atan2(|v|, w), the axis
-// times the half angle in [0, pi]. When r = |v| / w is small (w > 0, r^2 < epsilon),
-// atan2(|v|, w) / |v| = (1 - r^2/3 + r^4/5 - ...) / w, whose first dropped term is far below an
-// ulp; that branch also keeps a v whose square underflows. The negative real u = -1 has every
-// pure unit vector times pi as a logarithm: the result is (pi, 0, 0), the choice GLM makes too.
+/// The vector part of log(u) for a unit quaternion u = (v, w): v / |v| * atan2(|v|, w), the axis
+/// times the half angle in [0, pi]. When r = |v| / w is small (w > 0, r^2 < epsilon),
+/// atan2(|v|, w) / |v| = (1 - r^2/3 + r^4/5 - ...) / w, whose first dropped term is far below an
+/// ulp; that branch also keeps a v whose square underflows. The negative real u = -1 has every
+/// pure unit vector times pi as a logarithm: the result is (pi, 0, 0), the choice GLM makes too.
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> log_unit_vector(const quat<T>& u) noexcept {
     const vec3<T> v = vector_part(u);
@@ -228,7 +228,7 @@ template <class T>
     return n * std::atan2(std::sqrt(v2), u.w);
 }
 
-// x * s, except that a zero x stays zero when s is infinite (exp((0, +inf)) is (0, 0, 0, +inf)).
+/// x * s, except that a zero x stays zero when s is infinite (exp((0, +inf)) is (0, 0, 0, +inf)).
 template <class T>
 [[nodiscard]] ROTA_FUNC T scale_keeping_zero(T x, T s) noexcept {
     return detail::exactly_equal(x, T(0)) ? x : x * s;
@@ -236,18 +236,18 @@ template <class T>
 
 }  // namespace detail
 
-// The quaternion exponential e^w (v sin|v| / |v|, cos|v|) of q = (v, w), for any q.
-//   - A zero vector part gives the real e^w: exp((0, 0, 0, 0)) is the identity, exp((0, 0, 0, 1)) is
-//     (0, 0, 0, e). (glm::exp returns the zero quaternion there, and drops e^w for every q.)
-//   - Small |v| uses sin(t)/t = 1 - t^2/6 (scalar.hpp's sinc): no 0/0, no precision loss.
-//   - Accuracy: within (6 + 3|v|) u e^w of the exact value in every component (the |v| term is the
-//     rounding of the angle |v| itself, inherent to the problem: a few ulps for rotation use).
-//   - A finite v whose length overflows (components beyond max / sqrt 3) is taken through its half
-//     length h = |v / 2|: sin|v| = 2 sin h cos h, cos|v| = 1 - 2 sin^2 h (the double-angle
-//     formulas), never NaN.
-//   - w = -inf gives the zero quaternion, w = +inf infinite components (zeros stay zero), a finite w
-//     beyond ln(max T) overflows in the same way; a NaN component or an infinite vector part
-//     gives NaN.
+/// The quaternion exponential e^w (v sin|v| / |v|, cos|v|) of q = (v, w), for any q.
+///   - A zero vector part gives the real e^w: exp((0, 0, 0, 0)) is the identity, exp((0, 0, 0, 1)) is
+///     (0, 0, 0, e). (glm::exp returns the zero quaternion there, and drops e^w for every q.)
+///   - Small |v| uses sin(t)/t = 1 - t^2/6 (scalar.hpp's sinc): no 0/0, no precision loss.
+///   - Accuracy: within (6 + 3|v|) u e^w of the exact value in every component (the |v| term is the
+///     rounding of the angle |v| itself, inherent to the problem: a few ulps for rotation use).
+///   - A finite v whose length overflows (components beyond max / sqrt 3) is taken through its half
+///     length h = |v / 2|: sin|v| = 2 sin h cos h, cos|v| = 1 - 2 sin^2 h (the double-angle
+///     formulas), never NaN.
+///   - w = -inf gives the zero quaternion, w = +inf infinite components (zeros stay zero), a finite w
+///     beyond ln(max T) overflows in the same way; a NaN component or an infinite vector part
+///     gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> exp(const quat<T>& q) noexcept {
     if (detail::is_nan(q.w)) return detail::all_nan<quat<T>>();
@@ -269,17 +269,17 @@ template <class T>
             detail::scale_keeping_zero(c, e)};
 }
 
-// The principal logarithm (v / |v| atan2(|v|, w), ln |q|) of q = (v, w) != 0, for any q (the
-// inverse of exp for |v| < pi). For a unit q it is the pure quaternion (n phi, 0): the rotation's
-// axis n times half its angle, phi in [0, pi] (it is not canonicalised: log(-q) != log(q)).
-//   - Small |v| relative to w uses atan(r)/r = 1 - r^2/3: no 0/0, no precision loss; a positive
-//     real gives (0, 0, 0, ln w).
-//   - A negative real w < 0 (the rotation by 2 pi) has every (n pi, ln|w|) as a logarithm: the
-//     result is (pi, 0, 0, ln|w|), with the x axis, as in GLM.
-//   - The zero quaternion gives (0, 0, 0, -inf) (ln 0 = -inf, so exp(log(0)) = 0); NaN or infinite
-//     components give NaN. (glm::log returns all-infinite components for zero.)
-//   - Accuracy: each vector component within 16 u phi (phi = atan2(|v|, w), the vector part's
-//     length: a relative bound, so tiny angles stay exact), the real part within (3 + 2 |ln|q||) u.
+/// The principal logarithm (v / |v| atan2(|v|, w), ln |q|) of q = (v, w) != 0, for any q (the
+/// inverse of exp for |v| < pi). For a unit q it is the pure quaternion (n phi, 0): the rotation's
+/// axis n times half its angle, phi in [0, pi] (it is not canonicalised: log(-q) != log(q)).
+///   - Small |v| relative to w uses atan(r)/r = 1 - r^2/3: no 0/0, no precision loss; a positive
+///     real gives (0, 0, 0, ln w).
+///   - A negative real w < 0 (the rotation by 2 pi) has every (n pi, ln|w|) as a logarithm: the
+///     result is (pi, 0, 0, ln|w|), with the x axis, as in GLM.
+///   - The zero quaternion gives (0, 0, 0, -inf) (ln 0 = -inf, so exp(log(0)) = 0); NaN or infinite
+///     components give NaN. (glm::log returns all-infinite components for zero.)
+///   - Accuracy: each vector component within 16 u phi (phi = atan2(|v|, w), the vector part's
+///     length: a relative bound, so tiny angles stay exact), the real part within (3 + 2 |ln|q||) u.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> log(const quat<T>& q) noexcept {
     if (!is_finite(q)) return detail::all_nan<quat<T>>();
@@ -287,18 +287,18 @@ template <class T>
     return quat<T>::from_parts(detail::log_unit_vector(normalize(q)), detail::log_norm(q));
 }
 
-// The power q^t = exp(t log(q)) for any q and real t. For a unit q = (n sin(phi), cos(phi)) it is
-// (n sin(t phi), cos(t phi)): the rotation by t times q's angle about q's axis, with phi in
-// [0, pi] taken from q as given, so it does not take the short way for w < 0; use
-// pow(canonical(q), t) for "the fraction t of the rotation q" (or slerp from the identity).
-//   - pow(q, 0) is the identity for every finite q (also q = 0); pow(0, t) is 0 for t > 0 and
-//     (0, 0, 0, +inf) for t < 0; a negative real -a gives a^t (sin(t pi), 0, 0, cos(t pi)), so
-//     pow(-1, 0.5) = i (GLM gives NaN); NaN or infinite q or t gives NaN.
-//   - Small angles keep their precision (glm::pow drops angles below sqrt(epsilon) entirely).
-//   - Accuracy: within (6 + |t| (33 phi + 4 + 3 |ln|q||)) u |q|^t of the exact value in every
-//     component (phi = atan2(|v|, w)): log's error scaled by t, the product's rounding, then exp's.
-//   - |t| so large that t phi overflows (beyond max / pi) leaves the angle undetermined (its ulp
-//     exceeds 2 pi): the result is |q|^t on the identity, (0, 0, 0, |q|^t), never NaN.
+/// The power q^t = exp(t log(q)) for any q and real t. For a unit q = (n sin(phi), cos(phi)) it is
+/// (n sin(t phi), cos(t phi)): the rotation by t times q's angle about q's axis, with phi in
+/// [0, pi] taken from q as given, so it does not take the short way for w < 0; use
+/// pow(canonical(q), t) for "the fraction t of the rotation q" (or slerp from the identity).
+///   - pow(q, 0) is the identity for every finite q (also q = 0); pow(0, t) is 0 for t > 0 and
+///     (0, 0, 0, +inf) for t < 0; a negative real -a gives a^t (sin(t pi), 0, 0, cos(t pi)), so
+///     pow(-1, 0.5) = i (GLM gives NaN); NaN or infinite q or t gives NaN.
+///   - Small angles keep their precision (glm::pow drops angles below sqrt(epsilon) entirely).
+///   - Accuracy: within (6 + |t| (33 phi + 4 + 3 |ln|q||)) u |q|^t of the exact value in every
+///     component (phi = atan2(|v|, w)): log's error scaled by t, the product's rounding, then exp's.
+///   - |t| so large that t phi overflows (beyond max / pi) leaves the angle undetermined (its ulp
+///     exceeds 2 pi): the result is |q|^t on the identity, (0, 0, 0, |q|^t), never NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> pow(const quat<T>& q, T t) noexcept {
     if (!is_finite(q) || !detail::is_finite(t)) return detail::all_nan<quat<T>>();

@@ -22,26 +22,26 @@
 
 namespace rota {
 
-// The active rotation by `angle` about +x (y goes toward z): (sin(angle/2), 0, 0, cos(angle/2)).
-// NaN or infinite angles give NaN.
+/// The active rotation by `angle` about +x (y goes toward z): (sin(angle/2), 0, 0, cos(angle/2)).
+/// NaN or infinite angles give NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> rotation_x(T angle) noexcept {
     return {std::sin(angle / T(2)), T(0), T(0), std::cos(angle / T(2))};
 }
-// The active rotation by `angle` about +y (z goes toward x).
+/// The active rotation by `angle` about +y (z goes toward x).
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> rotation_y(T angle) noexcept {
     return {T(0), std::sin(angle / T(2)), T(0), std::cos(angle / T(2))};
 }
-// The active rotation by `angle` about +z (x goes toward y).
+/// The active rotation by `angle` about +z (x goes toward y).
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> rotation_z(T angle) noexcept {
     return {T(0), T(0), std::sin(angle / T(2)), std::cos(angle / T(2))};
 }
 
 namespace detail {
-// The lecture's matrix of q ("Correspondance quaternion to rotation matrix") with its factor 2
-// replaced by s: 2 for a unit q, 2 / |q|^2 (Shoemake) for any other.
+/// The lecture's matrix of q ("Correspondance quaternion to rotation matrix") with its factor 2
+/// replaced by s: 2 for a unit q, 2 / |q|^2 (Shoemake) for any other.
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat3<T> scaled_rotation_matrix(const quat<T>& q, T s) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
@@ -69,7 +69,7 @@ template <class T>
 // gives the identity; NaN gives NaN.
 // Always inline, with the rare cases out of line: one division, no call (issue 19).
 namespace detail {
-// zero, tiny, huge or non-finite: normalize() handles each (zero stays zero: the identity)
+/// zero, tiny, huge or non-finite: normalize() handles each (zero stays zero: the identity)
 template <class T>
 [[nodiscard]] ROTA_NOINLINE mat3<T> to_mat3_rare(const quat<T>& q) noexcept {
     return scaled_rotation_matrix(normalize(q), T(2));
@@ -77,9 +77,9 @@ template <class T>
 }  // namespace detail
 #if ROTA_SIMD_PACKED4_FLOAT
 namespace detail {
-// The columns of to_mat3(q) in registers, lane 3 = 0 (to_mat4, trs): both cases end in the same
-// registers, so the caller has one store path (two stores merged through general registers cost
-// 2x in g++).
+/// The columns of to_mat3(q) in registers, lane 3 = 0 (to_mat4, trs): both cases end in the same
+/// registers, so the caller has one store path (two stores merged through general registers cost
+/// 2x in g++).
 [[nodiscard]] ROTA_KERNEL simd4::m3 rotation_columns(const quat<float>& q) noexcept {
     simd4::m3 c;
     if (simd4::quat_to_columns(&q, min_normal<float>, max_finite<float>, c)) return c;
@@ -103,17 +103,17 @@ template <class T>
     return detail::to_mat3_rare(q);
 }
 
-// to_mat3 for a quaternion that is already unit: the lecture's matrix with the factor 2 as it
-// stands, without to_mat3's division by |q|^2. Precondition: |q| = 1 (ROTA_ASSERT, within
-// 2 sqrt(epsilon)); with assertions off, another q gives the lecture's formula evaluated on it,
-// which is not orthonormal (its error grows like | |q|^2 - 1 |). NaN gives NaN.
+/// to_mat3 for a quaternion that is already unit: the lecture's matrix with the factor 2 as it
+/// stands, without to_mat3's division by |q|^2. Precondition: |q| = 1 (ROTA_ASSERT, within
+/// 2 sqrt(epsilon)); with assertions off, another q gives the lecture's formula evaluated on it,
+/// which is not orthonormal (its error grows like | |q|^2 - 1 |). NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat3<T> to_mat3_unit(const quat<T>& q) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q), "rota::to_mat3_unit: q is not unit");
     return detail::scaled_rotation_matrix(q, T(2));
 }
 
-// The rigid transform that rotates by q, then translates by t: [R(q) t; 0 1].
+/// The rigid transform that rotates by q, then translates by t: [R(q) t; 0 1].
 template <class T>
 [[nodiscard]] ROTA_KERNEL mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
@@ -126,10 +126,10 @@ template <class T>
     return to_mat4(to_mat3(q), translation);
 }
 
-// to_mat4 for a quaternion that is already unit: [to_mat3_unit(q) t; 0 1], without to_mat3's
-// division by |q|^2. Precondition: |q| = 1 (ROTA_ASSERT, as to_mat3_unit); with assertions off,
-// another q gives the lecture's formula evaluated on it, which is not orthonormal. A NaN
-// component gives NaN in the elements that involve it.
+/// to_mat4 for a quaternion that is already unit: [to_mat3_unit(q) t; 0 1], without to_mat3's
+/// division by |q|^2. Precondition: |q| = 1 (ROTA_ASSERT, as to_mat3_unit); with assertions off,
+/// another q gives the lecture's formula evaluated on it, which is not orthonormal. A NaN
+/// component gives NaN in the elements that involve it.
 template <class T>
 [[nodiscard]] ROTA_KERNEL mat4<T> to_mat4_unit(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(q), "rota::to_mat4_unit: q is not unit");
@@ -210,12 +210,12 @@ template <class T>
     return detail::to_quat_rare(m);
 }
 
-// The angle in [0, pi] of the rotation taking R1 to R2 (geodesic distance on SO(3)):
-// for M = R1^T R2, atan2(|v|, trace M - 1) with v = (M21 - M12, M02 - M20, M10 - M01), since
-// |v| = 2 sin(theta) and trace - 1 = 2 cos(theta): accurate at every angle, unlike acos (the error
-// is a few epsilon, absolute, relative at small angles). Symmetric in R1, R2. R1 and R2 should be
-// rotations; for drifted ones the result is the angle of the nearby rotation M's antisymmetric
-// and trace parts describe. NaN gives NaN.
+/// The angle in [0, pi] of the rotation taking R1 to R2 (geodesic distance on SO(3)):
+/// for M = R1^T R2, atan2(|v|, trace M - 1) with v = (M21 - M12, M02 - M20, M10 - M01), since
+/// |v| = 2 sin(theta) and trace - 1 = 2 cos(theta): accurate at every angle, unlike acos (the error
+/// is a few epsilon, absolute, relative at small angles). Symmetric in R1, R2. R1 and R2 should be
+/// rotations; for drifted ones the result is the angle of the nearby rotation M's antisymmetric
+/// and trace parts describe. NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_FUNC T angle_between(const mat3<T>& r1, const mat3<T>& r2) noexcept {
     ROTA_ASSERT(detail::rotation_or_not_finite(r1) && detail::rotation_or_not_finite(r2),

@@ -54,25 +54,25 @@ namespace rota {
 
 // ---- builders ------------------------------------------------------------------------------------
 
-// [I t; 0 1]: moves every point by t (directions are unchanged).
+/// [I t; 0 1]: moves every point by t (directions are unchanged).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> translation(const vec3<T>& t) noexcept {
     return to_mat4(mat3<T>::identity(), t);
 }
 
-// [diag(s) 0; 0 1]: scales x, y, z by s.x, s.y, s.z about the origin (negative factors mirror).
+/// [diag(s) 0; 0 1]: scales x, y, z by s.x, s.y, s.z about the origin (negative factors mirror).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> scaling(const vec3<T>& s) noexcept {
     return to_mat4(mat3<T>::diagonal(s));
 }
-// Uniform scaling by s.
+/// Uniform scaling by s.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> scaling(T s) noexcept {
     return scaling(vec3<T>{s, s, s});
 }
 
-// T * R * S = translation(t) * to_mat4(r) * scaling(s): scale first, then rotate, then translate
-// (the usual "TRS" of scene graphs, glTF and Unity). Built directly: [R diag(s) t; 0 1].
+/// T * R * S = translation(t) * to_mat4(r) * scaling(s): scale first, then rotate, then translate
+/// (the usual "TRS" of scene graphs, glTF and Unity). Built directly: [R diag(s) t; 0 1].
 template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat4<T> trs(const vec3<T>& t, const mat3<T>& r, const vec3<T>& s) noexcept {
     return to_mat4(mat3<T>::from_cols(r.col[0] * s.x, r.col[1] * s.y, r.col[2] * s.z), t);
@@ -92,10 +92,10 @@ template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> trs(const vec3<T>& t, const quat<T>& r, T s) noexcept {
     return trs(t, to_mat3(r), vec3<T>{s, s, s});
 }
-// trs for a rotation quaternion that is already unit: trs(t, to_mat3_unit(r), s), without
-// to_mat3's division by |r|^2. Precondition: |r| = 1 (ROTA_ASSERT, as to_mat3_unit); with
-// assertions off, another r gives the lecture's formula evaluated on it. A NaN component
-// gives NaN in the elements that involve it.
+/// trs for a rotation quaternion that is already unit: trs(t, to_mat3_unit(r), s), without
+/// to_mat3's division by |r|^2. Precondition: |r| = 1 (ROTA_ASSERT, as to_mat3_unit); with
+/// assertions off, another r gives the lecture's formula evaluated on it. A NaN component
+/// gives NaN in the elements that involve it.
 template <class T>
 [[nodiscard]] ROTA_KERNEL mat4<T> trs_unit(const vec3<T>& t, const quat<T>& r, const vec3<T>& s) noexcept {
     ROTA_ASSERT(detail::unit_or_not_finite(r), "rota::trs_unit: r is not unit");
@@ -115,11 +115,11 @@ template <class T>
 
 // ---- the lecture's exercises ------------------------------------------------------------------------
 
-// (T R S)^-1 = S^-1 R^T T(-t) = [diag(1/s) R^T, -diag(1/s) R^T t; 0 1] in closed form (the
-// lecture's exercise: "express M^-1 with respect to s, R and t"), with the same arguments as trs.
-// R must be a rotation (not checked). A zero, non-finite or subnormal (1/s overflows) scale factor
-// makes the transform not invertible: the linear part and the translation are then all NaN and
-// the last row stays (0, 0, 0, 1), as affine_inverse (mat.hpp) does for any singular affine map.
+/// (T R S)^-1 = S^-1 R^T T(-t) = [diag(1/s) R^T, -diag(1/s) R^T t; 0 1] in closed form (the
+/// lecture's exercise: "express M^-1 with respect to s, R and t"), with the same arguments as trs.
+/// R must be a rotation (not checked). A zero, non-finite or subnormal (1/s overflows) scale factor
+/// makes the transform not invertible: the linear part and the translation are then all NaN and
+/// the last row stays (0, 0, 0, 1), as affine_inverse (mat.hpp) does for any singular affine map.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> trs_inverse(const vec3<T>& t, const mat3<T>& r, const vec3<T>& s) noexcept {
     ROTA_ASSERT(detail::rotation_or_not_finite(r), "rota::trs_inverse: r is not a rotation");
@@ -137,10 +137,10 @@ template <class T>
     return trs_inverse(t, to_mat3(r), s);
 }
 
-// T(p0) R T(-p0) = [R, p0 - R p0; 0 1]: the rotation R about the point p0 instead of the origin
-// (the lecture's exercise: "a rotation R applied around an arbitrary position p0"). p0 is fixed,
-// every other point turns around it. About a point set's barycenter (the lecture's mesh exercise):
-// rotation_about(r, barycenter(points, n)).
+/// T(p0) R T(-p0) = [R, p0 - R p0; 0 1]: the rotation R about the point p0 instead of the origin
+/// (the lecture's exercise: "a rotation R applied around an arbitrary position p0"). p0 is fixed,
+/// every other point turns around it. About a point set's barycenter (the lecture's mesh exercise):
+/// rotation_about(r, barycenter(points, n)).
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> rotation_about(const mat3<T>& r, const vec3<T>& p0) noexcept {
     return to_mat4(r, p0 - r * p0);
@@ -150,12 +150,12 @@ template <class T>
     return rotation_about(to_mat3(q), p0);
 }
 
-// The normal, after the affine transform m, of a surface whose normal was n: normalize(cof(L) n)
-// with L = linear_part(m) (cof L = det(L) L^-T, columns l1 x l2, l2 x l0, l0 x l1: the transpose
-// of the inverse without the division, so it holds for a singular L of rank 2 too, and it flips
-// with the orientation where det L < 0, as the surface's winding does). A zero n, or one that L
-// collapses, gives the zero vector; NaN gives NaN. (GLM users write normalize(transpose(inverse(
-// mat3(m))) * n), which differs by the sign of det L and fails for singular L.)
+/// The normal, after the affine transform m, of a surface whose normal was n: normalize(cof(L) n)
+/// with L = linear_part(m) (cof L = det(L) L^-T, columns l1 x l2, l2 x l0, l0 x l1: the transpose
+/// of the inverse without the division, so it holds for a singular L of rank 2 too, and it flips
+/// with the orientation where det L < 0, as the surface's winding does). A zero n, or one that L
+/// collapses, gives the zero vector; NaN gives NaN. (GLM users write normalize(transpose(inverse(
+/// mat3(m))) * n), which differs by the sign of det L and fails for singular L.)
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> transform_normal(const mat3<T>& linear, const vec3<T>& n) noexcept {
     return normalize(cofactor(linear) * n);
@@ -165,8 +165,8 @@ template <class T>
     return transform_normal(linear_part(m), n);
 }
 
-// The barycenter (1/n) sum p_i of n points; n = 0 gives the zero vector. Summed relative to the
-// first point, so a cloud far from the origin keeps the precision of its spread, not of its offset.
+/// The barycenter (1/n) sum p_i of n points; n = 0 gives the zero vector. Summed relative to the
+/// first point, so a cloud far from the origin keeps the precision of its spread, not of its offset.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr vec3<T> barycenter(const vec3<T>* points, std::size_t n) noexcept {
     if (n == 0) return {};
@@ -176,8 +176,8 @@ template <class T>
     return origin + sum / static_cast<T>(n);
 }
 
-// out[i] = transform_point(m, in[i]) for i < n; `out` may be `in` (in place), other overlaps are
-// not allowed.
+/// out[i] = transform_point(m, in[i]) for i < n; `out` may be `in` (in place), other overlaps are
+/// not allowed.
 template <class T>
 ROTA_FUNC constexpr void transform_points(const mat4<T>& m, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
     for (std::size_t i = 0; i < n; ++i) out[i] = transform_point(m, in[i]);
@@ -185,9 +185,9 @@ ROTA_FUNC constexpr void transform_points(const mat4<T>& m, const vec3<T>* in, v
 
 // ---- decomposition (Shoemake and Duff) ---------------------------------------------------------------
 
-// M = T(translation) * (sign I) * R(rotation) * R(stretch_rotation) * diag(scale) * R(stretch_rotation)^T
-// (see the header comment). rotation and stretch_rotation are unit quaternions with w >= 0, scale
-// is >= 0, sign is +-1. valid = false (and every other field NaN) when the input was refused.
+/// M = T(translation) * (sign I) * R(rotation) * R(stretch_rotation) * diag(scale) * R(stretch_rotation)^T
+/// (see the header comment). rotation and stretch_rotation are unit quaternions with w >= 0, scale
+/// is >= 0, sign is +-1. valid = false (and every other field NaN) when the input was refused.
 template <class T>
 struct affine_parts {
     vec3<T> translation{};
@@ -205,9 +205,9 @@ template <class T>
     return {all_nan<vec3<T>>(), all_nan<quat<T>>(), all_nan<quat<T>>(), all_nan<vec3<T>>(), nan<T>, false};
 }
 
-// Shoemake's snuggle: among the signed permutations P (det +1) of the principal axes, the one that
-// makes V P the smallest rotation (largest trace); V' = V P, k' = P^T k. Column j of V P is
-// s_j v_{pi(j)}, so trace(V P) = sum_j s_j V(j, pi(j)).
+/// Shoemake's snuggle: among the signed permutations P (det +1) of the principal axes, the one that
+/// makes V P the smallest rotation (largest trace); V' = V P, k' = P^T k. Column j of V P is
+/// s_j v_{pi(j)}, so trace(V P) = sum_j s_j V(j, pi(j)).
 template <class T>
 ROTA_FUNC void snuggle_axes(mat3<T>& v, vec3<T>& k) noexcept {
     constexpr std::size_t perms[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
@@ -244,8 +244,8 @@ ROTA_FUNC void snuggle_axes(mat3<T>& v, vec3<T>& k) noexcept {
     }
 }
 
-// For equal factors k_i = k_j the stretch is the same for any rotation of columns i, j of V in
-// their plane: take the one that maximises trace(V), i.e. the smallest rotation.
+/// For equal factors k_i = k_j the stretch is the same for any rotation of columns i, j of V in
+/// their plane: take the one that maximises trace(V), i.e. the smallest rotation.
 template <class T>
 ROTA_FUNC void snuggle_plane(mat3<T>& v, std::size_t i, std::size_t j) noexcept {
     const T a = v(i, i) + v(j, j), b = v(i, j) - v(j, i);
@@ -259,13 +259,13 @@ ROTA_FUNC void snuggle_plane(mat3<T>& v, std::size_t i, std::size_t j) noexcept 
 
 }  // namespace detail
 
-// The Shoemake-Duff factors of an affine matrix (see the header comment and affine_parts).
-// Accepted input: a last row (0, 0, 0, w) with w finite and non-zero (w != 1 means the affine map
-// M / w, as in GLM; subnormal w included). Refused (valid = false, every other field NaN): a
-// projective last row (any of m(3, 0..2) non-zero), w = 0, NaN or infinite elements, and an M / w
-// whose elements or scale factors (singular values, up to 3 max|l_ij|) overflow. Every accepted
-// input gives finite parts. Singular linear parts are fine:
-// a zero scale factor gives scale 0 along that axis (GLM's decompose returns false there).
+/// The Shoemake-Duff factors of an affine matrix (see the header comment and affine_parts).
+/// Accepted input: a last row (0, 0, 0, w) with w finite and non-zero (w != 1 means the affine map
+/// M / w, as in GLM; subnormal w included). Refused (valid = false, every other field NaN): a
+/// projective last row (any of m(3, 0..2) non-zero), w = 0, NaN or infinite elements, and an M / w
+/// whose elements or scale factors (singular values, up to 3 max|l_ij|) overflow. Every accepted
+/// input gives finite parts. Singular linear parts are fine:
+/// a zero scale factor gives scale 0 along that axis (GLM's decompose returns false there).
 template <class T>
 [[nodiscard]] ROTA_FUNC affine_parts<T> decompose_affine(const mat4<T>& m) noexcept {
     const T w = m(3, 3);
@@ -309,13 +309,13 @@ template <class T>
     return parts;
 }
 
-// The matrix of the parts: T(translation) * (sign I) * R(rotation) * U diag(scale) U^T with
-// U = R(stretch_rotation), last row (0, 0, 0, 1). compose_affine(decompose_affine(M)) = M / w with
-// the translation exact (M / w rounded once) and the linear part L within 128 u |L|_F: the SVD's
-// backward error (24 u), the snuggling of near-equal factors (16 u), and the rotations' quaternion
-// round trips (to_quat and to_mat3, 8 u per element each: 28 u in the Frobenius norm), which enter
-// R once and S twice, plus the products (tests/verify measures it: docs/accuracy.md). Invalid parts
-// give all-NaN elements.
+/// The matrix of the parts: T(translation) * (sign I) * R(rotation) * U diag(scale) U^T with
+/// U = R(stretch_rotation), last row (0, 0, 0, 1). compose_affine(decompose_affine(M)) = M / w with
+/// the translation exact (M / w rounded once) and the linear part L within 128 u |L|_F: the SVD's
+/// backward error (24 u), the snuggling of near-equal factors (16 u), and the rotations' quaternion
+/// round trips (to_quat and to_mat3, 8 u per element each: 28 u in the Frobenius norm), which enter
+/// R once and S twice, plus the products (tests/verify measures it: docs/accuracy.md). Invalid parts
+/// give all-NaN elements.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> compose_affine(const affine_parts<T>& parts) noexcept {
     if (!parts.valid) return detail::all_nan<mat4<T>>();
