@@ -20,60 +20,83 @@
 
 namespace rota {
 
+/// A 3x3 matrix of float, double or long double, stored as three columns; the identity by default.
 template <class T>
 struct mat3 {
     static_assert(std::is_floating_point_v<T>, "rota::mat3<T>: T must be float, double or long double");
+    /// The scalar type T.
     using value_type = T;
+    /// The type of a column (and of a row), vec3<T>.
     using column_type = vec3<T>;
+    /// The number of rows and of columns, 3.
     static constexpr std::size_t dimension = 3;
 
+    /// The columns: col[c] is column c, col[c][r] the element in row r (the identity by default).
     vec3<T> col[3]{{T(1), T(0), T(0)}, {T(0), T(1), T(0)}, {T(0), T(0), T(1)}};
 
     /// Element in row r, column c (both < 3).
     [[nodiscard]] ROTA_FUNC constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return col[c][r]; }
+    /// \copydoc operator()(std::size_t, std::size_t)
     [[nodiscard]] ROTA_FUNC constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
         return col[c][r];
     }
 
+    /// The identity matrix (the same as mat3{}).
     [[nodiscard]] static ROTA_FUNC constexpr mat3 identity() noexcept { return {}; }
+    /// The matrix with all elements 0.
     [[nodiscard]] static ROTA_FUNC constexpr mat3 zero() noexcept { return diagonal({}); }
+    /// The diagonal matrix with d.x, d.y, d.z on the diagonal and 0 elsewhere.
     [[nodiscard]] static ROTA_FUNC constexpr mat3 diagonal(const vec3<T>& d) noexcept {
         return {{{d.x, T(0), T(0)}, {T(0), d.y, T(0)}, {T(0), T(0), d.z}}};
     }
+    /// The matrix with columns c0, c1, c2.
     [[nodiscard]] static ROTA_FUNC constexpr mat3 from_cols(const vec3<T>& c0, const vec3<T>& c1,
                                                             const vec3<T>& c2) noexcept {
         return {{c0, c1, c2}};
     }
+    /// The matrix with rows r0, r1, r2 (as written on paper).
     [[nodiscard]] static ROTA_FUNC constexpr mat3 from_rows(const vec3<T>& r0, const vec3<T>& r1,
                                                             const vec3<T>& r2) noexcept {
         return {{{r0.x, r1.x, r2.x}, {r0.y, r1.y, r2.y}, {r0.z, r1.z, r2.z}}};
     }
 };
 
+/// A 4x4 matrix of float, double or long double, stored as four columns; the identity by default.
 template <class T>
 struct mat4 {
     static_assert(std::is_floating_point_v<T>, "rota::mat4<T>: T must be float, double or long double");
+    /// The scalar type T.
     using value_type = T;
+    /// The type of a column (and of a row), vec4<T>.
     using column_type = vec4<T>;
+    /// The number of rows and of columns, 4.
     static constexpr std::size_t dimension = 4;
 
+    /// The columns: col[c] is column c, col[c][r] the element in row r (the identity by default).
     vec4<T> col[4]{
         {T(1), T(0), T(0), T(0)}, {T(0), T(1), T(0), T(0)}, {T(0), T(0), T(1), T(0)}, {T(0), T(0), T(0), T(1)}};
 
+    /// Element in row r, column c (both < 4).
     [[nodiscard]] ROTA_FUNC constexpr T& operator()(std::size_t r, std::size_t c) noexcept { return col[c][r]; }
+    /// \copydoc operator()(std::size_t, std::size_t)
     [[nodiscard]] ROTA_FUNC constexpr const T& operator()(std::size_t r, std::size_t c) const noexcept {
         return col[c][r];
     }
 
+    /// The identity matrix (the same as mat4{}).
     [[nodiscard]] static ROTA_FUNC constexpr mat4 identity() noexcept { return {}; }
+    /// The matrix with all elements 0.
     [[nodiscard]] static ROTA_FUNC constexpr mat4 zero() noexcept { return diagonal({}); }
+    /// The diagonal matrix with d.x, d.y, d.z, d.w on the diagonal and 0 elsewhere.
     [[nodiscard]] static ROTA_FUNC constexpr mat4 diagonal(const vec4<T>& d) noexcept {
         return {{{d.x, T(0), T(0), T(0)}, {T(0), d.y, T(0), T(0)}, {T(0), T(0), d.z, T(0)}, {T(0), T(0), T(0), d.w}}};
     }
+    /// The matrix with columns c0, c1, c2, c3.
     [[nodiscard]] static ROTA_FUNC constexpr mat4 from_cols(const vec4<T>& c0, const vec4<T>& c1, const vec4<T>& c2,
                                                             const vec4<T>& c3) noexcept {
         return {{c0, c1, c2, c3}};
     }
+    /// The matrix with rows r0, r1, r2, r3 (as written on paper).
     [[nodiscard]] static ROTA_FUNC constexpr mat4 from_rows(const vec4<T>& r0, const vec4<T>& r1, const vec4<T>& r2,
                                                             const vec4<T>& r3) noexcept {
         return {
@@ -81,10 +104,15 @@ struct mat4 {
     }
 };
 
+/// \name Matrix aliases
+///@{
+
+/// mat3 and mat4 of float (f) and double (d).
 using mat3f = mat3<float>;
 using mat3d = mat3<double>;
 using mat4f = mat4<float>;
 using mat4d = mat4<double>;
+///@}
 
 namespace detail {
 
@@ -129,6 +157,11 @@ template <class M, enable_if_matrix<M> = 0>
 
 // ---- matrix algebra (mat3 and mat4) --------------------------------------------------------------
 
+/// \name Matrix-space arithmetic
+///@{
+
+/// Element-wise sum, difference, negation, product with a scalar and division by a scalar (s = 0 gives
+/// infinite or NaN elements), for mat3 and mat4.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr M operator+(const M& a, const M& b) noexcept {
     return detail::zip_columns(a, b, [](const auto& p, const auto& q) { return p + q; });
@@ -153,6 +186,7 @@ template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr M operator/(const M& a, typename M::value_type s) noexcept {
     return detail::map_columns(a, [s](const auto& p) { return p / s; });
 }
+///@}
 
 namespace detail {
 /// The products written out component by component, always inline (ROTA_KERNEL): g++ -O2 left the
@@ -258,6 +292,10 @@ template <class M, detail::enable_if_matrix<M> = 0>
     return detail::mat_product(a, b);
 }
 
+/// \name Compound assignment (element-wise)
+///@{
+
+/// a = a + b, a = a - b, a = a * s; returns a.
 template <class M, detail::enable_if_matrix<M> = 0>
 ROTA_FUNC constexpr M& operator+=(M& a, const M& b) noexcept {
     return a = a + b;
@@ -270,12 +308,18 @@ template <class M, detail::enable_if_matrix<M> = 0>
 ROTA_FUNC constexpr M& operator*=(M& a, typename M::value_type s) noexcept {
     return a = a * s;
 }
+///@}
 /// a *= b is a = a * b (b applied first, as for GLM).
 template <class M, detail::enable_if_matrix<M> = 0>
 ROTA_FUNC constexpr M& operator*=(M& a, const M& b) noexcept {
     return a = a * b;
 }
 
+/// \name Exact comparison
+///@{
+
+/// Exact element-wise equality and its negation (NaN is unequal to everything). For a tolerance, see
+/// approx_equal.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool operator==(const M& a, const M& b) noexcept {
     for (std::size_t c = 0; c < M::dimension; ++c)
@@ -286,6 +330,7 @@ template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool operator!=(const M& a, const M& b) noexcept {
     return !(a == b);
 }
+///@}
 /// True when every element differs by at most `tolerance` (false if any is NaN).
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool approx_equal(const M& a, const M& b, typename M::value_type tolerance) noexcept {
@@ -293,6 +338,7 @@ template <class M, detail::enable_if_matrix<M> = 0>
         if (!approx_equal(a.col[c], b.col[c], tolerance)) return false;
     return true;
 }
+/// True when no element is NaN or infinite.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr bool is_finite(const M& a) noexcept {
     for (std::size_t c = 0; c < M::dimension; ++c)
@@ -314,6 +360,7 @@ template <class M, detail::enable_if_matrix<M> = 0>
     return result;
 }
 
+/// M^T: row r of M becomes column r.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr M transpose(const M& m) noexcept {
     M result{};
@@ -321,6 +368,7 @@ template <class M, detail::enable_if_matrix<M> = 0>
     return result;
 }
 
+/// The sum of the diagonal elements.
 template <class M, detail::enable_if_matrix<M> = 0>
 [[nodiscard]] ROTA_FUNC constexpr typename M::value_type trace(const M& m) noexcept {
     typename M::value_type sum = m(0, 0);
@@ -421,6 +469,7 @@ template <class T>
 }
 }  // namespace detail
 
+/// det(M) by Laplace expansion in the 2x2 minors of rows 0-1 and rows 2-3.
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr T determinant(const mat4<T>& m) noexcept {
     return detail::determinant(detail::minors(m));
