@@ -24,14 +24,24 @@
 
 namespace rota {
 
+/// A quaternion q = (s, w) with vector part s = (x, y, z) and scalar part w, of float, double or
+/// long double; the identity (0, 0, 0, 1) by default. Stored x, y, z, w (GLM's and Eigen's order).
 template <class T>
 struct quat {
     static_assert(std::is_floating_point_v<T>, "rota::quat<T>: T must be float, double or long double");
+    /// The scalar type T.
     using value_type = T;
+    /// The number of components, 4.
     static constexpr std::size_t dimension = 4;
 
-    T x{0}, y{0}, z{0}, w{1};
+    /// \name Components
+    ///@{
 
+    /// The vector part x, y, z (0 by default) and the scalar part w (1 by default).
+    T x{0}, y{0}, z{0}, w{1};
+    ///@}
+
+    /// The identity quaternion (0, 0, 0, 1), the same as quat{}.
     [[nodiscard]] static ROTA_FUNC constexpr quat identity() noexcept { return {}; }
     /// For code written against GLM's or Eigen's (w, x, y, z) constructors.
     [[nodiscard]] static ROTA_FUNC constexpr quat from_wxyz(T w_, T x_, T y_, T z_) noexcept {
@@ -43,8 +53,13 @@ struct quat {
     }
 };
 
+/// \name Quaternion aliases
+///@{
+
+/// quat of float (f) and double (d).
 using quatf = quat<float>;
 using quatd = quat<double>;
+///@}
 
 namespace detail {
 template <class T>
@@ -96,9 +111,6 @@ template <class T>
 // |q| = sqrt(q q*) is length(q), |q|^2 is length_squared(q), and q / |q| is normalize(q) (vec.hpp:
 // the zero quaternion gives the zero quaternion, tiny and huge ones are rescaled, NaN gives NaN).
 
-// q^-1 = q* / |q|^2, so q q^-1 = 1 for any non-zero q (unit or not). The zero quaternion has no
-// inverse and gives the zero quaternion (its pseudo-inverse), never NaN; NaN or infinite input
-// gives NaN.
 namespace detail {
 /// Zero, |q|^2 out of range, or non-finite: q^-1 = conj(u) / |q| with u = q / |q| found robustly
 /// (out of line: the common case inlines).
@@ -110,6 +122,10 @@ template <class T>
 }
 }  // namespace detail
 
+/// q^-1 = q* / |q|^2, so q q^-1 = 1 for any non-zero q (unit or not). The zero quaternion has no
+/// inverse and gives the zero quaternion (its pseudo-inverse), never NaN; NaN or infinite input
+/// gives NaN. Tiny or huge q (|q|^2 below the smallest normal or above the largest finite value) goes
+/// through u = q / |q| found robustly, q^-1 = conj(u) / |q|, without forming |q|^2.
 template <class T>
 [[nodiscard]] ROTA_KERNEL quat<T> inverse(const quat<T>& q) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
