@@ -63,11 +63,7 @@ template <class T>
 }
 }  // namespace detail
 
-// The rotation matrix of q (lecture, "Correspondance quaternion to rotation matrix"), with the
-// factor 2 replaced by 2 / |q|^2 (Shoemake) so that any non-zero q gives the rotation of q / |q|
-// and the result is orthonormal even when q has drifted off the unit sphere. The zero quaternion
-// gives the identity; NaN gives NaN.
-// Always inline, with the rare cases out of line: one division, no call (issue 19).
+// to_mat3 is always inline, with the rare cases out of line: one division, no call (issue 19).
 namespace detail {
 /// zero, tiny, huge or non-finite: normalize() handles each (zero stays zero: the identity)
 template <class T>
@@ -89,6 +85,11 @@ namespace detail {
 }  // namespace detail
 #endif
 
+/// The rotation matrix of q (docs/lecture.md, "Correspondance quaternion to rotation matrix"), with
+/// the factor 2 replaced by 2 / |q|^2 (Shoemake) so that any non-zero q gives the rotation of q / |q|
+/// and the result is orthonormal even when q has drifted off the unit sphere. The zero quaternion
+/// gives the identity; NaN gives NaN. Tiny or huge q (|q|^2 below the smallest normal or above the
+/// largest finite value) is normalized first.
 template <class T>
 [[nodiscard]] ROTA_KERNEL mat3<T> to_mat3(const quat<T>& q) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
@@ -143,14 +144,7 @@ template <class T>
     return to_mat4(detail::scaled_rotation_matrix(q, T(2)), translation);
 }
 
-// The unit quaternion of a rotation matrix, with w >= 0 (canonical). Shepperd's method
-// (J. Guidance and Control 1(3), 1978): the largest of 4w^2, 4x^2, 4y^2, 4z^2 is taken from the
-// trace or a diagonal element and the other three components from sums and differences of
-// off-diagonal pairs, so no case divides by a small number. (The lecture's r = sqrt(1 + trace)
-// alone loses all precision near half-turns, where 1 + trace -> 0.) R should be a rotation; a
-// slightly drifted one gives the quaternion of a nearby rotation (the result is normalised). For
-// a matrix with scale or shear, take to_quat of its polar rotation (polar.hpp).
-// Branch-free (issue 19: the four-way branch mispredicted on random rotations): the case is chosen
+// to_quat is branch-free (issue 19: the four-way branch mispredicted on random rotations): the case is chosen
 // by selects, and the chosen case's 4 r^2 q' = (r^2, the three sums or differences) (r = 2 |the
 // largest component|, q' = 2r q) is normalised by one square root and one division, with the sign
 // that makes w >= 0. The rare inputs (non-finite, |q'|^2 out of range, w = 0) take the case-by-case
@@ -182,6 +176,15 @@ template <class T>
 }
 }  // namespace detail
 
+/// The unit quaternion of a rotation matrix, with w >= 0 (canonical). Shepperd's method
+/// (J. Guidance and Control 1(3), 1978): the largest of 4w^2, 4x^2, 4y^2, 4z^2 is taken from the
+/// trace or a diagonal element and the other three components from sums and differences of
+/// off-diagonal pairs, so no case divides by a small number. (r = sqrt(1 + trace) alone loses all
+/// precision near half-turns, where 1 + trace -> 0.) Precondition: R is a rotation, or a rotation
+/// times a positive uniform scale (R^T R = c^2 I and det R > 0 to 2 sqrt(epsilon), checked by
+/// ROTA_ASSERT); a slightly drifted one gives the quaternion of a nearby rotation (the result is
+/// normalised). For a matrix with non-uniform scale or shear, take to_quat of its polar rotation
+/// (polar.hpp). The zero matrix gives the identity; NaN gives NaN.
 template <class T>
 [[nodiscard]] ROTA_KERNEL quat<T> to_quat(const mat3<T>& m) noexcept {
     ROTA_ASSERT(detail::scaled_rotation_or_not_finite(m), "rota::to_quat(R): R is not a rotation");
