@@ -77,6 +77,7 @@ template <class T>
 [[nodiscard]] ROTA_KERNEL constexpr mat4<T> trs(const vec3<T>& t, const mat3<T>& r, const vec3<T>& s) noexcept {
     return to_mat4(mat3<T>::from_cols(r.col[0] * s.x, r.col[1] * s.y, r.col[2] * s.z), t);
 }
+/// trs(t, to_mat3(r), s): any non-zero r stands for the rotation of r / |r|.
 template <class T>
 [[nodiscard]] ROTA_KERNEL mat4<T> trs(const vec3<T>& t, const quat<T>& r, const vec3<T>& s) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
@@ -88,6 +89,7 @@ template <class T>
 #endif
     return trs(t, to_mat3(r), s);
 }
+/// trs(t, to_mat3(r), vec3{s, s, s}): uniform scale s.
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> trs(const vec3<T>& t, const quat<T>& r, T s) noexcept {
     return trs(t, to_mat3(r), vec3<T>{s, s, s});
@@ -108,6 +110,7 @@ template <class T>
 #endif
     return trs(t, detail::scaled_rotation_matrix(r, T(2)), s);
 }
+/// trs_unit(t, r, vec3{s, s, s}): uniform scale s (|r| = 1, as trs_unit).
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> trs_unit(const vec3<T>& t, const quat<T>& r, T s) noexcept {
     return trs_unit(t, r, vec3<T>{s, s, s});
@@ -132,6 +135,7 @@ template <class T>
     const mat3<T> linear = mat3<T>::from_rows(r.col[0] * inv.x, r.col[1] * inv.y, r.col[2] * inv.z);
     return to_mat4(linear, -(linear * t));
 }
+/// trs_inverse(t, to_mat3(r), s): the inverse of trs(t, r, s).
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> trs_inverse(const vec3<T>& t, const quat<T>& r, const vec3<T>& s) noexcept {
     return trs_inverse(t, to_mat3(r), s);
@@ -145,6 +149,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr mat4<T> rotation_about(const mat3<T>& r, const vec3<T>& p0) noexcept {
     return to_mat4(r, p0 - r * p0);
 }
+/// rotation_about(to_mat3(q), p0).
 template <class T>
 [[nodiscard]] ROTA_FUNC mat4<T> rotation_about(const quat<T>& q, const vec3<T>& p0) noexcept {
     return rotation_about(to_mat3(q), p0);
@@ -160,6 +165,7 @@ template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> transform_normal(const mat3<T>& linear, const vec3<T>& n) noexcept {
     return normalize(cofactor(linear) * n);
 }
+/// transform_normal(linear_part(m), n).
 template <class T>
 [[nodiscard]] ROTA_FUNC vec3<T> transform_normal(const mat4<T>& m, const vec3<T>& n) noexcept {
     return transform_normal(linear_part(m), n);
@@ -190,12 +196,12 @@ ROTA_FUNC constexpr void transform_points(const mat4<T>& m, const vec3<T>* in, v
 /// is >= 0, sign is +-1. valid = false (and every other field NaN) when the input was refused.
 template <class T>
 struct affine_parts {
-    vec3<T> translation{};
-    quat<T> rotation{};
-    quat<T> stretch_rotation{};
-    vec3<T> scale{T(1), T(1), T(1)};
-    T sign = T(1);
-    bool valid = true;
+    vec3<T> translation{};            ///< t, the translation column of M / w (w = m(3, 3)).
+    quat<T> rotation{};               ///< R, the rotation of the polar decomposition L = sign R S (unit, w >= 0).
+    quat<T> stretch_rotation{};       ///< U, the principal axes of the stretch S = U K U^T (unit, w >= 0).
+    vec3<T> scale{T(1), T(1), T(1)};  ///< K, the stretch factors along those axes (>= 0).
+    T sign = T(1);                    ///< +1, or -1 when det L < 0 (sign I is then the central inversion -I).
+    bool valid = true;                ///< False when the input was refused (every other field NaN).
 };
 
 namespace detail {
