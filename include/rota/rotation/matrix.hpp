@@ -85,7 +85,7 @@ namespace detail {
 }  // namespace detail
 #endif
 
-/// The rotation matrix of q (docs/lecture.md, "Correspondance quaternion to rotation matrix"), with
+/// The rotation matrix of q (docs/lecture.md, section 4, "The matrix of a unit quaternion"), with
 /// the factor 2 replaced by 2 / |q|^2 (Shoemake) so that any non-zero q gives the rotation of q / |q|
 /// and the result is orthonormal even when q has drifted off the unit sphere. The zero quaternion
 /// gives the identity; NaN gives NaN. Tiny or huge q (|q|^2 below the smallest normal or above the
