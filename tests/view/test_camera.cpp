@@ -61,8 +61,8 @@ LD sin_angle(const vec3<T>& a, const vec3<T>& b) {
 
 // ---- look_at ----------------------------------------------------------------------------------------
 
-TEST_CASE_TEMPLATE("look_at matches glm::lookAt and, with handedness::left, glm::lookAtLH on 10^4 random cameras", T, float,
-                   double) {
+TEST_CASE_TEMPLATE("look_at matches glm::lookAt and, with handedness::left, glm::lookAtLH on 10^4 random cameras", T,
+                   float, double) {
     rng g(0xca1);
     LD worst_rota = 0, worst_glm = 0;
     for (int i = 0; i < 10000; ++i) {

@@ -140,7 +140,8 @@ unprojected<T> unproject_exact(const vec3<T>& win, const mat4<T>& m, const mat4<
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("project matches glm::projectNO / projectZO (clip_depth::zero_to_one) on 10^4 random points", T, float, double) {
+TEST_CASE_TEMPLATE("project matches glm::projectNO / projectZO (clip_depth::zero_to_one) on 10^4 random points", T,
+                   float, double) {
     rng g(0xca7);
     for (int i = 0; i < 10000; ++i) {
         for (const bool zo : {false, true}) {
@@ -162,8 +163,9 @@ TEST_CASE_TEMPLATE("project matches glm::projectNO / projectZO (clip_depth::zero
     }
 }
 
-TEST_CASE_TEMPLATE("unproject matches glm::unProjectNO / unProjectZO (clip_depth::zero_to_one) on 10^4 random window points", T,
-                   float, double) {
+TEST_CASE_TEMPLATE(
+    "unproject matches glm::unProjectNO / unProjectZO (clip_depth::zero_to_one) on 10^4 random window points", T, float,
+    double) {
     rng g(0xca8);
     LD worst_ratio = 0;
     for (int i = 0; i < 10000; ++i) {

@@ -251,8 +251,9 @@ TEST_CASE_TEMPLATE("the defaulted projection and look-at calls are the explicit 
     CHECK(all_nan(screen_ray(v, proj, vp, vec2<T>{1, 1}, bad_hand).direction));
 }
 
-TEST_CASE_TEMPLATE("glm::frustumLH (before GLM 1.0) misplaces off-centre frusta; the left-handed frustum maps the corners to +-1", T,
-                   float, double) {
+TEST_CASE_TEMPLATE(
+    "glm::frustumLH (before GLM 1.0) misplaces off-centre frusta; the left-handed frustum maps the corners to +-1", T,
+    float, double) {
     const T l = -1, r = 3, b = -2, t = 1, n = 2, f = 50;
     // The near-plane corners (l, b, n) and (r, t, n) in left-handed view space (z forward).
     const vec4<T> lo{l, b, n, 1}, hi{r, t, n, 1};
