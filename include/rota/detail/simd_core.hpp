@@ -179,6 +179,25 @@ ROTA_KERNEL void quat_rotate(const void* q, const V3& v, void* out) noexcept {
     store3(out, (x + splat<3>(s) * t) + cross(s, t));
 }
 
+// The rotation matrix of a quaternion from its diagonal d = (d0, d1, d2, -) and off-diagonal sums
+// plus = (xy + wz, xz + wy, yz + wx, -), minus = (xy - wz, xz - wy, yz - wx, -) (times the scale):
+// the columns (d0, p0, m1), (m0, d1, p2), (p1, m2, d2). store_rotation_mat3 writes them as a mat3
+// (store_mat3's pattern), rotation_columns returns them as registers with lane 3 = 0.
+ROTA_KERNEL void store_rotation_mat3(void* out, f4 d, f4 plus, f4 minus) noexcept {
+    const f4 d0p0 = __builtin_shufflevector(d, plus, 0, 4, 1, 6);  // d0, p0, d1, p2
+    char* po = static_cast<char*>(out);
+    store(po, __builtin_shufflevector(d0p0, minus, 0, 1, 5, 4));
+    store(po + 16, __builtin_shufflevector(d0p0, __builtin_shufflevector(plus, minus, 1, 6, 1, 6), 2, 3, 4, 5));
+    const float last = d[2];
+    __builtin_memcpy(po + 32, &last, sizeof(float));
+}
+[[nodiscard]] ROTA_KERNEL m3 rotation_columns(f4 d, f4 plus, f4 minus) noexcept {
+    const f4 m = __builtin_shufflevector(minus, f4{}, 0, 1, 2, 4);  // lane 3: 0, which every column's lane 3 takes
+    return {__builtin_shufflevector(__builtin_shufflevector(d, plus, 0, 4, 0, 4), m, 0, 1, 5, 7),   // d0 p0 m1 0
+            __builtin_shufflevector(__builtin_shufflevector(m, d, 0, 5, 3, 3), plus, 0, 1, 6, 2),   // m0 d1 p2 0
+            __builtin_shufflevector(__builtin_shufflevector(plus, m, 1, 6, 7, 7), d, 0, 1, 6, 2)};  // p1 m2 d2 0
+}
+
 // The matrix of q with its factor 2 replaced by f (rotation/matrix.hpp's scaled_rotation_matrix,
 // the same products and sums): out is a mat3<float>, stored as 4 + 4 + 1 floats.
 ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
@@ -188,16 +207,7 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
     const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(qs, qs, 1, 2, 2, 3);  // xy, xz, yz
     const f4 c = splat<3>(q) * __builtin_shufflevector(qs, qs, 2, 1, 0, 3);                                // wz, wy, wx
     const f4 d = splat(1.0f) - (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
-    const f4 plus = b + c, minus = b - c;  // xy + wz, xz + wy, yz + wx; xy - wz, xz - wy, yz - wx
-    // columns (d0, p0, m1), (m0, d1, p2), (p1, m2, d2)
-    const f4 d0p0 = __builtin_shufflevector(d, plus, 0, 4, 1, 6);  // d0, p0, d1, p2
-    const f4 first = __builtin_shufflevector(d0p0, minus, 0, 1, 5, 4);
-    const f4 second = __builtin_shufflevector(d0p0, __builtin_shufflevector(plus, minus, 1, 6, 1, 6), 2, 3, 4, 5);
-    char* po = static_cast<char*>(out);
-    store(po, first);  // store_mat3's pattern
-    store(po + 16, second);
-    const float last = d[2];
-    __builtin_memcpy(po + 32, &last, sizeof(float));
+    store_rotation_mat3(out, d, b + c, b - c);  // xy + wz, xz + wy, yz + wx; xy - wz, xz - wy, yz - wx
 }
 
 // (a0 + a1) + (a2 + a3) in every lane, without leaving the register (the division that follows
@@ -223,13 +233,7 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
     const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);                                // wz, wy, wx
     const f4 d =
         splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
-    const f4 plus = s * (b + c), minus = s * (b - c);
-    const f4 d0p0 = __builtin_shufflevector(d, plus, 0, 4, 1, 6);  // d0, p0, d1, p2
-    char* po = static_cast<char*>(out);
-    store(po, __builtin_shufflevector(d0p0, minus, 0, 1, 5, 4));
-    store(po + 16, __builtin_shufflevector(d0p0, __builtin_shufflevector(plus, minus, 1, 6, 1, 6), 2, 3, 4, 5));
-    const float last = d[2];
-    __builtin_memcpy(po + 32, &last, sizeof(float));
+    store_rotation_mat3(out, d, s * (b + c), s * (b - c));
     return true;
 }
 
@@ -245,11 +249,7 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
     const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);
     const f4 d =
         splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
-    const f4 zero{};
-    const f4 plus = s * (b + c), minus = __builtin_shufflevector(s * (b - c), zero, 0, 1, 2, 4);        // lane 3: 0
-    col.c0 = __builtin_shufflevector(__builtin_shufflevector(d, plus, 0, 4, 0, 4), minus, 0, 1, 5, 7);  // d0 p0 m1 0
-    col.c1 = __builtin_shufflevector(__builtin_shufflevector(minus, d, 0, 5, 3, 3), plus, 0, 1, 6, 2);  // m0 d1 p2 0
-    col.c2 = __builtin_shufflevector(__builtin_shufflevector(plus, minus, 1, 6, 7, 7), d, 0, 1, 6, 2);  // p1 m2 d2 0
+    col = rotation_columns(d, s * (b + c), s * (b - c));
     return true;
 }
 // The columns of the lecture's matrix of q with the factor 2 as it stands (to_mat4_unit,
@@ -261,11 +261,7 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
     const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(qs, qs, 1, 2, 2, 3);
     const f4 c = splat<3>(q) * __builtin_shufflevector(qs, qs, 2, 1, 0, 3);
     const f4 d = splat(1.0f) - (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
-    const f4 zero{};
-    const f4 plus = b + c, minus = __builtin_shufflevector(b - c, zero, 0, 1, 2, 4);  // lane 3: 0
-    return {__builtin_shufflevector(__builtin_shufflevector(d, plus, 0, 4, 0, 4), minus, 0, 1, 5, 7),
-            __builtin_shufflevector(__builtin_shufflevector(minus, d, 0, 5, 3, 3), plus, 0, 1, 6, 2),
-            __builtin_shufflevector(__builtin_shufflevector(plus, minus, 1, 6, 7, 7), d, 0, 1, 6, 2)};
+    return rotation_columns(d, b + c, b - c);
 }
 // The columns of a mat3<float> in memory with lane 3 = 0.
 [[nodiscard]] ROTA_KERNEL m3 load_mat3_columns(const void* m) noexcept {
