@@ -146,6 +146,21 @@ TEST_CASE_TEMPLATE("to_mat3_unit and to_mat4_unit: the lecture's formula on unit
     CHECK(std::isnan(to_mat4_unit(quat<T>{nan, 0, 0, 1})(1, 0)));
 }
 
+TEST_CASE_TEMPLATE("to_mat3_unit and to_mat4_unit check that q is unit; unchecked, they evaluate the formula on q", T,
+                   float, double) {
+    // |q|^2 = 1.25; the formula's elements are exact here: 1 - 2 z^2 = 0.5, 2 w z = 1, 1 - 2 (x^2 + y^2) = 1.
+    const quat<T> q{T(0), T(0), T(0.5), T(1)};
+    mat3<T> r;
+    mat4<T> m;
+    CHECK(rota_test::asserts_during([&] {
+              r = to_mat3_unit(q);
+              m = to_mat4_unit(q);
+          }) == (ROTA_ASSERTS_ENABLED ? 2 : 0));
+    CHECK(r == mat3<T>::from_rows({T(0.5), T(-1), T(0)}, {T(1), T(0.5), T(0)}, {T(0), T(0), T(1)}));
+    CHECK(linear_part(m) == r);
+    CHECK(rota_test::asserts_during([&] { r = to_mat3_unit(quat<T>{T(0), T(0), T(0.6), T(0.8)}); }) == 0);
+}
+
 TEST_CASE_TEMPLATE("to_quat inverts to_mat3 for every trace, including 64 half-turns", T, ROTA_TEST_SCALARS) {
     rng g(0x5aa);
     for (int i = 0; i < 10000; ++i) {

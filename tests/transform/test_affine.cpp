@@ -110,6 +110,14 @@ TEST_CASE_TEMPLATE("builders: translation, scaling, rotation, trs match GLM", T,
     }
     const T nan = std::numeric_limits<T>::quiet_NaN();
     CHECK(std::isnan(trs_unit(vec3<T>{}, quat<T>{nan, 0, 0, 1}, vec3<T>{1, 1, 1})(1, 0)));
+    // A non-unit r is a precondition failure; unchecked, the formula is evaluated on r as it stands.
+    const quat<T> r{T(0), T(0), T(0.5), T(1)};  // |r|^2 = 1.25: to_mat3_unit(r) has exact elements
+    mat4<T> m;
+    CHECK(rota_test::asserts_during([&] {
+              m = trs_unit(vec3<T>{1, 2, 3}, r, vec3<T>{2, 2, 2});
+          }) == (ROTA_ASSERTS_ENABLED ? 1 : 0));
+    CHECK(m == mat4<T>::from_rows({T(1), T(-2), T(0), T(1)}, {T(2), T(1), T(0), T(2)}, {T(0), T(0), T(2), T(3)},
+                                  {T(0), T(0), T(0), T(1)}));
 }
 
 TEST_CASE_TEMPLATE("order cautions: T R rotates then translates, R T translates then rotates", T, ROTA_TEST_SCALARS) {
