@@ -145,6 +145,9 @@ def main():
     args.out = args.out or os.path.join(ROOT, "build", "snippets")
     os.makedirs(args.out, exist_ok=True)
     todo = [(i, b) for i, b in enumerate(found) if b.mode != "fragment"]
+    if not todo:  # the docs have compilable blocks: none found means the extraction broke
+        print("docs.snippets: no ```cpp block to compile was found in " + ", ".join(pages))
+        return 1
     failed = 0
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         for b, path, rc, output in pool.map(lambda ib: compile_block(ib[0], ib[1], args), todo):
