@@ -64,6 +64,8 @@ using quatd = quat<double>;
 namespace detail {
 template <class T>
 struct is_linear<quat<T>> : std::true_type {};
+template <class T>
+struct pairwise_norm<quat<T>> : std::true_type {};
 }  // namespace detail
 
 /// The vector (imaginary) part s = (x, y, z) of q = (s, w).
@@ -120,6 +122,13 @@ template <class T>
     if (unit == detail::zero<quat<T>>()) return unit;
     return conjugate(unit) / dot(unit, q);
 }
+#if ROTA_SIMD_PACKED4_FLOAT
+/// inverse_rare(q) of a quatf in one register (normalize_rare4's reason).
+[[nodiscard]] ROTA_NOINLINE simd4::f4 inverse_rare4(const quat<float>& q) noexcept {
+    const quat<float> r = inverse_rare(q);
+    return simd4::load(&r);
+}
+#endif
 }  // namespace detail
 
 /// q^-1 = q* / |q|^2, so q q^-1 = 1 for any non-zero q (unit or not). The zero quaternion has no
@@ -130,9 +139,11 @@ template <class T>
 [[nodiscard]] ROTA_KERNEL quat<T> inverse(const quat<T>& q) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
     if constexpr (std::is_same_v<T, float>) {
-        quat<T> r;
-        if (detail::simd4::quat_inverse(&q, detail::min_normal<T>, detail::max_finite<T>, &r)) return r;
-        return detail::inverse_rare(q);
+        detail::simd4::f4 r;
+        if (!detail::simd4::quat_inverse(detail::simd4::load(&q), r)) r = detail::inverse_rare4(q);
+        quat<T> out;
+        detail::simd4::store(&out, r);
+        return out;
     }
 #endif
     const T n2 = (q.x * q.x + q.y * q.y) + (q.z * q.z + q.w * q.w);  // the register form's order

@@ -446,6 +446,16 @@ template <class V>
     const V scaled = a / largest;  // the largest component is now +-1: its square neither under- nor overflows
     return scaled / std::sqrt(dot(scaled, scaled));
 }
+#if ROTA_SIMD_PACKED4_FLOAT
+/// normalize_rare(a) of a 16-byte V (quatf) in one register: the common case's register, so that
+/// the two paths join without moving the result (returned as a V, two halves, clang joined them
+/// with two shuffles on the common path).
+template <class V>
+[[nodiscard]] ROTA_NOINLINE simd4::f4 normalize_rare4(const V& a) noexcept {
+    const V r = normalize_rare(a);
+    return simd4::load(&r);
+}
+#endif
 /// a / s component by component; four floats (vec4f, quatf) in one register where the build has
 /// vector extensions (the same bits: each lane is one IEEE division).
 template <class V>
@@ -459,15 +469,39 @@ template <class V>
 #endif
     return a / s;
 }
+
+/// True for the types whose normalize sums |a|^2 pairwise, (x^2 + y^2) + (z^2 + w^2), instead of
+/// dot's left-to-right order: quaternions (core/quat.hpp), whose register form sums that way.
+template <class V>
+struct pairwise_norm : std::false_type {};
+/// |a|^2 in normalize's order: pairwise where pairwise_norm<V>, else dot(a, a).
+template <class V>
+[[nodiscard]] ROTA_FUNC constexpr typename V::value_type normalize_norm2(const V& a) noexcept {
+    if constexpr (pairwise_norm<V>::value) {
+        return (a.x * a.x + a.y * a.y) + (a.z * a.z + a.w * a.w);
+    } else {
+        return dot(a, a);
+    }
+}
 }  // namespace detail
 
 /// a / length(a), for vectors and quaternions. Defined for every input: zero gives zero (it has no
 /// direction; no NaN); values too small or too large to square (1e-30f, 1e30f) are rescaled first, so
-/// they still give a unit result; a NaN or infinite component gives all-NaN components.
+/// they still give a unit result; a NaN or infinite component gives all-NaN components. A
+/// quaternion's |q|^2 is summed as (x^2 + y^2) + (z^2 + w^2) (one 16-byte register for quatf).
 template <class V, detail::enable_if_linear<V> = 0>
 [[nodiscard]] ROTA_KERNEL V normalize(const V& a) noexcept {
     using T = typename V::value_type;
-    const T n2 = dot(a, a);
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (std::is_same_v<T, float> && detail::pairwise_norm<V>::value) {
+        detail::simd4::f4 r;
+        if (!detail::simd4::normalize_quat(detail::simd4::load(&a), r)) r = detail::normalize_rare4(a);
+        V out;
+        detail::simd4::store(&out, r);
+        return out;
+    }
+#endif
+    const T n2 = detail::normalize_norm2(a);
     if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::divide(a, std::sqrt(n2));
     return detail::normalize_rare(a);
 }

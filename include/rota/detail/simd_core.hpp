@@ -217,6 +217,15 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
     return p + __builtin_shufflevector(p, p, 2, 3, 0, 1);
 }
 
+// Whether n (lane 0, a sum of squares: +0, positive or NaN) is a normal number, min_normal <= n
+// <= max_finite, in one unsigned comparison of its bits (NaN and +inf are above max_finite's bits).
+[[nodiscard]] ROTA_KERNEL bool normal_square(f4 n) noexcept {
+    std::uint32_t bits;
+    const float n0 = n[0];
+    __builtin_memcpy(&bits, &n0, sizeof(bits));
+    return bits - 0x00800000u <= 0x7f7fffffu - 0x00800000u;
+}
+
 // to_mat3(q) for any q whose |q|^2 is a normal number (false otherwise, out untouched): the
 // products of the unscaled components, then s = 2 / |q|^2 (|q|^2 summed as (x^2 + y^2) + (z^2 + w^2)
 // from the same squares) applied last, so that the division overlaps the products instead of
@@ -289,41 +298,44 @@ ROTA_KERNEL void store_rigid(void* out, const m3& col, const V3& t) noexcept {
     store(p + 48, f4{t.x, t.y, t.z, 1.0f});
 }
 
-// q^-1 = conj(q) / |q|^2 where |q|^2 is a normal number, else false. |q|^2 is summed as
+// q^-1 = conj(q) / |q|^2 in r where |q|^2 is a normal number, else false. |q|^2 is summed as
 // (x^2 + y^2) + (z^2 + w^2) (core/quat.hpp's scalar form, the same order) in every lane, without
 // leaving the register: the dot order's three dependent lane sums cost 30-40 % of the call.
-[[nodiscard]] ROTA_KERNEL bool quat_inverse(const void* pq, float min_normal, float max_finite, void* out) noexcept {
-    const f4 q = load(pq);
+[[nodiscard]] ROTA_KERNEL bool quat_inverse(f4 q, f4& r) noexcept {
     const f4 n2 = pair_sum(q * q);
-    if (!(n2[0] >= min_normal && n2[0] <= max_finite)) return false;
-    store(out, (f4)((i4)q ^ i4{INT32_MIN, INT32_MIN, INT32_MIN, 0}) / n2);
+    if (!normal_square(n2)) return false;
+    r = (f4)((i4)q ^ i4{INT32_MIN, INT32_MIN, INT32_MIN, 0}) / n2;
     return true;
 }
 
-// The inverse of the 3x3 matrix of columns c0, c1, c2 (lane 3 ignored) as columns with lane 3 = 0:
-// the adjugate's rows c1 x c2, c2 x c0, c0 x c1 times 1 / det, det = c0 . (c1 x c2) in dot's
-// order (core/mat.hpp's inverse, the same products); false where det is 0 or not finite.
-[[nodiscard]] ROTA_KERNEL bool inverse3(f4 c0, f4 c1, f4 c2, m3& col) noexcept {
-    const f4 r0 = cross(c1, c2), r1 = cross(c2, c0), r2 = cross(c0, c1);
-    const f4 p = c0 * r0;
-    const float det = (p[0] + p[1]) + p[2];
+// The inverse of the 3x3 matrix with rows r0, r1, r2 (lane 3 ignored) as columns: the adjugate's
+// columns r1 x r2, r2 x r0, r0 x r1 (the same products as core/mat.hpp's rows c1 x c2, c2 x c0,
+// c0 x c1 of the columns: the adjugate needs no transposition) times 1 / det, det =
+// (r0.x a0.x + r1.x a1.x) + r2.x a2.x = c0 . (c1 x c2) in dot's order; lane 3 of the columns is 0
+// or NaN. False where det is 0 or not finite.
+[[nodiscard]] ROTA_KERNEL bool inverse3_rows(f4 r0, f4 r1, f4 r2, m3& col) noexcept {
+    const f4 a0 = cross(r1, r2), a1 = cross(r2, r0), a2 = cross(r0, r1);
+    const float det = (r0[0] * a0[0] + r1[0] * a1[0]) + r2[0] * a2[0];
     const bool ok = !(exactly_equal(det, 0.0f) || !is_finite(det));
     // The all-NaN result otherwise, selected after the products (not branched): under -ffast-math a
     // product with a NaN operand may be assumed away, a select of the NaN constant may not.
     const f4 inv = splat(1.0f / det), nan4 = splat(nan<float>);
-    const f4 s0 = ok ? r0 * inv : nan4, s1 = ok ? r1 * inv : nan4, s2 = ok ? r2 * inv : nan4, zero{};
-    const f4 lo = __builtin_shufflevector(s0, s1, 0, 4, 1, 5), hi = __builtin_shufflevector(s0, s1, 2, 6, 2, 6);
-    const f4 lo2 = __builtin_shufflevector(s2, zero, 0, 4, 1, 4), hi2 = __builtin_shufflevector(s2, zero, 2, 4, 2, 4);
-    col.c0 = __builtin_shufflevector(lo, lo2, 0, 1, 4, 5);  // (s0.x, s1.x, s2.x, 0)
-    col.c1 = __builtin_shufflevector(lo, lo2, 2, 3, 6, 7);  // (s0.y, s1.y, s2.y, 0)
-    col.c2 = __builtin_shufflevector(hi, hi2, 0, 1, 4, 5);  // (s0.z, s1.z, s2.z, 0)
+    col.c0 = ok ? a0 * inv : nan4;
+    col.c1 = ok ? a1 * inv : nan4;
+    col.c2 = ok ? a2 * inv : nan4;
     return ok;
 }
-// inverse(mat3f): all-NaN where det is 0 or not finite (NaN lanes: NaN * anything is NaN).
+// inverse(mat3f): all-NaN where det is 0 or not finite. The rows read from the 16 + 16 + 4 bytes
+// of load_mat3: (m0, m3, m6), (m1, m4, m7), (m2, m5, m8).
 ROTA_KERNEL void mat3_inverse(const void* m, void* out) noexcept {
-    const m3 a = load_mat3(m);
+    const char* p = static_cast<const char*>(m);
+    const f4 l0 = load(p), l1 = load(p + 16);
+    float last;
+    __builtin_memcpy(&last, p + 32, sizeof(last));
+    const f4 r0 = __builtin_shufflevector(l0, l1, 0, 3, 6, 6), r1 = __builtin_shufflevector(l0, l1, 1, 4, 7, 7);
+    const f4 r2 = __builtin_shufflevector(__builtin_shufflevector(l0, l1, 2, 5, 2, 5), splat(last), 0, 1, 4, 4);
     m3 col;
-    (void)inverse3(a.c0, a.c1, a.c2, col);
+    (void)inverse3_rows(r0, r1, r2, col);
     store_mat3(out, col.c0, col.c1, col.c2);
 }
 // [L^-1, -(L^-1 t); 0 1] of a mat4<float> [L t; * *] (core/mat.hpp's affine_inverse, the same
@@ -331,17 +343,20 @@ ROTA_KERNEL void mat3_inverse(const void* m, void* out) noexcept {
 // all-NaN [L^-1, t'] with the last row (0, 0, 0, 1).
 ROTA_KERNEL void affine_inverse(const void* m, void* out) noexcept {
     const char* pm = static_cast<const char*>(m);
-    const f4 t = load(pm + 48);
+    const f4 c0 = load(pm), c1 = load(pm + 16), c2 = load(pm + 32), t = load(pm + 48);
+    const f4 lo = __builtin_shufflevector(c0, c1, 0, 4, 1, 5), hi = __builtin_shufflevector(c0, c1, 2, 6, 2, 6);
     m3 col;
-    const bool ok = inverse3(load(pm), load(pm + 16), load(pm + 32), col);
+    const bool ok =
+        inverse3_rows(__builtin_shufflevector(lo, c2, 0, 1, 4, 4), __builtin_shufflevector(lo, c2, 2, 3, 5, 5),
+                      __builtin_shufflevector(hi, c2, 0, 1, 6, 6), col);
     const f4 u = (col.c0 * splat<0>(t) + col.c1 * splat<1>(t)) + col.c2 * splat<2>(t);
-    const f4 zero{}, nan4 = splat(nan<float>);
+    const f4 zero{};
     char* po = static_cast<char*>(out);
-    // singular: the NaN lanes of the columns' lane 3 (0 * NaN) are set back to 0
-    store(po, __builtin_shufflevector(ok ? col.c0 : nan4, zero, 0, 1, 2, 4));
-    store(po + 16, __builtin_shufflevector(ok ? col.c1 : nan4, zero, 0, 1, 2, 4));
-    store(po + 32, __builtin_shufflevector(ok ? col.c2 : nan4, zero, 0, 1, 2, 4));
-    store(po + 48, __builtin_shufflevector(ok ? -u : nan4, splat(1.0f), 0, 1, 2, 4));
+    // lane 3 of the columns (0 or NaN) set to 0; singular: col and u are all-NaN (selected)
+    store(po, __builtin_shufflevector(col.c0, zero, 0, 1, 2, 4));
+    store(po + 16, __builtin_shufflevector(col.c1, zero, 0, 1, 2, 4));
+    store(po + 32, __builtin_shufflevector(col.c2, zero, 0, 1, 2, 4));
+    store(po + 48, __builtin_shufflevector(ok ? -u : splat(nan<float>), splat(1.0f), 0, 1, 2, 4));
 }
 
 // The 2x2 minors of columns 1-3 that inverse4 needs, four per register (GLM's SSE inverse, its
@@ -381,12 +396,40 @@ ROTA_KERNEL void mat4_inverse(const void* m, void* out) noexcept {
     store(po + 48, ok ? a3 * r : nan4);
 }
 
-// nlerp's combination a (1 - t) + b (+-t) and its |.|^2 in the scalar order ((x^2 + y^2) + z^2) + w^2.
-[[nodiscard]] ROTA_KERNEL f4 combine(const void* pa, float wa, const void* pb, float wb, float& n2) noexcept {
-    const f4 c = wa * load(pa) + wb * load(pb);
-    const f4 p = c * c;
-    n2 = ((p[0] + p[1]) + p[2]) + p[3];
-    return c;
+// nlerp's combination (1 - t) a + (+-t) b, the sign that of a . b summed as pair_sum's
+// (a.x b.x + a.y b.y) + (a.z b.z + a.w b.w) (core/quat.hpp's scalar form, the same order): (-t) b
+// as the sign-flipped t b (exact), so the products do not wait for the dot product.
+[[nodiscard]] ROTA_KERNEL f4 nlerp_combination(const void* pa, const void* pb, float t) noexcept {
+    const f4 a = load(pa), b = load(pb);
+    const i4 flip = (pair_sum(a * b) < splat(0.0f)) & INT32_MIN;  // NaN: no flip, as the scalar form
+    return splat(1.0f - t) * a + (f4)((i4)(splat(t) * b) ^ flip);
+}
+
+// sqrt(n) in every lane of n = (n, n, n, n), correctly rounded (std::sqrt's bits): the square
+// root of lane 0 and a splat, or with Wide (x86) the four lanes' roots, one instruction less on the
+// dependency chain but four roots of divider time: nlerp's choice (a longer chain), not
+// normalize's (the divider's throughput is its bound; both measured, issue 19).
+template <bool Wide>
+[[nodiscard]] ROTA_KERNEL f4 sqrt_splat(f4 n) noexcept {
+#if defined(__SSE__)
+    if (Wide) return __builtin_ia32_sqrtps(n);
+#endif
+#if defined(__SSE__)
+    return splat<0>(__builtin_ia32_sqrtss(n));  // no errno test: n is a normal number here
+#else
+    return splat(__builtin_sqrtf(n[0]));
+#endif
+}
+
+// normalize(q) in r for a quaternion q whose |q|^2 is a normal number (false otherwise): q /
+// sqrt(|q|^2) with |q|^2 = (x^2 + y^2) + (z^2 + w^2) in every lane (core/vec.hpp's scalar form for
+// quaternions, the same order), the square root and the division without leaving the register.
+template <bool Wide = false>
+[[nodiscard]] ROTA_KERNEL bool normalize_quat(f4 q, f4& r) noexcept {
+    const f4 n2 = pair_sum(q * q);
+    if (!normal_square(n2)) return false;
+    r = q / sqrt_splat<Wide>(n2);
+    return true;
 }
 
 // q * s for each lane (nlerp's and normalize's final scaling), q / s when Divide.

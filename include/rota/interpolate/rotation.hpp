@@ -45,7 +45,8 @@ namespace rota {
 // ---- two-key quaternion interpolation -------------------------------------------------------------
 
 /// Normalised lerp on the shortest path: normalize((1 - t) q1 + t q2'), q2' = +-q2 on q1's side
-/// (lecture, "Interpolation of Quaternion - LERP"). The path is the same great arc as slerp's but
+/// (-q2 where q1 . q2, summed as (x1 x2 + y1 y2) + (z1 z2 + w1 w2), is negative) (lecture,
+/// "Interpolation of Quaternion - LERP"). The path is the same great arc as slerp's but
 /// the angular speed is not constant (up to 8 degrees off at the worst t between opposite
 /// rotations); it is exact to rounding for nearby keys. The result is unit (all-zero input gives
 /// the zero quaternion, as normalize does); normalize(q1) at t = 0 and normalize(+-q2) at t = 1 (to
@@ -57,15 +58,21 @@ template <class T>
 [[nodiscard]] ROTA_KERNEL quat<T> nlerp(const quat<T>& q1, const quat<T>& q2, T t) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
     if constexpr (std::is_same_v<T, float>) {
-        // normalize's common case on the combination in one register, the same bits (issue 19)
-        T n2;
-        quat<T> c;
-        detail::simd4::store(&c, detail::simd4::combine(&q1, T(1) - t, &q2, dot(q1, q2) < T(0) ? -t : t, n2));
-        if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::divide(c, std::sqrt(n2));
-        return detail::normalize_rare(c);
+        // normalize's register form on the combination, the same bits (issue 19)
+        const detail::simd4::f4 c = detail::simd4::nlerp_combination(&q1, &q2, t);
+        detail::simd4::f4 r;
+        if (!detail::simd4::normalize_quat<true>(c, r)) {
+            quat<T> raw;
+            detail::simd4::store(&raw, c);
+            r = detail::normalize_rare4(raw);
+        }
+        quat<T> out;
+        detail::simd4::store(&out, r);
+        return out;
     }
 #endif
-    return normalize((T(1) - t) * q1 + (dot(q1, q2) < T(0) ? -t : t) * q2);
+    const T d = (q1.x * q2.x + q1.y * q2.y) + (q1.z * q2.z + q1.w * q2.w);  // the register form's order
+    return normalize((T(1) - t) * q1 + (d < T(0) ? -t : t) * q2);
 }
 
 // Spherical linear interpolation on the shortest path (lecture, "Interpolation of Quaternion -
