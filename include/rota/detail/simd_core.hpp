@@ -226,39 +226,83 @@ ROTA_KERNEL void quat_to_mat3(const void* pq, float f, void* out) noexcept {
     return bits - 0x00800000u <= 0x7f7fffffu - 0x00800000u;
 }
 
-// to_mat3(q) for any q whose |q|^2 is a normal number (false otherwise, out untouched): the
-// products of the unscaled components, then s = 2 / |q|^2 (|q|^2 summed as (x^2 + y^2) + (z^2 + w^2)
-// from the same squares) applied last, so that the division overlaps the products instead of
-// heading the chain: 1 - s (yy + zz), s (xy + wz), ... Within to_mat3's bound (one rounding more
-// than the factor-2 form at most per element, the same count as before: s is rounded once).
-[[nodiscard]] ROTA_KERNEL bool quat_to_mat3_normalized(const void* pq, float min_normal, float max_finite,
-                                                       void* out) noexcept {
+// A mat3<float> as the registers of its 16 + 16 + 4 bytes (store_mat3's pattern): lo = (m00, m10,
+// m20, m01), hi = (m11, m21, m02, m12), last = m22.
+struct m3_packed {
+    f4 lo, hi;
+    float last;
+};
+[[nodiscard]] ROTA_KERNEL m3_packed load_packed(const void* m) noexcept {
+    const char* p = static_cast<const char*>(m);
+    m3_packed r{load(p), load(p + 16), 0.0f};
+    __builtin_memcpy(&r.last, p + 32, sizeof(float));
+    return r;
+}
+ROTA_KERNEL void store_packed(void* m, const m3_packed& r) noexcept {
+    char* p = static_cast<char*>(m);
+    store(p, r.lo);
+    store(p + 16, r.hi);
+    __builtin_memcpy(p + 32, &r.last, sizeof(float));
+}
+// x with the sign bits of mask flipped (exact).
+[[nodiscard]] ROTA_KERNEL f4 flip_signs(f4 x, i4 mask) noexcept {
+    return (f4)((i4)x ^ mask);
+}
+
+// to_mat3(q) for any q whose |q|^2 is a normal number, in memory order (false otherwise): s =
+// 2 / |q|^2 (|q|^2 summed as (x^2 + y^2) + (z^2 + w^2)) applied last, so that the division overlaps
+// the products instead of heading the chain: 1 - s (yy + zz), s (xy + wz), ... Each register is
+// built in the layout it is stored in, lo = (1, 0, 0, 0) + s (-yy - zz, xy + wz, xz - wy, xy - wz)
+// and hi = (1, 0, 0, 0) + s (-xx - zz, yz + wx, xz + wy, yz - wx) as sums of two lane products
+// (seven permutes of q, no shuffle of the results). Within to_mat3's bound (one rounding more than
+// the factor-2 form at most per element: s is rounded once).
+[[nodiscard]] ROTA_KERNEL bool quat_to_mat3_packed(const void* pq, m3_packed& r) noexcept {
     const f4 q = load(pq);
     const f4 a = q * q;  // xx, yy, zz, ww
     const f4 n2 = pair_sum(a);
-    if (!(n2[0] >= min_normal && n2[0] <= max_finite)) return false;
-    const f4 s = splat(2.0f) / n2;
-    const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(q, q, 1, 2, 2, 3);  // xy, xz, yz
-    const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);                                // wz, wy, wx
-    const f4 d =
-        splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
-    store_rotation_mat3(out, d, s * (b + c), s * (b - c));
+    if (!normal_square(n2)) return false;
+    const f4 s = f4{2.0f, 2.0f, 2.0f, 2.0f} / n2;
+    const f4 zwww = permute<2, 3, 3, 3>(q), e0{1.0f, 0.0f, 0.0f, 0.0f};
+    const i4 first{INT32_MIN, 0, 0, 0};
+    const f4 lo = flip_signs(permute<1, 0, 0, 0>(q), first) * permute<1, 1, 2, 1>(q) +
+                  flip_signs(zwww, i4{INT32_MIN, 0, INT32_MIN, INT32_MIN}) * permute<2, 2, 1, 2>(q);
+    const f4 hi = flip_signs(permute<0, 1, 0, 1>(q), first) * permute<0, 2, 2, 2>(q) +
+                  flip_signs(zwww, i4{INT32_MIN, 0, 0, INT32_MIN}) * permute<2, 0, 1, 0>(q);
+    r.lo = s * lo + e0;
+    r.hi = s * hi + e0;
+    r.last = 1.0f - s[0] * (a[0] + a[1]);
     return true;
 }
 
-// The columns of to_mat3(q) as 4-lane registers with lane 3 = 0 (to_mat4, trs), from the same
-// products and sums as quat_to_mat3_normalized; false where |q|^2 is not a normal number.
-[[nodiscard]] ROTA_KERNEL bool quat_to_columns(const void* pq, float min_normal, float max_finite, m3& col) noexcept {
+// The columns (lane 3 = 0) of a packed mat3: (m00, m10, m20), (m01, m11, m21), (m02, m12, m22).
+[[nodiscard]] ROTA_KERNEL m3 packed_columns(const m3_packed& r) noexcept {
+    const i4 xyz{-1, -1, -1, 0};  // lane 3 cleared by a mask, not a shuffle
+    const f4 last{r.last, 0.0f, 0.0f, 0.0f};
+    return {(f4)((i4)r.lo & xyz), (f4)((i4)__builtin_shufflevector(r.lo, r.hi, 3, 4, 5, 5) & xyz),
+            __builtin_shufflevector(r.hi, last, 2, 3, 4, 5)};
+}
+
+// The columns of to_mat3(q) as 4-lane registers with lane 3 = 0 (to_mat4, trs), from
+// quat_to_mat3_packed; false where |q|^2 is not a normal number. clang++ without AVX turns the
+// masks into pairs of shuffles: there the columns come from the diagonal and the sums as before
+// (to_mat4 3.1 ns against 3.3-3.4 ns, side by side; the same values).
+[[nodiscard]] ROTA_KERNEL bool quat_to_columns(const void* pq, m3& col) noexcept {
+#if defined(__clang__) && !defined(__AVX__)
     const f4 q = load(pq);
     const f4 a = q * q;
     const f4 n2 = pair_sum(a);
-    if (!(n2[0] >= min_normal && n2[0] <= max_finite)) return false;
+    if (!normal_square(n2)) return false;
     const f4 s = splat(2.0f) / n2;
     const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(q, q, 1, 2, 2, 3);
     const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);
     const f4 d =
         splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
     col = rotation_columns(d, s * (b + c), s * (b - c));
+#else
+    m3_packed r;
+    if (!quat_to_mat3_packed(pq, r)) return false;
+    col = packed_columns(r);
+#endif
     return true;
 }
 // The columns of the lecture's matrix of q with the factor 2 as it stands (to_mat4_unit,

@@ -78,7 +78,7 @@ namespace detail {
 /// 2x in g++).
 [[nodiscard]] ROTA_KERNEL simd4::m3 rotation_columns(const quat<float>& q) noexcept {
     simd4::m3 c;
-    if (simd4::quat_to_columns(&q, min_normal<float>, max_finite<float>, c)) return c;
+    if (simd4::quat_to_columns(&q, c)) return c;
     const mat3<float> r = to_mat3_rare(q);
     return simd4::load_mat3_columns(&r);
 }
@@ -94,9 +94,16 @@ template <class T>
 [[nodiscard]] ROTA_KERNEL mat3<T> to_mat3(const quat<T>& q) noexcept {
 #if ROTA_SIMD_PACKED4_FLOAT
     if constexpr (std::is_same_v<T, float>) {
+        // both cases end in the same registers, one store path (two made clang++ join them through
+        // the stack, and a 32-byte load of two 16-byte stores is not forwarded: 2.4x slower)
+        detail::simd4::m3_packed r;
+        if (!detail::simd4::quat_to_mat3_packed(&q, r)) {
+            const mat3<T> rare = detail::to_mat3_rare(q);
+            r = detail::simd4::load_packed(&rare);
+        }
         mat3<T> m;
-        if (detail::simd4::quat_to_mat3_normalized(&q, detail::min_normal<T>, detail::max_finite<T>, &m)) return m;
-        return detail::to_mat3_rare(q);
+        detail::simd4::store_packed(&m, r);
+        return m;
     }
 #endif
     const T n2 = dot(q, q);
