@@ -164,6 +164,18 @@ template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool valid_box(const vec3<T>& lo, const vec3<T>& hi) noexcept {
     return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z && is_finite(lo) && is_finite(hi);
 }
+/// is_inside (outside = false) and is_outside (outside = true) of a box: one plane that decides the
+/// question ends the loop (a plane the box is not entirely inside of, or entirely outside of).
+template <class T>
+[[nodiscard]] ROTA_FUNC constexpr bool box_test(const view_frustum<T>& f, const vec3<T>& lo, const vec3<T>& hi,
+                                                bool outside) noexcept {
+    if (!valid_box(lo, hi)) return false;
+    for (const plane<T>& h : f.planes) {
+        const box_extent<T> b = box_against(h, lo, hi);
+        if (outside ? b.center + b.extent < T(0) : !(b.center - b.extent >= T(0))) return outside;
+    }
+    return !outside;
+}
 }  // namespace detail
 
 /// True when the axis-aligned box [lo, hi] is entirely inside (its eight corners are). lo > hi in a
@@ -171,12 +183,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool is_inside(const view_frustum<T>& f, const vec3<T>& lo,
                                                  const vec3<T>& hi) noexcept {
-    if (!detail::valid_box(lo, hi)) return false;
-    for (const plane<T>& h : f.planes) {
-        const detail::box_extent<T> b = detail::box_against(h, lo, hi);
-        if (!(b.center - b.extent >= T(0))) return false;
-    }
-    return true;
+    return detail::box_test(f, lo, hi, false);
 }
 
 /// True when the box [lo, hi] is entirely outside one of the planes (all eight corners on its outer
@@ -184,12 +191,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC constexpr bool is_outside(const view_frustum<T>& f, const vec3<T>& lo,
                                                   const vec3<T>& hi) noexcept {
-    if (!detail::valid_box(lo, hi)) return false;
-    for (const plane<T>& h : f.planes) {
-        const detail::box_extent<T> b = detail::box_against(h, lo, hi);
-        if (b.center + b.extent < T(0)) return true;
-    }
-    return false;
+    return detail::box_test(f, lo, hi, true);
 }
 
 }  // namespace rota
