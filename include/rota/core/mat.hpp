@@ -578,20 +578,33 @@ template <class T>
     return to_mat4(linear_inverse, -detail::mat_times_scalar(linear_inverse, xyz(m.col[3])));
 }
 
-/// True when R^T R = I and det R = 1 within `tolerance` (each element of R^T R - I and det - 1).
-/// The default, 128 epsilon, accepts the rounding of any rota-built rotation and rejects anything
-/// visibly scaled, sheared or mirrored. A NaN or infinite element gives false.
+namespace detail {
+/// The matrix types that is_rotation accepts: mat3 here, mat2 in rotation/rotation2d.hpp.
+template <class M>
+struct is_rotation_matrix : std::false_type {};
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr bool is_rotation(const mat3<T>& r, T tolerance = T(128) * epsilon<T>) noexcept {
-    return approx_equal(transpose(r) * r, mat3<T>::identity(), tolerance) &&
-           detail::abs(determinant(r) - T(1)) <= tolerance;
+struct is_rotation_matrix<mat3<T>> : std::true_type {};
+}  // namespace detail
+
+/// True when R^T R = I and det R = 1 within `tolerance` (each element of R^T R - I and det - 1), for
+/// mat3 and (with rotation/rotation2d.hpp) mat2. The default, 128 epsilon, accepts the rounding of
+/// any rota-built rotation and rejects anything visibly scaled, sheared or mirrored. A NaN or
+/// infinite element gives false.
+template <class M, std::enable_if_t<detail::is_rotation_matrix<M>::value, int> = 0>
+[[nodiscard]] ROTA_FUNC constexpr bool is_rotation(
+    const M& r,
+    typename M::value_type tolerance = typename M::value_type(128) * epsilon<typename M::value_type>) noexcept {
+    using T = typename M::value_type;
+    return approx_equal(transpose(r) * r, M::identity(), tolerance) && detail::abs(determinant(r) - T(1)) <= tolerance;
 }
 
 namespace detail {
 /// The "rotation matrix" precondition of rota's functions (docs/design.md, bad-input policy): a
-/// rotation to 2 sqrt(epsilon), or not finite (which has its own documented result, NaN).
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr bool rotation_or_not_finite(const mat3<T>& r) noexcept {
+/// rotation to 2 sqrt(epsilon), or not finite (which has its own documented result, NaN); for the
+/// matrices of is_rotation.
+template <class M, std::enable_if_t<is_rotation_matrix<M>::value, int> = 0>
+[[nodiscard]] ROTA_FUNC constexpr bool rotation_or_not_finite(const M& r) noexcept {
+    using T = typename M::value_type;
     return !is_finite(r) || is_rotation(r, T(2) * sqrt_epsilon<T>);
 }
 /// The same for functions that accept any positive multiple c R of a rotation (every formula of

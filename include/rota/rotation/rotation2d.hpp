@@ -55,20 +55,10 @@ template <class T>
     return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
 
-/// True when R^T R = I and det R = 1 within `tolerance` (each element of R^T R - I, and det - 1); the
-/// default, 128 epsilon, is is_rotation(mat3)'s. NaN or infinite elements give false.
-template <class T>
-[[nodiscard]] ROTA_FUNC constexpr bool is_rotation(const mat2<T>& r, T tolerance = T(128) * epsilon<T>) noexcept {
-    return approx_equal(transpose(r) * r, mat2<T>::identity(), tolerance) &&
-           detail::abs(determinant(r) - T(1)) <= tolerance;
-}
-
 namespace detail {
-/// The "rotation matrix" precondition for 2-D rotations: a rotation to 2 sqrt(epsilon), or not finite.
+// is_rotation and rotation_or_not_finite (core/mat.hpp) accept 2-D rotations too.
 template <class T>
-[[nodiscard]] ROTA_FUNC constexpr bool rotation_or_not_finite(const mat2<T>& r) noexcept {
-    return !is_finite(r) || is_rotation(r, T(2) * sqrt_epsilon<T>);
-}
+struct is_rotation_matrix<mat2<T>> : std::true_type {};
 }  // namespace detail
 
 /// The angle in [0, pi] of the rotation taking R1 to R2: |angle(R1^T R2)|, accurate at every angle
