@@ -256,26 +256,32 @@ template <class T, std::size_t N, class F, std::size_t... I>
 ROTA_KERNEL vlanes<T, N> shuffle(const vlanes<T, N>& a, const vlanes<T, N>& b, std::index_sequence<I...>) noexcept {
     return vlanes<T, N>(__builtin_shufflevector(a.v, b.v, F::index(I)...));
 }
-template <class S, bool Hi, std::size_t N>
-struct unpack_float_of {
-    static constexpr std::size_t index(std::size_t i) { return S::unpack_float(Hi, i); }
-};
-template <class S, bool Hi, std::size_t N>
-struct unpack_pairs_of {
-    static constexpr std::size_t index(std::size_t i) { return S::unpack_pairs(Hi, i); }
-};
-template <class S, bool Hi, std::size_t N>
-struct unpack_double_of {
-    static constexpr std::size_t index(std::size_t i) { return S::unpack_double(Hi, i); }
-};
-template <class S, bool Hi, std::size_t N>
-struct halves_of {
-    static constexpr std::size_t index(std::size_t i) { return S::halves(Hi, i); }
+// One interleave stage as shuffle's index map: result lane i takes element Stage(Hi, i), Stage one
+// of quat_shuffles' unpack_float, unpack_pairs, unpack_double and halves.
+template <std::size_t (*Stage)(bool, std::size_t), bool Hi>
+struct stage_of {
+    static constexpr std::size_t index(std::size_t i) { return Stage(Hi, i); }
 };
 template <class S, std::size_t N>
 struct lane_order_of {
     static constexpr std::size_t index(std::size_t i) { return S::lane_order(i); }
 };
+
+// Both stages of the transposes (load_quats, store_quats, transpose8): First interleaves (a, b) and
+// (c, d), low and high halves; Second the two low results, then the two high ones.
+template <class T, std::size_t N, std::size_t (*First)(bool, std::size_t), std::size_t (*Second)(bool, std::size_t)>
+ROTA_KERNEL lanes4<vlanes<T, N>> interleave_twice(const vlanes<T, N>& a, const vlanes<T, N>& b, const vlanes<T, N>& c,
+                                                  const vlanes<T, N>& d) noexcept {
+    using I = std::make_index_sequence<N>;
+    const auto ab_lo = shuffle<T, N, stage_of<First, false>>(a, b, I{});
+    const auto ab_hi = shuffle<T, N, stage_of<First, true>>(a, b, I{});
+    const auto cd_lo = shuffle<T, N, stage_of<First, false>>(c, d, I{});
+    const auto cd_hi = shuffle<T, N, stage_of<First, true>>(c, d, I{});
+    return {shuffle<T, N, stage_of<Second, false>>(ab_lo, cd_lo, I{}),
+            shuffle<T, N, stage_of<Second, true>>(ab_lo, cd_lo, I{}),
+            shuffle<T, N, stage_of<Second, false>>(ab_hi, cd_hi, I{}),
+            shuffle<T, N, stage_of<Second, true>>(ab_hi, cd_hi, I{})};
+}
 
 // Two doubles per register (SSE2, NEON): q0 = (x y | z w), q1 likewise, to x = (q0.x q1.x), ...
 template <std::size_t Hi>
@@ -285,7 +291,6 @@ struct unpack2_of {
 
 template <class T, std::size_t N>
 ROTA_KERNEL lanes4<vlanes<T, N>> load_quats(const quat<T>* q) noexcept {
-    using S = quat_shuffles<(N < 4 ? 4 : N)>;
     using I = std::make_index_sequence<N>;
     const T* p = &q->x;
     const vlanes<T, N> r0 = load_unaligned<T, N>(p), r1 = load_unaligned<T, N>(p + N);
@@ -294,58 +299,36 @@ ROTA_KERNEL lanes4<vlanes<T, N>> load_quats(const quat<T>* q) noexcept {
         return {shuffle<T, N, unpack2_of<0>>(r0, r2, I{}), shuffle<T, N, unpack2_of<1>>(r0, r2, I{}),
                 shuffle<T, N, unpack2_of<0>>(r1, r3, I{}), shuffle<T, N, unpack2_of<1>>(r1, r3, I{})};
     } else if constexpr (std::is_same_v<T, float>) {
-        const auto t0 = shuffle<T, N, unpack_float_of<S, false, N>>(r0, r1, I{});
-        const auto t1 = shuffle<T, N, unpack_float_of<S, true, N>>(r0, r1, I{});
-        const auto t2 = shuffle<T, N, unpack_float_of<S, false, N>>(r2, r3, I{});
-        const auto t3 = shuffle<T, N, unpack_float_of<S, true, N>>(r2, r3, I{});
-        return {shuffle<T, N, unpack_pairs_of<S, false, N>>(t0, t2, I{}),
-                shuffle<T, N, unpack_pairs_of<S, true, N>>(t0, t2, I{}),
-                shuffle<T, N, unpack_pairs_of<S, false, N>>(t1, t3, I{}),
-                shuffle<T, N, unpack_pairs_of<S, true, N>>(t1, t3, I{})};
+        using S = quat_shuffles<N>;
+        return interleave_twice<T, N, S::unpack_float, S::unpack_pairs>(r0, r1, r2, r3);
     } else {
-        // Per 256-bit group: (x z) and (y w) pairs of two quaternions, then the 128-bit halves.
-        const auto xz01 = shuffle<T, N, unpack_double_of<S, false, N>>(r0, r1, I{});
-        const auto yw01 = shuffle<T, N, unpack_double_of<S, true, N>>(r0, r1, I{});
-        const auto xz23 = shuffle<T, N, unpack_double_of<S, false, N>>(r2, r3, I{});
-        const auto yw23 = shuffle<T, N, unpack_double_of<S, true, N>>(r2, r3, I{});
-        return {shuffle<T, N, halves_of<S, false, N>>(xz01, xz23, I{}),
-                shuffle<T, N, halves_of<S, false, N>>(yw01, yw23, I{}),
-                shuffle<T, N, halves_of<S, true, N>>(xz01, xz23, I{}),
-                shuffle<T, N, halves_of<S, true, N>>(yw01, yw23, I{})};
+        // Per 256-bit group: (x z) and (y w) pairs of two quaternions, then the 128-bit halves,
+        // which come out as x, z, y, w.
+        using S = quat_shuffles<N>;
+        const lanes4<vlanes<T, N>> xzyw = interleave_twice<T, N, S::unpack_double, S::halves>(r0, r1, r2, r3);
+        return {xzyw.x, xzyw.z, xzyw.y, xzyw.w};
     }
 }
 template <class T, std::size_t N>
 ROTA_KERNEL void store_quats(quat<T>* q, const lanes4<vlanes<T, N>>& c) noexcept {
-    using S = quat_shuffles<(N < 4 ? 4 : N)>;
     using I = std::make_index_sequence<N>;
     T* p = &q->x;
-    vlanes<T, N> r0, r1, r2, r3;
+    lanes4<vlanes<T, N>> r;
     if constexpr (N == 2) {
-        r0 = shuffle<T, N, unpack2_of<0>>(c.x, c.y, I{}), r1 = shuffle<T, N, unpack2_of<0>>(c.z, c.w, I{});
-        r2 = shuffle<T, N, unpack2_of<1>>(c.x, c.y, I{}), r3 = shuffle<T, N, unpack2_of<1>>(c.z, c.w, I{});
+        r.x = shuffle<T, N, unpack2_of<0>>(c.x, c.y, I{}), r.y = shuffle<T, N, unpack2_of<0>>(c.z, c.w, I{});
+        r.z = shuffle<T, N, unpack2_of<1>>(c.x, c.y, I{}), r.w = shuffle<T, N, unpack2_of<1>>(c.z, c.w, I{});
     } else if constexpr (std::is_same_v<T, float>) {
-        const auto xy0 = shuffle<T, N, unpack_float_of<S, false, N>>(c.x, c.y, I{});
-        const auto xy1 = shuffle<T, N, unpack_float_of<S, true, N>>(c.x, c.y, I{});
-        const auto zw0 = shuffle<T, N, unpack_float_of<S, false, N>>(c.z, c.w, I{});
-        const auto zw1 = shuffle<T, N, unpack_float_of<S, true, N>>(c.z, c.w, I{});
-        r0 = shuffle<T, N, unpack_pairs_of<S, false, N>>(xy0, zw0, I{});
-        r1 = shuffle<T, N, unpack_pairs_of<S, true, N>>(xy0, zw0, I{});
-        r2 = shuffle<T, N, unpack_pairs_of<S, false, N>>(xy1, zw1, I{});
-        r3 = shuffle<T, N, unpack_pairs_of<S, true, N>>(xy1, zw1, I{});
+        using S = quat_shuffles<N>;
+        r = interleave_twice<T, N, S::unpack_float, S::unpack_pairs>(c.x, c.y, c.z, c.w);
     } else {
-        const auto xz01 = shuffle<T, N, halves_of<S, false, N>>(c.x, c.z, I{});
-        const auto xz23 = shuffle<T, N, halves_of<S, true, N>>(c.x, c.z, I{});
-        const auto yw01 = shuffle<T, N, halves_of<S, false, N>>(c.y, c.w, I{});
-        const auto yw23 = shuffle<T, N, halves_of<S, true, N>>(c.y, c.w, I{});
-        r0 = shuffle<T, N, unpack_double_of<S, false, N>>(xz01, yw01, I{});
-        r1 = shuffle<T, N, unpack_double_of<S, true, N>>(xz01, yw01, I{});
-        r2 = shuffle<T, N, unpack_double_of<S, false, N>>(xz23, yw23, I{});
-        r3 = shuffle<T, N, unpack_double_of<S, true, N>>(xz23, yw23, I{});
+        // load_quats' stages undone: the halves of (x z) and of (y w) first, then single doubles.
+        using S = quat_shuffles<N>;
+        r = interleave_twice<T, N, S::halves, S::unpack_double>(c.x, c.z, c.y, c.w);
     }
-    store_unaligned(p, r0);
-    store_unaligned(p + N, r1);
-    store_unaligned(p + 2 * N, r2);
-    store_unaligned(p + 3 * N, r3);
+    store_unaligned(p, r.x);
+    store_unaligned(p + N, r.y);
+    store_unaligned(p + 2 * N, r.z);
+    store_unaligned(p + 3 * N, r.w);
 }
 // N consecutive values (one per quaternion) in load_quats' lane order.
 template <class T, std::size_t N>
@@ -516,16 +499,11 @@ struct halves8_hi {
 ROTA_KERNEL void transpose8(vlanes<float, 8> (&r)[8]) noexcept {
     using S = quat_shuffles<8>;
     using I = std::make_index_sequence<8>;
-    vlanes<float, 8> t[8], u[8];
-    ROTA_UNROLL for (int i = 0; i < 8; i += 2) {
-        t[i] = shuffle<float, 8, unpack_float_of<S, false, 8>>(r[i], r[i + 1], I{});
-        t[i + 1] = shuffle<float, 8, unpack_float_of<S, true, 8>>(r[i], r[i + 1], I{});
-    }
+    vlanes<float, 8> u[8];
     ROTA_UNROLL for (int i = 0; i < 8; i += 4) {
-        u[i] = shuffle<float, 8, unpack_pairs_of<S, false, 8>>(t[i], t[i + 2], I{});
-        u[i + 1] = shuffle<float, 8, unpack_pairs_of<S, true, 8>>(t[i], t[i + 2], I{});
-        u[i + 2] = shuffle<float, 8, unpack_pairs_of<S, false, 8>>(t[i + 1], t[i + 3], I{});
-        u[i + 3] = shuffle<float, 8, unpack_pairs_of<S, true, 8>>(t[i + 1], t[i + 3], I{});
+        const lanes4<vlanes<float, 8>> g =
+            interleave_twice<float, 8, S::unpack_float, S::unpack_pairs>(r[i], r[i + 1], r[i + 2], r[i + 3]);
+        u[i] = g.x, u[i + 1] = g.y, u[i + 2] = g.z, u[i + 3] = g.w;
     }
     ROTA_UNROLL for (int i = 0; i < 4; ++i) {
         r[i] = shuffle<float, 8, halves8_lo>(u[i], u[i + 4], I{});
