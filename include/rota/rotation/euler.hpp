@@ -363,6 +363,22 @@ ROTA_KERNEL void euler_product_quat(const euler_frame& f, const S& ca, const S& 
     if (f.odd) v[2] = -v[2];  // the component along e_k = -(the one along s e_k)
 }
 
+/// The frame of `order` and the angles (alpha, beta, gamma) of its product form (euler_to_product),
+/// for to_mat3 and to_quat. Always inline: as a call, g++ -march=x86-64-v3 fused other products of
+/// to_mat3 into FMAs (other last bits). Their sines and cosines stay in each function for the same
+/// reason.
+template <class T>
+struct euler_product {
+    euler_frame f;
+    T alpha, beta, gamma;
+};
+template <class T>
+ROTA_KERNEL euler_product<T> euler_product_of(const vec3<T>& angles, euler_order order) noexcept {
+    euler_product<T> p{euler_frame_of(order), T(0), T(0), T(0)};
+    euler_to_product(p.f, angles.x, angles.y, angles.z, T(1), p.alpha, p.beta, p.gamma);
+    return p;
+}
+
 /// (alpha, beta, gamma) of the product form -> (a0, a1, a2).
 template <class T>
 ROTA_FUNC euler_result<T> euler_from_product(const euler_frame& f, T alpha, T beta, T gamma, bool lock) noexcept {
@@ -377,9 +393,7 @@ ROTA_FUNC euler_result<T> euler_from_product(const euler_frame& f, T alpha, T be
 template <class T>
 [[nodiscard]] ROTA_FUNC mat3<T> to_mat3(const vec3<T>& angles, euler_order order) noexcept {
     if (!is_finite(angles)) return detail::all_nan<mat3<T>>();
-    const detail::euler_frame f = detail::euler_frame_of(order);
-    T alpha, beta, gamma;
-    detail::euler_to_product(f, angles.x, angles.y, angles.z, T(1), alpha, beta, gamma);
+    const auto [f, alpha, beta, gamma] = detail::euler_product_of(angles, order);
     const T ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
     const T cc = std::cos(gamma), sc = std::sin(gamma);
     mat3<T> n;
@@ -410,9 +424,7 @@ template <class T>
 template <class T>
 [[nodiscard]] ROTA_FUNC quat<T> to_quat(const vec3<T>& angles, euler_order order) noexcept {
     if (!is_finite(angles)) return detail::all_nan<quat<T>>();
-    const detail::euler_frame f = detail::euler_frame_of(order);
-    T alpha, beta, gamma;
-    detail::euler_to_product(f, angles.x, angles.y, angles.z, T(1), alpha, beta, gamma);
+    const auto [f, alpha, beta, gamma] = detail::euler_product_of(angles, order);
     const T ca = std::cos(alpha / 2), sa = std::sin(alpha / 2), cb = std::cos(beta / 2), sb = std::sin(beta / 2);
     const T cc = std::cos(gamma / 2), sc = std::sin(gamma / 2);
     T v[3], w;
