@@ -290,6 +290,31 @@ struct taper {
     }
 };
 
+namespace detail {
+/// A point p in the bend coordinates of d, a bend or a pivot_bend (both have axis, toward, origin,
+/// lo and hi): the frame, the bounds in order, the local point l and its clamped length coordinate;
+/// for their Jacobians. Always inline: as a call, g++ -march=x86-64-v3 fused other products into
+/// FMAs (other last bits), as it does for apply even inline.
+template <class T>
+struct bend_local {
+    deform_frame<T> frame;
+    deform_span<T> range;
+    vec3<T> l;
+    T y_hat;  ///< range.clamp(l.y)
+
+    /// False where the deformers give all-NaN: a non-finite coordinate or bend angle theta.
+    [[nodiscard]] ROTA_KERNEL bool finite(T theta) const noexcept { return is_finite(l) && is_finite(theta); }
+};
+template <class T, class D>
+[[nodiscard]] ROTA_KERNEL bend_local<T> to_bend_local(const D& d, const vec3<T>& p) noexcept {
+    const deform_frame<T> frame = bend_frame<T>(d.axis, d.toward);
+    const deform_span<T> range = make_deform_span(d.lo, d.hi);
+    const vec3<T> l = frame.to_local(p - d.origin);
+    return {frame, range, l, range.clamp(l.y)};
+}
+
+}  // namespace detail
+
 /// Barr's global linear bend (Barr 1984, section 3.3), with the length axis `axis`, bending toward
 /// `toward` (the bend turns the axis toward it about axis x toward; `toward` == `axis` means the
 /// next axis: z -> x, x -> y, y -> z). In Barr's coordinates (x_b, y_b, z_b) = (rotation axis,
@@ -323,6 +348,7 @@ struct bend {
 
     /// The bent point p (all-NaN for a non-finite coordinate or angle rate * y^).
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
+        // Not through to_bend_local: g++ -march=x86-64-v3 then fuses other products into FMAs.
         const auto frame = detail::bend_frame<T>(axis, toward);
         const vec3<T> l = frame.to_local(p - origin);
         const T y_hat = detail::make_deform_span(lo, hi).clamp(l.y);
@@ -338,14 +364,12 @@ struct bend {
 
     /// The Jacobian of apply at p (all-NaN where apply gives NaN); det J = f = 1 - rate z_b inside the bounds.
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
-        const auto frame = detail::bend_frame<T>(axis, toward);
-        const auto range = detail::make_deform_span(lo, hi);
-        const vec3<T> l = frame.to_local(p - origin);
-        const T theta = rate * range.clamp(l.y);
-        if (!is_finite(l) || !detail::is_finite(theta)) return detail::all_nan<mat3<T>>();
+        const detail::bend_local<T> b = detail::to_bend_local(*this, p);
+        const T theta = rate * b.y_hat;
+        if (!b.finite(theta)) return detail::all_nan<mat3<T>>();
         const T c = std::cos(theta), s = std::sin(theta);
-        const T f = range.inside(l.y) ? T(1) - rate * l.z : T(1);
-        return frame.to_world(mat3<T>::from_rows({T(1), T(0), T(0)}, {T(0), c * f, -s}, {T(0), s * f, c}));
+        const T f = b.range.inside(b.l.y) ? T(1) - rate * b.l.z : T(1);
+        return b.frame.to_world(mat3<T>::from_rows({T(1), T(0), T(0)}, {T(0), c * f, -s}, {T(0), s * f, c}));
     }
 };
 
@@ -465,6 +489,7 @@ struct pivot_bend {
 
     /// The bent point p (all-NaN for a non-finite coordinate or angle).
     [[nodiscard]] ROTA_FUNC vec3<T> apply(const vec3<T>& p) const noexcept {
+        // Not through to_bend_local: g++ -march=x86-64-v3 then fuses other products into FMAs.
         const auto frame = detail::bend_frame<T>(axis, toward);
         const vec3<T> l = frame.to_local(p - origin);
         const T theta = static_cast<T>(angle(detail::make_deform_span(lo, hi).clamp(l.y)));
@@ -476,16 +501,13 @@ struct pivot_bend {
 
     /// The Jacobian of apply at p (all-NaN where apply gives NaN); det J = 1 - t' z_b.
     [[nodiscard]] ROTA_FUNC mat3<T> jacobian(const vec3<T>& p) const noexcept {
-        const auto frame = detail::bend_frame<T>(axis, toward);
-        const auto range = detail::make_deform_span(lo, hi);
-        const vec3<T> l = frame.to_local(p - origin);
-        const T y_hat = range.clamp(l.y);
-        const T theta = static_cast<T>(angle(y_hat));
-        if (!is_finite(l) || !detail::is_finite(theta)) return detail::all_nan<mat3<T>>();
-        const T rate = range.inside(l.y) ? static_cast<T>(angle.derivative(y_hat)) : T(0);
+        const detail::bend_local<T> b = detail::to_bend_local(*this, p);
+        const T theta = static_cast<T>(angle(b.y_hat));
+        if (!b.finite(theta)) return detail::all_nan<mat3<T>>();
+        const T rate = b.range.inside(b.l.y) ? static_cast<T>(angle.derivative(b.y_hat)) : T(0);
         const T c = std::cos(theta), s = std::sin(theta);
-        const T y = c * l.y - s * l.z, z = s * l.y + c * l.z;
-        return frame.to_world(
+        const T y = c * b.l.y - s * b.l.z, z = s * b.l.y + c * b.l.z;
+        return b.frame.to_world(
             mat3<T>::from_rows({T(1), T(0), T(0)}, {T(0), c - z * rate, -s}, {T(0), s + y * rate, c}));
     }
 };
