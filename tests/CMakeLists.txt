@@ -82,10 +82,12 @@ target_compile_options(test_batch PRIVATE -O2)
 target_compile_options(test_batch_ops PRIVATE -O2)
 # test_batch runs every level the machine supports through the run-time dispatch from a baseline
 # build; build it a second time for AVX2 + FMA as a translation unit (the level then compiled in,
-# FP_FAST_FMA set) when this machine can run it.
+# FP_FAST_FMA set) when this machine can run it. The asan preset turns it off: under the sanitizers
+# the dispatched AVX2 level of test_batch runs the same kernels, and the other builds check this one.
+option(ROTA_TEST_BATCH_AVX2 "Build test_batch.cpp a second time with AVX2 + FMA compiled in" ON)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mfma" ROTA_CXX_HAS_AVX2_FLAGS)
-if(ROTA_CXX_HAS_AVX2_FLAGS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING)
+if(ROTA_TEST_BATCH_AVX2 AND ROTA_CXX_HAS_AVX2_FLAGS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING)
   try_run(rota_avx2_runs rota_avx2_compiles SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/support/has_avx2.cpp"
           COMPILE_OUTPUT_VARIABLE rota_avx2_compile_output)
   if(rota_avx2_compiles AND rota_avx2_runs EQUAL 0)

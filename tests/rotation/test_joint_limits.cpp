@@ -64,26 +64,32 @@ vec2<long double> tilt_of(const qld& q, const vld& a, const vld& e1, const vld& 
 // The point of the ellipse (L1 cos t, L2 sin t) nearest to y, for y outside: the grid point of least
 // distance, then bisection on the orthogonality condition (P(t) - y) . P'(t) = 0 around it.
 vec2<long double> nearest_on_ellipse_ld(long double l1, long double l2, vec2<long double> y) {
+    // The nearest point of an axis-aligned ellipse lies in y's quadrant (reflecting a point of
+    // another quadrant across the axis brings it nearer), so the scan covers that quadrant only.
+    const long double sx = y.x < 0 ? -1 : 1, sy = y.y < 0 ? -1 : 1;
+    const vec2<long double> yq{std::fabs(y.x), std::fabs(y.y)};
     const auto point = [&](long double t) { return vec2<long double>{l1 * std::cos(t), l2 * std::sin(t)}; };
     const auto g = [&](long double t) {
         const vec2<long double> p = point(t);
-        return (p.x - y.x) * (-l1 * std::sin(t)) + (p.y - y.y) * (l2 * std::cos(t));
+        return (p.x - yq.x) * (-l1 * std::sin(t)) + (p.y - yq.y) * (l2 * std::cos(t));
     };
-    const int n = 4096;
+    const int n = 1024;
+    const long double step = pi_ld / 2 / n;
     long double best = 0, best_d = std::numeric_limits<long double>::infinity();
-    for (int i = 0; i < n; ++i) {
-        const long double t = 2 * pi_ld * i / n;
+    for (int i = 0; i <= n; ++i) {
+        const long double t = step * i;
         const vec2<long double> p = point(t);
-        const long double dist = std::hypot(p.x - y.x, p.y - y.y);
+        const long double dist = std::hypot(p.x - yq.x, p.y - yq.y);
         if (dist < best_d) best_d = dist, best = t;
     }
-    long double lo = best - 2 * pi_ld / n, hi = best + 2 * pi_ld / n;
+    long double lo = std::fmax(best - step, 0.0L), hi = std::fmin(best + step, pi_ld / 2);
     if (g(lo) > 0) std::swap(lo, hi);  // g < 0 at lo, > 0 at hi around the minimum
-    for (int i = 0; i < 200; ++i) {
+    for (int i = 0; i < 80; ++i) {     // 80 halvings of a 2^-9 bracket: below long double's ulp
         const long double mid = (lo + hi) / 2;
         (g(mid) < 0 ? lo : hi) = mid;
     }
-    return point((lo + hi) / 2);
+    const vec2<long double> p = point((lo + hi) / 2);
+    return {sx * p.x, sy * p.y};
 }
 }  // namespace
 

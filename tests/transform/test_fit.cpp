@@ -176,25 +176,24 @@ TEST_CASE_TEMPLATE("align_vectors: an infinite weight aligns its pair exactly; t
         // on a_p up to its rounding): within 16u of a_p's direction.
         const vld mapped = normalize(rotate(normalize(r), cast<long double>(b[p])));
         CHECK(length(mapped - normalize(cast<long double>(a[p]))) <= 16 * u);
-        // The twist: brute force over 3600 twists about a_p, then refined by golden sections.
+        // The twist that minimises the rest, in closed form: the loss sum w |a - R b|^2 is affine in R,
+        // and R(phi) = twist(phi) R0 is affine in (cos phi, sin phi) (Rodrigues), so
+        // L(phi) = c0 + c1 cos phi + c2 sin phi, whose minimum is c0 - hypot(c1, c2); three
+        // evaluations in long double give c0, c1, c2, and a fourth at the minimiser checks the model.
         const vld ap = normalize(cast<long double>(a[p]));
         std::vector<T> w_rest = w;
         w_rest[p] = 0;
         const auto twisted = [&](long double phi) {
             return qld::from_parts(ap * std::sin(phi / 2), std::cos(phi / 2)) * normalize(r);
         };
-        long double best = std::numeric_limits<long double>::infinity(), best_phi = 0;
-        for (int k = 0; k < 3600; ++k) {
-            const long double phi = -3.14159265358979323846L + 6.28318530717958647692L * k / 3600;
-            const long double l = loss(a, b, w_rest, twisted(phi));
-            if (l < best) best = l, best_phi = phi;
-        }
-        long double lo = best_phi - 0.002L, hi = best_phi + 0.002L;
-        for (int k = 0; k < 100; ++k) {
-            const long double m1 = lo + (hi - lo) * 0.381966L, m2 = lo + (hi - lo) * 0.618034L;
-            (loss(a, b, w_rest, twisted(m1)) < loss(a, b, w_rest, twisted(m2)) ? hi : lo) = (m1 + m2) / 2;
-        }
-        const long double brute = loss(a, b, w_rest, twisted((lo + hi) / 2));
+        const long double half_turn = 3.14159265358979323846264338327950288L;
+        const long double l0 = loss(a, b, w_rest, twisted(0)), l90 = loss(a, b, w_rest, twisted(half_turn / 2)),
+                          l180 = loss(a, b, w_rest, twisted(half_turn));
+        const long double c0 = (l0 + l180) / 2, c1 = (l0 - l180) / 2, c2 = l90 - c0;
+        const long double brute = c0 - std::hypot(c1, c2);
+        const long double u_ld = std::numeric_limits<long double>::epsilon() / 2;
+        CHECK(std::fabs(loss(a, b, w_rest, twisted(std::atan2(-c2, -c1))) - brute) <=
+              64 * (ld(n) + 8) * u_ld * (l0 + l90 + l180));
         // The loss is quadratic in the twist error: the result is within the rounding (relative
         // (n + 8) u) of the minimum.
         CHECK(loss(a, b, w_rest, r) <= brute * (1 + 64 * (ld(n) + 8) * u) + 64 * u);

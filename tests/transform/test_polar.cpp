@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Tests of rota/polar.hpp: the contract M = sign R S on >= 10^4 cases per family (random,
+// Tests of rota/polar.hpp: the contract M = sign R S on 4000 cases per family and sign (random,
 // rotation x stretch with kappa 2, 1e3, 1e8, near-singular, rank 2, rank 1, zero, det < 0,
 // near-rotations) against the documented bounds, polar_svd in long double and Eigen's JacobiSVD as
 // oracles, the SVD itself, orthonormalize against Eigen (Kabsch) and glm::orthonormalize, the
@@ -203,14 +203,15 @@ std::vector<std::pair<std::string, family_generator<T>>> families() {
     return f;
 }
 
-// 10^4 random cases per family; 2500 for long double, whose x87 arithmetic is slow and whose
-// oracle has no more precision than it. ROTA_TEST_CASE_DIVISOR divides both for slow runs
-// (scripts/test-aarch64 under qemu: 10).
+// 4000 random cases per family (and per sign of det M); 1000 for long double, whose x87
+// arithmetic is slow and whose oracle has no more precision than it. The verify harness
+// (tests/verify, scripts/verify) runs polar's contract on 10^6 cases per family. ROTA_TEST_CASE_DIVISOR
+// divides both for slow runs (scripts/test-aarch64 under qemu: 10).
 #ifndef ROTA_TEST_CASE_DIVISOR
 #define ROTA_TEST_CASE_DIVISOR 1
 #endif
 template <class T>
-constexpr int cases_per_family = (std::numeric_limits<T>::digits > 53 ? 2500 : 10000) / ROTA_TEST_CASE_DIVISOR;
+constexpr int cases_per_family = (std::numeric_limits<T>::digits > 53 ? 1000 : 4000) / ROTA_TEST_CASE_DIVISOR;
 
 }  // namespace
 

@@ -31,9 +31,8 @@ set_tests_properties(${rota_viewer_tests} PROPERTIES TIMEOUT 60
 
 # The scene without OpenGL: camera modes and framing, deformers from the rest mesh, picking, the
 # comparison, the up axis, and the input functions (input.cpp; GLFW's codes, no window).
-add_executable(test_viewer_scene test_viewer_scene.cpp ../input.cpp)
-target_link_libraries(test_viewer_scene PRIVATE rota_apps_test_main OpenMeshCore glfw)
-target_compile_definitions(test_viewer_scene PRIVATE GLFW_INCLUDE_NONE)
+add_executable(test_viewer_scene test_viewer_scene.cpp)
+target_link_libraries(test_viewer_scene PRIVATE rota_apps_test_main rota_viewer_input)
 target_compile_options(test_viewer_scene PRIVATE ${rota_openmesh_flags})
 add_test(NAME viewer.scene COMMAND test_viewer_scene)
 
