@@ -192,91 +192,88 @@ namespace detail {
 /// The products written out component by component, always inline (ROTA_KERNEL): g++ -O2 left the
 /// generic column loops above as calls, several per mat4 product (issue 19). Each component is the
 /// column sum col[0] v.x + col[1] v.y + ... evaluated left to right, GLM's order, in every form:
-/// mat4f goes through one 16-byte register per column where the build has vector extensions
-/// (detail/simd_core.hpp), with the same bits.
-/// Any other matrix type (mat2): the column sum as a fold, in the same order.
-template <class M, std::size_t... C>
+/// mat3f and mat4f go through one 16-byte register per column where the build has vector
+/// extensions (detail/simd_core.hpp), with the same bits.
+/// Component R of m v, for mat3 and mat4.
+template <std::size_t R, class M, std::size_t... C>
+[[nodiscard]] ROTA_KERNEL constexpr typename M::value_type row_times(const M& m, const typename M::column_type& v,
+                                                                     std::index_sequence<C...>) noexcept {
+    return (... + (component<R>(m.col[C]) * component<C>(v)));
+}
+template <class M, std::size_t... R>
 [[nodiscard]] ROTA_KERNEL constexpr typename M::column_type times(const M& m, const typename M::column_type& v,
-                                                                  std::index_sequence<C...>) noexcept {
+                                                                  std::index_sequence<R...>) noexcept {
+    return {row_times<R>(m, v, indices<M>{})...};
+}
+/// Any other matrix type (mat2): the column sum as a fold of column operations, in the same order,
+/// and the product column by column through it. Not written out: clang contracts a written-out sum
+/// into FMAs and the fold not, so mat2's results would change (and through g++'s inlining, others).
+template <class M, std::size_t... C>
+[[nodiscard]] ROTA_KERNEL constexpr typename M::column_type column_times(const M& m, const typename M::column_type& v,
+                                                                         std::index_sequence<C...>) noexcept {
     return (... + (m.col[C] * get<C>(v)));
 }
+/// The scalar form, also for a matrix just computed in registers (the register form reads memory).
+template <class M>
+[[nodiscard]] ROTA_KERNEL constexpr typename M::column_type mat_times_scalar(
+    const M& m, const typename M::column_type& v) noexcept {
+    if constexpr (M::dimension == 3 || M::dimension == 4)
+        return times(m, v, indices<M>{});
+    else
+        return column_times(m, v, indices<M>{});
+}
+template <class M, std::size_t... C>
+[[nodiscard]] ROTA_KERNEL constexpr M mat_product_scalar(const M& a, const M& b, std::index_sequence<C...>) noexcept {
+    return {{mat_times_scalar(a, b.col[C])...}};
+}
+/// True for the float mat3 and mat4 of a build with the register forms (ROTA_SIMD_PACKED4_FLOAT).
+template <class M>
+inline constexpr bool has_register_form = ROTA_SIMD_PACKED4_FLOAT != 0 &&
+                                          std::is_same_v<typename M::value_type, float> &&
+                                          (M::dimension == 3 || M::dimension == 4);
+/// r = a * b, b a column or a matrix, through the register form, outside constant evaluation;
+/// false, with r untouched, where M has none.
+template <class M, class B, class R>
+[[nodiscard]] ROTA_KERNEL constexpr bool register_product(const M& a, const B& b, R& r) noexcept {
+#if ROTA_SIMD_PACKED4_FLOAT
+    if constexpr (has_register_form<M>) {
+        if (!__builtin_is_constant_evaluated()) {
+            if constexpr (std::is_same_v<B, M> && M::dimension == 3)
+                simd4::mat3_product(&a, b, &r);
+            else if constexpr (std::is_same_v<B, M>)
+                simd4::mat4_product(&a, &b, &r);
+            else if constexpr (M::dimension == 3)
+                simd4::mat3_times(&a, b, &r);
+            else
+                simd4::mat4_times(&a, &b, &r);
+            return true;
+        }
+    }
+#else
+    static_cast<void>(a), static_cast<void>(b), static_cast<void>(r);
+#endif
+    return false;
+}
+
 template <class M>
 [[nodiscard]] ROTA_KERNEL constexpr typename M::column_type mat_times(const M& m,
                                                                       const typename M::column_type& v) noexcept {
-    return times(m, v, indices<M>{});
+    if constexpr (has_register_form<M>) {
+        typename M::column_type r;
+        if (register_product(m, v, r)) return r;
+    }
+    return mat_times_scalar(m, v);
 }
 template <class M>
 [[nodiscard]] ROTA_KERNEL constexpr M mat_product(const M& a, const M& b) noexcept {
-    return map_columns(b, [&a](const auto& column) { return mat_times(a, column); });
-}
-/// The scalar form, also for a matrix just computed in registers (the register form reads memory).
-template <class T>
-[[nodiscard]] ROTA_KERNEL constexpr vec3<T> mat_times_scalar(const mat3<T>& m, const vec3<T>& v) noexcept {
-    return {(m.col[0].x * v.x + m.col[1].x * v.y) + m.col[2].x * v.z,
-            (m.col[0].y * v.x + m.col[1].y * v.y) + m.col[2].y * v.z,
-            (m.col[0].z * v.x + m.col[1].z * v.y) + m.col[2].z * v.z};
-}
-template <class T>
-[[nodiscard]] ROTA_KERNEL constexpr vec3<T> mat_times(const mat3<T>& m, const vec3<T>& v) noexcept {
-#if ROTA_SIMD_PACKED4_FLOAT
-    if constexpr (std::is_same_v<T, float>) {
-        if (!__builtin_is_constant_evaluated()) {
-            vec3<T> r;
-            simd4::mat3_times(&m, v, &r);
-            return r;
-        }
+    if constexpr (has_register_form<M>) {
+        M r;
+        if (register_product(a, b, r)) return r;
     }
-#endif
-    return {(m.col[0].x * v.x + m.col[1].x * v.y) + m.col[2].x * v.z,
-            (m.col[0].y * v.x + m.col[1].y * v.y) + m.col[2].y * v.z,
-            (m.col[0].z * v.x + m.col[1].z * v.y) + m.col[2].z * v.z};
-}
-template <class T>
-[[nodiscard]] ROTA_KERNEL constexpr vec4<T> mat_times_scalar(const mat4<T>& m, const vec4<T>& v) noexcept {
-    return {((m.col[0].x * v.x + m.col[1].x * v.y) + m.col[2].x * v.z) + m.col[3].x * v.w,
-            ((m.col[0].y * v.x + m.col[1].y * v.y) + m.col[2].y * v.z) + m.col[3].y * v.w,
-            ((m.col[0].z * v.x + m.col[1].z * v.y) + m.col[2].z * v.z) + m.col[3].z * v.w,
-            ((m.col[0].w * v.x + m.col[1].w * v.y) + m.col[2].w * v.z) + m.col[3].w * v.w};
-}
-template <class T>
-[[nodiscard]] ROTA_KERNEL constexpr vec4<T> mat_times(const mat4<T>& m, const vec4<T>& v) noexcept {
-#if ROTA_SIMD_PACKED4_FLOAT
-    if constexpr (std::is_same_v<T, float>) {
-        if (!__builtin_is_constant_evaluated()) {
-            vec4<T> r;
-            simd4::mat4_times(&m, &v, &r);
-            return r;
-        }
-    }
-#endif
-    return mat_times_scalar(m, v);
-}
-template <class T>
-[[nodiscard]] ROTA_KERNEL constexpr mat3<T> mat_product(const mat3<T>& a, const mat3<T>& b) noexcept {
-#if ROTA_SIMD_PACKED4_FLOAT
-    if constexpr (std::is_same_v<T, float>) {
-        if (!__builtin_is_constant_evaluated()) {
-            mat3<T> r;
-            simd4::mat3_product(&a, b, &r);
-            return r;
-        }
-    }
-#endif
-    return {{mat_times(a, b.col[0]), mat_times(a, b.col[1]), mat_times(a, b.col[2])}};
-}
-template <class T>
-[[nodiscard]] ROTA_KERNEL constexpr mat4<T> mat_product(const mat4<T>& a, const mat4<T>& b) noexcept {
-#if ROTA_SIMD_PACKED4_FLOAT
-    if constexpr (std::is_same_v<T, float>) {
-        if (!__builtin_is_constant_evaluated()) {
-            mat4<T> r;
-            simd4::mat4_product(&a, &b, &r);
-            return r;
-        }
-    }
-#endif
-    return {{mat_times_scalar(a, b.col[0]), mat_times_scalar(a, b.col[1]), mat_times_scalar(a, b.col[2]),
-             mat_times_scalar(a, b.col[3])}};
+    if constexpr (M::dimension == 3 || M::dimension == 4)
+        return mat_product_scalar(a, b, indices<M>{});
+    else
+        return map_columns(b, [&a](const auto& column) { return mat_times(a, column); });
 }
 }  // namespace detail
 

@@ -146,9 +146,11 @@ struct rebind<Kind<T>, U> {
 template <class V>
 using enable_if_linear = std::enable_if_t<is_linear<V>::value, int>;
 
-/// Component I of a vector or quaternion, known at compile time.
+/// Component I of a vector or quaternion, known at compile time; always inline, for the written-out
+/// matrix products of mat.hpp (through get, g++ -march=x86-64-v3 fused other products there into
+/// FMAs: other last bits).
 template <std::size_t I, class V>
-[[nodiscard]] ROTA_FUNC constexpr auto& get(V& v) noexcept {
+[[nodiscard]] ROTA_KERNEL constexpr auto& component(V& v) noexcept {
     static_assert(I < 4, "rota: component index out of range");
     if constexpr (I == 0)
         return v.x;
@@ -158,6 +160,11 @@ template <std::size_t I, class V>
         return v.z;
     else
         return v.w;
+}
+/// Component I of a vector or quaternion, known at compile time.
+template <std::size_t I, class V>
+[[nodiscard]] ROTA_FUNC constexpr auto& get(V& v) noexcept {
+    return component<I>(v);
 }
 
 template <class V, class F, std::size_t... I>
