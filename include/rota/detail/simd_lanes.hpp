@@ -350,6 +350,8 @@ ROTA_KERNEL vlanes<T, N> load_in_lane_order(const T* p) noexcept {
 // shuffles brings field j's values together (the same pattern in every lane: unpack, shufps and
 // blend instructions, no index vectors), one shuffle per chunk after the first. store_fields does
 // the reverse. Lane l of a 128-bit lane, field j: value l K + j of the group, in chunk (l K + j) / G.
+// vec3 and quaternions of floats at 8 and 16 lanes take whole-register loads and stores instead
+// (load_vec3_fields, load_quat_fields below: fewer instructions, the same lanes).
 template <std::size_t K, std::size_t N, std::size_t G, std::size_t J, std::size_t C>
 struct field_gather {
     static constexpr std::size_t index(std::size_t i) {
@@ -421,6 +423,161 @@ ROTA_KERNEL void transpose4_in_lanes(vlanes<float, N>* r) noexcept {
     r[3] = shuffle<float, N, in_lane_unpack_of<N, 1, true>>(t1, t3, I{});
 }
 
+// Three floats per record (vec3), 8 or 16 records: whole-register loads and stores instead of the
+// 16-byte chunks above (their inserts and extracts and the per-field chains were most of
+// batch::rotate's and transform_points' instructions: callgrind at AVX2, 11.5 -> 7.8 and 7.8 -> 5.1
+// per element with the quaternions' loads below).
+//   8 (AVX2): the three 32-byte registers are regrouped into the chunks (two blends and one
+//   128-bit permute), then five shufps within the 128-bit lanes give x, y and z (the classic 8 x
+//   float3 transpose); the store is six shufps, then the same regrouping.
+//   16 (AVX-512): each field from the three 64-byte registers by two two-input permutes
+//   (vpermt2ps; the index vectors stay in registers across the loop), and back.
+// Lane order is the records' order either way. shufps_of: per 128-bit lane, lanes 0 and 1 from a's
+// elements S0, S1 of that lane, lanes 2 and 3 from b's S2, S3 (the shufps instruction).
+template <std::size_t N, std::size_t S0, std::size_t S1, std::size_t S2, std::size_t S3>
+struct shufps_of {
+    static constexpr std::size_t index(std::size_t i) {
+        const std::size_t l = i % 4, s = l == 0 ? S0 : l == 1 ? S1 : l == 2 ? S2 : S3;
+        return i - l + s + (l >= 2 ? N : 0);
+    }
+};
+// 8 lanes: lanes [0, 4) from a's elements [A, A + 4), lanes [4, 8) from b's [B, B + 4).
+template <std::size_t A, std::size_t B>
+struct halves_of {
+    static constexpr std::size_t index(std::size_t i) { return i < 4 ? A + i : 8 + B + i - 4; }
+};
+// 16 lanes, the AVX-512 load's permutes: lane i of field J is value 3 i + J of the 48, in register
+// (3 i + J) / 16. R = 1 (a = register 0, b = register 1) takes the values of those two; R = 2
+// (a = that result, b = register 2) keeps a's lane unless the value is in register 2.
+template <std::size_t J, std::size_t R>
+struct field_from_register {
+    static constexpr std::size_t index(std::size_t i) {
+        const std::size_t e = 3 * i + J;
+        return e / 16 == R ? 16 + e % 16 : R == 1 && e / 16 == 0 ? e : i;
+    }
+};
+// The store's permutes: lane i of register R is value e = 16 R + i of the 48, lane e / 3 of field
+// e % 3; the first permute (a = field 0, b = field 1) takes fields 0 and 1, the second (a = that
+// result, b = field 2) field 2.
+template <std::size_t R, bool Second>
+struct register_from_fields {
+    static constexpr std::size_t index(std::size_t i) {
+        const std::size_t e = 16 * R + i, j = e % 3, lane = e / 3;
+        return Second ? (j == 2 ? 16 + lane : i) : (j == 2 ? i : j * 16 + lane);
+    }
+};
+template <std::size_t N>
+ROTA_KERNEL void load_vec3_fields(const float* p, vlanes<float, N>* f) noexcept {
+    using V = vlanes<float, N>;
+    using I = std::make_index_sequence<N>;
+    const V r0 = load_unaligned<float, N>(p), r1 = load_unaligned<float, N>(p + N),
+            r2 = load_unaligned<float, N>(p + 2 * N);
+    if constexpr (N == 8) {
+        // m03 = x0 y0 z0 x1 | x4 y4 z4 x5, m14 = y1 z1 x2 y2 | y5 .., m25 = z2 x3 y3 z3 | z6 ..
+        const V m03 = shuffle<float, N, halves_of<0, 4>>(r0, r1, I{});
+        const V m14 = shuffle<float, N, halves_of<4, 0>>(r0, r2, I{});
+        const V m25 = shuffle<float, N, halves_of<0, 4>>(r1, r2, I{});
+        const V xy = shuffle<float, N, shufps_of<N, 2, 3, 1, 2>>(m14, m25, I{});  // x2 y2 x3 y3
+        const V yz = shuffle<float, N, shufps_of<N, 1, 2, 0, 1>>(m03, m14, I{});  // y0 z0 y1 z1
+        f[0] = shuffle<float, N, shufps_of<N, 0, 3, 0, 2>>(m03, xy, I{});
+        f[1] = shuffle<float, N, shufps_of<N, 0, 2, 1, 3>>(yz, xy, I{});
+        f[2] = shuffle<float, N, shufps_of<N, 1, 3, 0, 3>>(yz, m25, I{});
+    } else {
+        const V x = shuffle<float, N, field_from_register<0, 1>>(r0, r1, I{});
+        const V y = shuffle<float, N, field_from_register<1, 1>>(r0, r1, I{});
+        const V z = shuffle<float, N, field_from_register<2, 1>>(r0, r1, I{});
+        f[0] = shuffle<float, N, field_from_register<0, 2>>(x, r2, I{});
+        f[1] = shuffle<float, N, field_from_register<1, 2>>(y, r2, I{});
+        f[2] = shuffle<float, N, field_from_register<2, 2>>(z, r2, I{});
+    }
+}
+template <std::size_t N>
+ROTA_KERNEL void store_vec3_fields(const vlanes<float, N>* f, float* p) noexcept {
+    using V = vlanes<float, N>;
+    using I = std::make_index_sequence<N>;
+    V r0, r1, r2;
+    if constexpr (N == 8) {
+        const V t0 = shuffle<float, N, shufps_of<N, 0, 2, 0, 2>>(f[0], f[1], I{});  // x0 x2 y0 y2
+        const V t1 = shuffle<float, N, shufps_of<N, 1, 3, 1, 3>>(f[1], f[2], I{});  // y1 y3 z1 z3
+        const V t2 = shuffle<float, N, shufps_of<N, 0, 2, 1, 3>>(f[2], f[0], I{});  // z0 z2 x1 x3
+        const V m03 = shuffle<float, N, shufps_of<N, 0, 2, 0, 2>>(t0, t2, I{});
+        const V m14 = shuffle<float, N, shufps_of<N, 0, 2, 1, 3>>(t1, t0, I{});
+        const V m25 = shuffle<float, N, shufps_of<N, 1, 3, 1, 3>>(t2, t1, I{});
+        r0 = shuffle<float, N, halves_of<0, 0>>(m03, m14, I{});
+        r1 = shuffle<float, N, halves_of<0, 4>>(m25, m03, I{});
+        r2 = shuffle<float, N, halves_of<4, 4>>(m14, m25, I{});
+    } else {
+        r0 = shuffle<float, N, register_from_fields<0, true>>(
+            shuffle<float, N, register_from_fields<0, false>>(f[0], f[1], I{}), f[2], I{});
+        r1 = shuffle<float, N, register_from_fields<1, true>>(
+            shuffle<float, N, register_from_fields<1, false>>(f[0], f[1], I{}), f[2], I{});
+        r2 = shuffle<float, N, register_from_fields<2, true>>(
+            shuffle<float, N, register_from_fields<2, false>>(f[0], f[1], I{}), f[2], I{});
+    }
+    store_unaligned(p, r0);
+    store_unaligned(p + N, r1);
+    store_unaligned(p + 2 * N, r2);
+}
+// Four floats per record (quaternions), 8 or 16 records, through whole-register loads and stores
+// as well (the 16-byte chunks took an insert each, and at AVX-512 two more moves).
+//   8 (AVX2): 128-bit permutes regroup the four 32-byte registers into the chunks of
+//   transpose4_in_lanes (quaternions c and c + 4 in register c), and back.
+//   16 (AVX-512): two fields of eight quaternions per register from each pair of 64-byte registers
+//   (vpermt2ps: x y, then z w), then each field's two halves side by side (vshuff32x4), and back.
+// The 16-lane stages as interleave_twice's index maps (b's elements follow a's at 16):
+//   pairs     field i / 8 + 2 Hi of quaternion i % 8 of a and b (value 4 (i % 8) + field);
+//   half256   lanes [0, 8) from a's 256-bit half Hi, lanes [8, 16) from b's;
+//   quats     the inverse of pairs: quaternion 4 Hi + i / 4, field i % 4, from a (x y) or b (z w).
+struct quat16_shuffles {
+    static constexpr std::size_t pairs(bool hi, std::size_t i) { return 4 * (i % 8) + i / 8 + (hi ? 2 : 0); }
+    static constexpr std::size_t half256(bool hi, std::size_t i) { return (i < 8 ? 0 : 8) + (hi ? 8 : 0) + i; }
+    static constexpr std::size_t quats(bool hi, std::size_t i) {
+        const std::size_t q = (hi ? 4 : 0) + i / 4, j = i % 4;
+        return j < 2 ? 8 * j + q : 16 + 8 * (j - 2) + q;
+    }
+};
+template <std::size_t N>
+ROTA_KERNEL void load_quat_fields(const float* p, vlanes<float, N>* f) noexcept {
+    using V = vlanes<float, N>;
+    using I = std::make_index_sequence<N>;
+    V r[4];
+    ROTA_UNROLL for (std::size_t k = 0; k < 4; ++k) r[k] = load_unaligned<float, N>(p + k * N);
+    if constexpr (N == 8) {
+        f[0] = shuffle<float, N, halves_of<0, 0>>(r[0], r[2], I{});
+        f[1] = shuffle<float, N, halves_of<4, 4>>(r[0], r[2], I{});
+        f[2] = shuffle<float, N, halves_of<0, 0>>(r[1], r[3], I{});
+        f[3] = shuffle<float, N, halves_of<4, 4>>(r[1], r[3], I{});
+        transpose4_in_lanes(f);
+    } else {
+        using S = quat16_shuffles;
+        const lanes4<V> g = interleave_twice<float, N, S::pairs, S::half256>(r[0], r[1], r[2], r[3]);
+        f[0] = g.x, f[1] = g.y, f[2] = g.z, f[3] = g.w;
+    }
+}
+template <std::size_t N>
+ROTA_KERNEL void store_quat_fields(const vlanes<float, N>* f, float* p) noexcept {
+    using V = vlanes<float, N>;
+    using I = std::make_index_sequence<N>;
+    V r[4];
+    if constexpr (N == 8) {
+        V c[4] = {f[0], f[1], f[2], f[3]};
+        transpose4_in_lanes(c);
+        r[0] = shuffle<float, N, halves_of<0, 0>>(c[0], c[1], I{});
+        r[1] = shuffle<float, N, halves_of<0, 0>>(c[2], c[3], I{});
+        r[2] = shuffle<float, N, halves_of<4, 4>>(c[0], c[1], I{});
+        r[3] = shuffle<float, N, halves_of<4, 4>>(c[2], c[3], I{});
+    } else {
+        using S = quat16_shuffles;
+        const lanes4<V> g = interleave_twice<float, N, S::half256, S::quats>(f[0], f[1], f[2], f[3]);
+        r[0] = g.x, r[1] = g.y, r[2] = g.z, r[3] = g.w;
+    }
+    ROTA_UNROLL for (std::size_t k = 0; k < 4; ++k) store_unaligned(p + k * N, r[k]);
+}
+template <std::size_t K, class T, std::size_t N>
+inline constexpr bool whole_register_vec3 = K == 3 && std::is_same_v<T, float> && (N == 8 || N == 16);
+template <std::size_t K, class T, std::size_t N>
+inline constexpr bool whole_register_quat = K == 4 && std::is_same_v<T, float> && (N == 8 || N == 16);
+
 template <std::size_t K, class T, std::size_t N, std::size_t... J>
 ROTA_KERNEL void load_fields(const T* records, vlanes<T, N>* fields, std::index_sequence<J...>) noexcept {
     vlanes<T, N> chunks[K];
@@ -436,6 +593,10 @@ template <std::size_t K, class T, std::size_t N>
 ROTA_KERNEL void load_fields(const T* records, vlanes<T, N>* fields) noexcept {
     if constexpr (K == 1)
         fields[0] = load_unaligned<T, N>(records);
+    else if constexpr (whole_register_vec3<K, T, N>)
+        load_vec3_fields<N>(records, fields);
+    else if constexpr (whole_register_quat<K, T, N>)
+        load_quat_fields<N>(records, fields);
     else
         load_fields<K>(records, fields, std::make_index_sequence<K>{});
 }
@@ -480,6 +641,10 @@ template <std::size_t K, class T, std::size_t N>
 ROTA_KERNEL void store_fields(const vlanes<T, N>* fields, T* records) noexcept {
     if constexpr (K == 1)
         store_unaligned(records, fields[0]);
+    else if constexpr (whole_register_vec3<K, T, N>)
+        store_vec3_fields<N>(fields, records);
+    else if constexpr (whole_register_quat<K, T, N>)
+        store_quat_fields<N>(fields, records);
     else
         store_fields<K>(fields, records, std::make_index_sequence<K>{});
 }
