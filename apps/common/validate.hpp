@@ -239,6 +239,11 @@ inline std::optional<std::string> check_obj(std::string_view bytes) {
             if (t[0] == "vn" && t.size() < 4) return at_line(r.number) + "a normal needs three numbers";
             ++counts[t[0] == "vt" ? 1 : 2];
         } else if (t[0] == "f") {
+            // OpenMesh's OBJ reader knows comments only as whole lines: on a face line it reads a
+            // "#..." token as a corner ("3//#FV 0//1" became vertex 0, the handle -1, whose normal it
+            // then set: an assert, or a write out of bounds without asserts).
+            if (r.line.find('#') != std::string_view::npos)
+                return at_line(r.number) + "a '#' on a face line (OpenMesh reads the rest as corners)";
             if (auto problem = check_obj_face(t, counts, r.number)) return problem;
         }
     }

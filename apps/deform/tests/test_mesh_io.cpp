@@ -128,6 +128,10 @@ TEST_CASE("what a libFuzzer run of read_mesh_from_memory found (each crashed, hu
     // A normal index beyond the normals.
     says(tri + "f 1//1 2//2 3//9\n", ".obj", "refers to normal '9' (there are 3 so far)");
     says(tri + "f 1/7/1 2//2 3//3\n", ".obj", "refers to texture coordinate '7'");
+    // A "#" inside a face line: OpenMesh read "3//#FV 0//1" as corners, vertex 0 among them (handle
+    // -1), and set that vertex's normal (assert; scripts/verify's 60-s run of fuzz_mesh_read).
+    says(tri + "f 1//1 2//1 3//#FV 0//1 3//1 3//1\n", ".obj", "line 7: a '#' on a face line");
+    says(tri + "f 1 2 3 # a triangle\n", ".obj", "a '#' on a face line");
     // OFF: a vertex count near LLONG_MAX in a face (signed overflow), and faces of one vertex (OpenMesh
     // then ran out of memory).
     says("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n9223372036854775807 0 1 2\n", ".off", "face 0 is incomplete");
