@@ -146,7 +146,7 @@ template <class T>
         return out;
     }
 #endif
-    const T n2 = (q.x * q.x + q.y * q.y) + (q.z * q.z + q.w * q.w);  // the register form's order
+    const T n2 = detail::pairwise_dot(q, q);  // the register form's order
     if (n2 >= detail::min_normal<T> && n2 <= detail::max_finite<T>) return detail::divide(conjugate(q), n2);
     return detail::inverse_rare(q);
 }

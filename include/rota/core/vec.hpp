@@ -481,11 +481,17 @@ template <class V>
 /// dot's left-to-right order: quaternions (core/quat.hpp), whose register form sums that way.
 template <class V>
 struct pairwise_norm : std::false_type {};
+/// a . b of four-component values summed pairwise, (x x' + y y') + (z z' + w w'): the order of
+/// the quaternion register forms (normalize, inverse, nlerp's shortest-path test).
+template <class V>
+[[nodiscard]] ROTA_KERNEL constexpr typename V::value_type pairwise_dot(const V& a, const V& b) noexcept {
+    return (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w);
+}
 /// |a|^2 in normalize's order: pairwise where pairwise_norm<V>, else dot(a, a).
 template <class V>
 [[nodiscard]] ROTA_FUNC constexpr typename V::value_type normalize_norm2(const V& a) noexcept {
     if constexpr (pairwise_norm<V>::value) {
-        return (a.x * a.x + a.y * a.y) + (a.z * a.z + a.w * a.w);
+        return pairwise_dot(a, a);
     } else {
         return dot(a, a);
     }

@@ -71,7 +71,7 @@ template <class T>
         return out;
     }
 #endif
-    const T d = (q1.x * q2.x + q1.y * q2.y) + (q1.z * q2.z + q1.w * q2.w);  // the register form's order
+    const T d = detail::pairwise_dot(q1, q2);  // the register form's order
     return normalize((T(1) - t) * q1 + (d < T(0) ? -t : t) * q2);
 }
 
