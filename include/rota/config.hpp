@@ -195,16 +195,6 @@ using widest_float = long double;
 #define ROTA_SIMD_MAT3_INVERSE 0
 #endif
 
-// batch::polar's float blocks through record transposes at AVX-512 as at AVX2, for clang++ only:
-// 1024 matrices, clang++ 14 -O2 dispatched, 6.8 ns per matrix with them against 13.2 ns with
-// element copies; g++ 12 is the other way round (10.3 against 9.1 ns: its own code for the copies
-// is faster there). The same values either way.
-#if ROTA_SIMD_VECTORS && defined(__clang__)
-#define ROTA_SIMD_POLAR_TRANSPOSES_AVX512 1
-#else
-#define ROTA_SIMD_POLAR_TRANSPOSES_AVX512 0
-#endif
-
 // inverse(mat4f) in registers (the cofactor form of GLM's SSE path) wherever 16-byte float vectors are.
 #if ROTA_SIMD_PACKED4_FLOAT
 #define ROTA_SIMD_MAT4_INVERSE 1

@@ -10,7 +10,7 @@
 
 #if defined(ROTA_NO_SIMD)
 static_assert(ROTA_SIMD_PACKED4_FLOAT == 0 && ROTA_SIMD_PACKED4_DOUBLE == 0 && ROTA_SIMD_MAT3_INVERSE == 0 &&
-                  ROTA_SIMD_POLAR_TRANSPOSES_AVX512 == 0 && ROTA_SIMD_AVX2 == 0,
+                  ROTA_SIMD_MAT4_INVERSE == 0 && ROTA_SIMD_AVX2 == 0,
               "ROTA_NO_SIMD leaves a SIMD capability macro on");
 static_assert(!rota::detail::has_packed4<float>::value && !rota::detail::has_packed4<double>::value,
               "ROTA_NO_SIMD leaves the packed single-call slerp on");

@@ -4,8 +4,8 @@
 // rota::polar -- stage by stage over the block's lanes in loops without branches, which GCC and
 // clang vectorise at -O2, with the square roots taken by arithmetic (newton_sqrt: std::sqrt does
 // not vectorise under strict IEEE flags; the roots only set the Newton scaling). Where simd.hpp
-// provides record transposes (float at AVX2, and at AVX-512 with clang++), whole blocks move in and
-// out by 8 x 8 transposes (element copies cost a quarter of the block's time). Lanes whose matrix is singular,
+// provides record transposes (AVX2 and AVX-512, float), whole blocks move in and out by 8 x 8
+// transposes (element copies cost a quarter of the block's time). Lanes whose matrix is singular,
 // numerically singular, zero or not finite are redone with the SVD, as polar() does.
 #pragma once
 
@@ -39,13 +39,12 @@ struct batch_mat3_block {
     }
 };
 
-// Whether whole blocks of T move by record transposes at level L: float at AVX2, and at AVX-512
-// where config.hpp's ROTA_SIMD_POLAR_TRANSPOSES_AVX512 says they are faster (clang++, not g++).
+// Whether whole blocks of T move by record transposes at level L (8-lane float registers: AVX2
+// and AVX-512).
 template <batch_level L, class T>
 [[nodiscard]] ROTA_FUNC constexpr bool batch_polar_transposes() noexcept {
-    return ROTA_SIMD_VECTORS &&
-           (L == batch_level::avx2 || (L == batch_level::avx512 && ROTA_SIMD_POLAR_TRANSPOSES_AVX512)) &&
-           std::is_same_v<T, float> && sizeof(mat3<T>) == 9 * sizeof(T) && sizeof(polar_result<T>) == 19 * sizeof(T);
+    return ROTA_SIMD_VECTORS && L >= batch_level::avx2 && std::is_same_v<T, float> &&
+           sizeof(mat3<T>) == 9 * sizeof(T) && sizeof(polar_result<T>) == 19 * sizeof(T);
 }
 
 template <batch_level L, class T>

@@ -678,42 +678,34 @@ ROTA_KERNEL void transpose8(vlanes<float, 8> (&r)[8]) noexcept {
 
 // Records of `Fields` floats (9 for a mat3, 19 for a polar_result), 8 of them from `records`, to
 // one 8-lane row per field (rows[k][j] = field k of record j), and back, 8 fields at a time by
-// transposes. Never touches memory outside the 8 records (the last fields go through a buffer).
+// transposes; the fields after the last whole 8 one value at a time (a transpose for one field
+// costs more than its 8 copies, and the buffered partial loads it took stalled g++'s code on
+// store-to-load forwarding: batch::polar at AVX-512 10.3 -> 6.8 ns per matrix). Never touches
+// memory outside the 8 records.
 template <std::size_t Fields>
 ROTA_KERNEL void load_records(const float* records, float* const (&rows)[Fields]) noexcept {
-    ROTA_UNROLL for (std::size_t k0 = 0; k0 < Fields; k0 += 8) {
+    constexpr std::size_t whole = Fields / 8 * 8;
+    ROTA_UNROLL for (std::size_t k0 = 0; k0 < whole; k0 += 8) {
         vlanes<float, 8> r[8];
-        ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) {
-            if (k0 + 8 <= Fields) {
-                r[j] = load_unaligned<float, 8>(records + j * Fields + k0);
-            } else {
-                float part[8] = {};
-                std::memcpy(part, records + j * Fields + k0, (Fields - k0) * sizeof(float));
-                r[j] = load_unaligned<float, 8>(part);
-            }
-        }
+        ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) r[j] = load_unaligned<float, 8>(records + j * Fields + k0);
         transpose8(r);
-        ROTA_UNROLL for (std::size_t k = 0; k < 8; ++k) {
-            if (k0 + k < Fields) store_unaligned(rows[k0 + k], r[k]);
-        }
+        ROTA_UNROLL for (std::size_t k = 0; k < 8; ++k) store_unaligned(rows[k0 + k], r[k]);
+    }
+    ROTA_UNROLL for (std::size_t k = whole; k < Fields; ++k) {
+        ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) rows[k][j] = records[j * Fields + k];
     }
 }
 template <std::size_t Fields>
 ROTA_KERNEL void store_records(const float* const (&rows)[Fields], float* records) noexcept {
-    ROTA_UNROLL for (std::size_t k0 = 0; k0 < Fields; k0 += 8) {
+    constexpr std::size_t whole = Fields / 8 * 8;
+    ROTA_UNROLL for (std::size_t k0 = 0; k0 < whole; k0 += 8) {
         vlanes<float, 8> r[8];
-        ROTA_UNROLL for (std::size_t k = 0; k < 8; ++k) r[k] =
-            k0 + k < Fields ? load_unaligned<float, 8>(rows[k0 + k]) : vlanes<float, 8>(0.0f);
+        ROTA_UNROLL for (std::size_t k = 0; k < 8; ++k) r[k] = load_unaligned<float, 8>(rows[k0 + k]);
         transpose8(r);
-        ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) {
-            if (k0 + 8 <= Fields) {
-                store_unaligned(records + j * Fields + k0, r[j]);
-            } else {
-                float part[8];
-                store_unaligned(part, r[j]);
-                std::memcpy(records + j * Fields + k0, part, (Fields - k0) * sizeof(float));
-            }
-        }
+        ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) store_unaligned(records + j * Fields + k0, r[j]);
+    }
+    ROTA_UNROLL for (std::size_t j = 0; j < 8; ++j) {
+        ROTA_UNROLL for (std::size_t k = whole; k < Fields; ++k) records[j * Fields + k] = rows[k][j];
     }
 }
 
