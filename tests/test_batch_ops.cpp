@@ -8,6 +8,7 @@
 // sine and cosine behind to_quat.
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <rota/batch.hpp>
 #include <vector>
@@ -378,6 +379,9 @@ struct deformer_cases {
     taper<T> tp{{T(1), T(0.3)}, deform_axis::y, {}, T(-2), T(1)};
     bend<T> bd{T(0.6), deform_axis::z, deform_axis::x, {T(0.2), T(0), T(-0.1)}, T(-1), T(1.5)};
     bend<T> bd_y{T(-0.4), deform_axis::y, deform_axis::z};
+    // toward the previous axis: the bend frame with the odd permutation (x_b = -e_x here)
+    bend<T> bd_back{T(0.5), deform_axis::z, deform_axis::y, {T(-0.1), T(0.2), T(0)}, T(-1.5), T(1)};
+    twist<T> tw_y{{T(0.1), T(0.9)}, deform_axis::y};
 };
 
 // p' within 16 u (|p - origin| + |origin| + |p|) of the long double deformer (the sine and cosine
@@ -449,8 +453,81 @@ TEST_CASE_TEMPLATE("batch::deform and deform_normals: twist, taper, bend within 
         check_deformer(c.tp, to_long_double(c.tp), g, T(3));
         check_deformer(c.bd, to_long_double(c.bd), g, T(2));
         check_deformer(c.bd_y, to_long_double(c.bd_y), g, T(2));
+        check_deformer(c.bd_back, to_long_double(c.bd_back), g, T(2));
+        check_deformer(c.tw_y, to_long_double(c.tw_y), g, T(2));
         // a composition (twist then bend) against the composed long double deformer
         check_deformer(then(c.tw, c.bd), then(to_long_double(c.tw), to_long_double(c.bd)), g, T(1.5));
+    });
+}
+
+namespace {
+
+// Exactly the same bits (NaN payloads included).
+template <class T>
+bool identical(const vec3<T>& a, const vec3<T>& b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// A composition of deformers through the batch functions gives, bit for bit, what running its parts
+// one after the other over the whole arrays gives (the composition works in blocks): points and
+// normals, points only, normals only, out of place and in place. Inputs with NaN, infinite and huge
+// coordinates and zero normals here and there, so that blocks that go to the scalar deformer sit
+// on both sides of the composition's block boundaries.
+template <class D1, class D2, class T>
+void check_composition_by_parts(const D1& first, const D2& second, rng& g, std::size_t n) {
+    CAPTURE(n);
+    std::vector<vec3<T>> p = random_vectors<T>(g, n, T(2)), nrm(n);
+    for (auto& x : nrm) x = g.unit_vec3<T>();
+    for (std::size_t i = 5; i < n; i += 37) p[i].y = nan_value<T>();
+    for (std::size_t i = 11; i < n; i += 53) p[i].z = std::numeric_limits<T>::infinity();
+    for (std::size_t i = 23; i < n; i += 71) p[i].x = T(1e30);
+    for (std::size_t i = 2; i < n; i += 61) nrm[i] = {};
+    const auto both = then(first, second);
+    // by parts
+    // (normals only: the composition needs the first part's points, so it runs the first part with
+    // both, and the second with normals only)
+    std::vector<vec3<T>> p1(n), n1(n), p2(n), n2(n), only_p1(n), only_p2(n), only_n2(n);
+    batch::deform(first, p.data(), nrm.data(), p1.data(), n1.data(), n);
+    batch::deform(second, p1.data(), n1.data(), p2.data(), n2.data(), n);
+    batch::deform(first, p.data(), only_p1.data(), n);
+    batch::deform(second, only_p1.data(), only_p2.data(), n);
+    batch::deform_normals(second, p1.data(), n1.data(), only_n2.data(), n);
+    // the composition
+    std::vector<vec3<T>> out_p(n), out_n(n), only_p(n), only_n(n), ip = p, in = nrm, ip_only = p;
+    batch::deform(both, p.data(), nrm.data(), out_p.data(), out_n.data(), n);
+    batch::deform(both, p.data(), only_p.data(), n);
+    batch::deform_normals(both, p.data(), nrm.data(), only_n.data(), n);
+    batch::deform(both, ip.data(), in.data(), ip.data(), in.data(), n);
+    batch::deform(both, ip_only.data(), ip_only.data(), n);
+    std::size_t differ = 0, differ_in_place = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        differ += !identical(out_p[i], p2[i]) + !identical(out_n[i], n2[i]) + !identical(only_p[i], only_p2[i]) +
+                  !identical(only_n[i], only_n2[i]);
+        differ_in_place += !identical(ip[i], p2[i]) + !identical(in[i], n2[i]) + !identical(ip_only[i], only_p2[i]);
+    }
+    CHECK(differ == 0);
+    CHECK(differ_in_place == 0);
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("batch::deform of a composition: bit for bit its parts one after the other, any n, in place", T,
+                   float, double) {
+    for_each_level([&] {
+        rng g(810);
+        const deformer_cases<T> c;
+        std::vector<std::size_t> ns;
+        for (std::size_t n = 0; n <= 70; ++n) ns.push_back(n);
+        for (const std::size_t n : {255u, 256u, 257u, 1023u, 1024u, 1025u, 2047u, 3u * 1024u + 13u, 5000u})
+            ns.push_back(n);
+        for (const std::size_t n : ns) {
+            check_composition_by_parts<twist<T>, bend<T>, T>(c.tw, c.bd, g, n);
+            check_composition_by_parts<bend<T>, taper<T>, T>(c.bd_back, c.tp, g, n);
+            // nested (a composition as the first part) and a part without a register kernel
+            const affine_deformer<T> affine{trs(vec3<T>{1, 2, 3}, g.unit_quat<T>(), vec3<T>{2, -1, 1})};
+            check_composition_by_parts<composed<twist<T>, bend<T>>, affine_deformer<T>, T>(then(c.tw_x, c.bd_y), affine,
+                                                                                           g, n);
+        }
     });
 }
 
