@@ -274,47 +274,114 @@ ROTA_KERNEL void store_packed(void* m, const m3_packed& r) noexcept {
     return true;
 }
 
-// The columns (lane 3 = 0) of a packed mat3: (m00, m10, m20), (m01, m11, m21), (m02, m12, m22).
-[[nodiscard]] ROTA_KERNEL m3 packed_columns(const m3_packed& r) noexcept {
-    const i4 xyz{-1, -1, -1, 0};  // lane 3 cleared by a mask, not a shuffle
-    const f4 last{r.last, 0.0f, 0.0f, 0.0f};
-    return {(f4)((i4)r.lo & xyz), (f4)((i4)__builtin_shufflevector(r.lo, r.hi, 3, 4, 5, 5) & xyz),
-            __builtin_shufflevector(r.hi, last, 2, 3, 4, 5)};
-}
-
-// The columns of to_mat3(q) as 4-lane registers with lane 3 = 0 (to_mat4, trs), from
-// quat_to_mat3_packed; false where |q|^2 is not a normal number. clang++ without AVX turns the
-// masks into pairs of shuffles: there the columns come from the diagonal and the sums as before
-// (to_mat4 3.1 ns against 3.3-3.4 ns, side by side; the same values).
-[[nodiscard]] ROTA_KERNEL bool quat_to_columns(const void* pq, m3& col) noexcept {
-#if defined(__clang__) && !defined(__AVX__)
-    const f4 q = load(pq);
-    const f4 a = q * q;
-    const f4 n2 = pair_sum(a);
-    if (!normal_square(n2)) return false;
-    const f4 s = splat(2.0f) / n2;
-    const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(q, q, 1, 2, 2, 3);
-    const f4 c = splat<3>(q) * __builtin_shufflevector(q, q, 2, 1, 0, 3);
-    const f4 d =
-        splat(1.0f) - s * (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
-    col = rotation_columns(d, s * (b + c), s * (b - c));
+// Whether the compiler may contract a * b + c into a fused multiply-add here (the target has one,
+// and g++ contracts by default in GNU mode). Where it may, to_mat3 and to_mat3_unit evaluate each
+// element as the columns below do (which to_mat4 and trs use), so that they agree bit for bit under
+// contraction too; where it may not, the packed forms above give the same bits in fewer shuffles.
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+inline constexpr bool may_contract = true;
 #else
-    m3_packed r;
-    if (!quat_to_mat3_packed(pq, r)) return false;
-    col = packed_columns(r);
+inline constexpr bool may_contract = false;
 #endif
+
+// The matrix of q from the cross-product pattern of its products. With the splats X, Y, Z of a's
+// components (broadcasts from memory where AVX has them: no shuffle) and v0 = (-z, w, x),
+// v1 = (y, -x, w), v2 = (w, z, -y) of q, the columns of the rotation matrix are e_k + f d_k,
+// d0 = Z v0 - Y v1 = (-yy - zz, xy + wz, xz - wy), d1 = X v1 - Z v2 = (xy - wz, -xx - zz, yz + wx),
+// d2 = Y v2 - X v0 = (xz + wy, yz - wx, -xx - yy): a = q and f = 2 / |q|^2 for to_mat3, a = 2q and
+// no f for the _unit forms (the scalar form's products x (2y), w (2z), ...; 2x y in place of
+// x (2y) differs only where 2x overflows). Without contraction, the same bits as the scalar and
+// the packed forms.
+struct cross_terms {
+    f4 d0, d1, d2;  // lane 3: finite where a and q are
+};
+[[nodiscard]] ROTA_KERNEL cross_terms cross_columns(f4 x, f4 y, f4 z, f4 q) noexcept {
+    const f4 v0 = flip_signs(permute<2, 3, 0, 3>(q), i4{INT32_MIN, 0, 0, 0});  // -z, w, x, w
+    const f4 v1 = flip_signs(permute<1, 0, 3, 3>(q), i4{0, INT32_MIN, 0, 0});  // y, -x, w, w
+    const f4 v2 = flip_signs(permute<3, 2, 1, 3>(q), i4{0, 0, INT32_MIN, 0});  // w, z, -y, w
+    return {z * v0 - y * v1, x * v1 - z * v2, y * v2 - x * v0};
+}
+// Lane K of v = the K-th float at p, in every lane: with AVX a broadcast from memory (a load, no
+// shuffle), without it the permute of v (a broadcast is a load and a shuffle there).
+template <int K>
+[[nodiscard]] ROTA_KERNEL f4 broadcast(const void* p, f4 v) noexcept {
+#if defined(__AVX__)
+    (void)v;
+    float k;
+    __builtin_memcpy(&k, static_cast<const char*>(p) + 4 * K, sizeof(k));
+    return splat(k);
+#else
+    (void)p;
+    return permute<K, K, K, K>(v);
+#endif
+}
+// The same d_k in mat3 memory order (eight permutes, no shuffle of the results; where
+// may_contract, to_mat3 and to_mat3_unit: the columns' lanes, each the same two products of the
+// same operands): lo = d0 of column 0 and column 1's d0, hi = d1 and d2 of column 1, d0 and d1 of
+// column 2, last = d2 of column 2 (ya = a.y, yq = q.y in every lane).
+[[nodiscard]] ROTA_KERNEL m3_packed cross_packed(f4 a, f4 ya, f4 yq, f4 q) noexcept {
+    const f4 lo = permute<2, 2, 2, 0>(a) * flip_signs(permute<2, 3, 0, 1>(q), i4{INT32_MIN, 0, 0, 0}) -
+                  permute<1, 1, 1, 2>(a) * flip_signs(permute<1, 0, 3, 3>(q), i4{0, INT32_MIN, 0, 0});
+    const f4 hi = permute<0, 0, 1, 1>(a) * flip_signs(permute<0, 3, 3, 2>(q), i4{INT32_MIN, 0, 0, 0}) -
+                  permute<2, 2, 0, 0>(a) * flip_signs(permute<2, 1, 2, 3>(q), i4{0, INT32_MIN, INT32_MIN, 0});
+    const i4 sign{INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN};
+    const f4 last = ya * flip_signs(yq, sign) - a * q;  // lane 0: y (-y) - x x
+    return {lo, hi, last[0]};
+}
+// to_mat3(q) from cross_packed where may_contract (quat_to_mat3_packed's contract).
+[[nodiscard]] ROTA_KERNEL bool quat_to_mat3_cross(const void* pq, m3_packed& r) noexcept {
+    const f4 q = load(pq);
+    const f4 n2 = pair_sum(q * q);
+    if (!normal_square(n2)) return false;
+    const f4 s = f4{2.0f, 2.0f, 2.0f, 2.0f} / n2, e0{1.0f, 0.0f, 0.0f, 0.0f};
+    const f4 y = broadcast<1>(pq, q);
+    const m3_packed d = cross_packed(q, y, y, q);
+    r.lo = s * d.lo + e0;
+    r.hi = s * d.hi + e0;
+    r.last = s[0] * d.last + 1.0f;
     return true;
 }
-// The columns of the lecture's matrix of q with the factor 2 as it stands (to_mat4_unit,
-// trs_unit), lane 3 = 0: quat_to_mat3's products and sums with f = 2, quat_to_columns' layout.
-[[nodiscard]] ROTA_KERNEL m3 quat_to_columns_unit(const void* pq) noexcept {
+// to_mat3_unit's matrix from cross_packed where may_contract: 1 + d on the diagonal, -0 + d off it.
+ROTA_KERNEL void quat_to_mat3_unit_cross(const void* pq, void* out) noexcept {
+    const f4 q = load(pq), two{2.0f, 2.0f, 2.0f, 2.0f};
+    const f4 y = broadcast<1>(pq, q);
+    const m3_packed d = cross_packed(q * two, y * two, y, q);
+    const f4 e{1.0f, -0.0f, -0.0f, -0.0f};
+    store_packed(out, m3_packed{d.lo + e, d.hi + e, d.last + 1.0f});
+}
+
+// The columns of to_mat3(q) as 4-lane registers with lane 3 = +0 (to_mat4, trs), each built in its
+// own layout (issue 19: three permutes and three splats, against the packed form's seven permutes
+// and 5-7 shuffles of its registers into columns); false where |q|^2 is not a normal number. Lane 3
+// of s is 0 / |q|^2 = +0 and lane 3 of d_k is finite, so each column's lane 3 is +0 with no mask.
+[[nodiscard]] ROTA_KERNEL bool quat_to_columns(const void* pq, m3& col) noexcept {
     const f4 q = load(pq);
-    const f4 qs = q * splat(2.0f);
-    const f4 a = q * qs;
-    const f4 b = __builtin_shufflevector(q, q, 0, 0, 1, 3) * __builtin_shufflevector(qs, qs, 1, 2, 2, 3);
-    const f4 c = splat<3>(q) * __builtin_shufflevector(qs, qs, 2, 1, 0, 3);
-    const f4 d = splat(1.0f) - (__builtin_shufflevector(a, a, 1, 0, 0, 3) + __builtin_shufflevector(a, a, 2, 2, 1, 3));
-    return rotation_columns(d, b + c, b - c);
+    const f4 n2 = pair_sum(q * q);
+    if (!normal_square(n2)) return false;
+    const f4 s = f4{2.0f, 2.0f, 2.0f, 0.0f} / n2;
+    const cross_terms d = cross_columns(broadcast<0>(pq, q), broadcast<1>(pq, q), broadcast<2>(pq, q), q);
+    col.c0 = s * d.d0 + f4{1.0f, 0.0f, 0.0f, 0.0f};
+    col.c1 = s * d.d1 + f4{0.0f, 1.0f, 0.0f, 0.0f};
+    col.c2 = s * d.d2 + f4{0.0f, 0.0f, 1.0f, 0.0f};
+    return true;
+}
+// The rotation matrix of q with the factor 2 as it stands, as columns with lane 3 = 0
+// (to_mat4_unit, trs_unit; to_mat3_unit where may_contract): 1 + d on the diagonal, -0 + d off
+// it (a -0 stays -0, as in the scalar form), lane 3 cleared by a mask (there is no range test
+// here, and lane 3 of d_k is not 0 for every input).
+[[nodiscard]] ROTA_KERNEL m3 quat_to_columns_unit(const void* pq) noexcept {
+    const f4 q = load(pq), two{2.0f, 2.0f, 2.0f, 2.0f};
+#if defined(__AVX__)
+    const cross_terms d =
+        cross_columns(broadcast<0>(pq, q) * two, broadcast<1>(pq, q) * two, broadcast<2>(pq, q) * two, q);
+#else
+    const f4 qs = q * two;  // one product, then the permutes
+    const cross_terms d = cross_columns(permute<0, 0, 0, 0>(qs), permute<1, 1, 1, 1>(qs), permute<2, 2, 2, 2>(qs), q);
+#endif
+    const i4 xyz{-1, -1, -1, 0};
+    return {(f4)((i4)(d.d0 + f4{1.0f, -0.0f, -0.0f, -0.0f}) & xyz),
+            (f4)((i4)(d.d1 + f4{-0.0f, 1.0f, -0.0f, -0.0f}) & xyz),
+            (f4)((i4)(d.d2 + f4{-0.0f, -0.0f, 1.0f, -0.0f}) & xyz)};
 }
 // The columns of a mat3<float> in memory with lane 3 = 0.
 [[nodiscard]] ROTA_KERNEL m3 load_mat3_columns(const void* m) noexcept {
@@ -323,14 +390,16 @@ ROTA_KERNEL void store_packed(void* m, const m3_packed& r) noexcept {
     return {__builtin_shufflevector(c.c0, zero, 0, 1, 2, 4), __builtin_shufflevector(c.c1, zero, 0, 1, 2, 4),
             __builtin_shufflevector(c.c2, zero, 0, 1, 2, 4)};
 }
-// [R diag(s) t; 0 1] from the columns of R (lane 3 = 0): trs and to_mat4(q, t).
+// [R diag(s) t; 0 1] from the columns of R (lane 3 = 0): trs and to_mat4(q, t). Lane 3 of each
+// scaled column is cleared by a mask, so that it stays 0 for any scale (one logic operation; the
+// shuffle with a zero register it replaces was two shuffles with g++ at -O2).
 template <class V3>
 ROTA_KERNEL void store_affine(void* out, const m3& col, const V3& scale, const V3& t) noexcept {
     char* p = static_cast<char*>(out);
-    const f4 zero{};
-    store(p, __builtin_shufflevector(col.c0 * splat(scale.x), zero, 0, 1, 2, 4));  // lane 3 stays 0 for any scale
-    store(p + 16, __builtin_shufflevector(col.c1 * splat(scale.y), zero, 0, 1, 2, 4));
-    store(p + 32, __builtin_shufflevector(col.c2 * splat(scale.z), zero, 0, 1, 2, 4));
+    const auto scaled = [](f4 c, float k) ROTA_KERNEL_LAMBDA { return (f4)((i4)(c * splat(k)) & i4{-1, -1, -1, 0}); };
+    store(p, scaled(col.c0, scale.x));
+    store(p + 16, scaled(col.c1, scale.y));
+    store(p + 32, scaled(col.c2, scale.z));
     store(p + 48, f4{t.x, t.y, t.z, 1.0f});
 }
 template <class V3>

@@ -48,7 +48,11 @@ template <class T>
     if constexpr (std::is_same_v<T, float>) {
         if (!__builtin_is_constant_evaluated()) {
             mat3<T> m;
-            simd4::quat_to_mat3(&q, s, &m);  // the same products and sums in registers (issue 19)
+            if (simd4::may_contract && s == T(2)) {      // the unit forms (s is a constant after inlining)
+                simd4::quat_to_mat3_unit_cross(&q, &m);  // to_mat4_unit's products
+            } else {
+                simd4::quat_to_mat3(&q, s, &m);  // the same products and sums in registers (issue 19)
+            }
             return m;
         }
     }
@@ -97,7 +101,9 @@ template <class T>
         // both cases end in the same registers, one store path (two made clang++ join them through
         // the stack, and a 32-byte load of two 16-byte stores is not forwarded: 2.4x slower)
         detail::simd4::m3_packed r;
-        if (!detail::simd4::quat_to_mat3_packed(&q, r)) {
+        // where may_contract, to_mat4's products (the same bits under contraction)
+        if (!(detail::simd4::may_contract ? detail::simd4::quat_to_mat3_cross(&q, r)
+                                          : detail::simd4::quat_to_mat3_packed(&q, r))) {
             const mat3<T> rare = detail::to_mat3_rare(q);
             r = detail::simd4::load_packed(&rare);
         }
