@@ -205,8 +205,11 @@ struct batch_deform_op {
         ROTA_UNROLL for (std::size_t k = 0; k < 3; ++k) l[k] =
             V(Frame::template sign<T>(k)) * (p[index[k]] - V(origin[index[k]]));
         kernel(l, delta, j, flags);
-        // l - l is 0 for a finite l and NaN for an infinite or NaN one (lanes_outside's +-max test)
-        flags = flags + ((l[0] - l[0]) + (l[1] - l[1]) + (l[2] - l[2]));
+        // the coordinates' finiteness (lanes_outside's +-max test) in one sum: quarters, so that finite
+        // coordinates never overflow it, while an infinite or NaN one makes it so
+        const V quarter(T(0.25));
+        flags = flags + outside_flags((l[0] * quarter + l[1] * quarter) + l[2] * quarter,
+                                      -std::numeric_limits<T>::max(), std::numeric_limits<T>::max());
         if constexpr (Normals) {
             V nl[3], m[3];
             ROTA_UNROLL for (std::size_t k = 0; k < 3; ++k) nl[k] = V(Frame::template sign<T>(k)) * n[index[k]];
