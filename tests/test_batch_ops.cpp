@@ -499,11 +499,25 @@ void check_composition_by_parts(const D1& first, const D2& second, rng& g, std::
     batch::deform_normals(both, p.data(), nrm.data(), only_n.data(), n);
     batch::deform(both, ip.data(), in.data(), ip.data(), in.data(), n);
     batch::deform(both, ip_only.data(), ip_only.data(), n);
+    // Bit for bit unless contracted. Then the parts' formulas, inlined into other contexts, may fuse
+    // other products (double's portable loops too): NaN where the parts have NaN, elsewhere within
+    // k = 64 u of scale = 1 + the largest finite |component| (points and unit normals alike).
+    const auto same = [](const vec3<T>& a, const vec3<T>& b) {
+        if (identical(a, b)) return true;
+        if constexpr (rota_test::may_contract<T>) {
+            long double scale = 1;
+            for (const long double x : rota_test::flat(b))
+                if (std::isfinite(x)) scale = std::fmax(scale, 1 + std::fabs(x));
+            return like_scalar(a, b, 64 * u<T> * scale);
+        } else {
+            return false;
+        }
+    };
     std::size_t differ = 0, differ_in_place = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        differ += !identical(out_p[i], p2[i]) + !identical(out_n[i], n2[i]) + !identical(only_p[i], only_p2[i]) +
-                  !identical(only_n[i], only_n2[i]);
-        differ_in_place += !identical(ip[i], p2[i]) + !identical(in[i], n2[i]) + !identical(ip_only[i], only_p2[i]);
+        differ += !same(out_p[i], p2[i]) + !same(out_n[i], n2[i]) + !same(only_p[i], only_p2[i]) +
+                  !same(only_n[i], only_n2[i]);
+        differ_in_place += !same(ip[i], p2[i]) + !same(in[i], n2[i]) + !same(ip_only[i], only_p2[i]);
     }
     CHECK(differ == 0);
     CHECK(differ_in_place == 0);

@@ -265,11 +265,25 @@ TEST_CASE_TEMPLATE("outer, cross_matrix, transform_point and transform_vector", 
     rng g(0x0e7);
     for (int i = 0; i < 1000; ++i) {
         const vec3<T> a = g.vec3_in(T(-1), T(1)), b = g.vec3_in(T(-1), T(1)), c = g.vec3_in(T(-1), T(1));
-        CHECK(hat(a) * b == cross(a, b));
+        // Two products and a difference per component (bit for bit unless contracted): each side within
+        // gamma_2 |a||b|: k = 2 gamma_2, scale = |a||b|.
+        if (!rota_test::same_unless_contracted(hat(a) * b, cross(a, b),
+                                               2 * gamma<T>(2) * rota_test::ld(length(a) * length(b)))) {
+            CHECK(hat(a) * b == cross(a, b));  // the first failing case only
+            break;
+        }
         // (a b^T) c = a (b . c): three products per element on one side, the dot on the other.
         CHECK(approx_equal(outer(a, b) * c, a * dot(b, c), T(4 * gamma<T>(4))));
         const mat4<T> m = to_mat4(g.mat3_in(T(-1), T(1)), c);
         CHECK(transform_point(m, a) == xyz(m * to_vec4(a, T(1))));
-        CHECK(transform_vector(m, a) == xyz(m * to_vec4(a, T(0))));
+        // Three products per component plus an exact zero (bit for bit unless contracted): each side
+        // within gamma_4 sum_j |m_ij a_j| <= gamma_4 (|a.x| + |a.y| + |a.z|) (|m_ij| <= 1): k = 2 gamma_4.
+        const long double a_sum =
+            std::fabs(rota_test::ld(a.x)) + std::fabs(rota_test::ld(a.y)) + std::fabs(rota_test::ld(a.z));
+        if (!rota_test::same_unless_contracted(transform_vector(m, a), xyz(m * to_vec4(a, T(0))),
+                                               2 * gamma<T>(4) * a_sum)) {
+            CHECK(transform_vector(m, a) == xyz(m * to_vec4(a, T(0))));  // the first failing case only
+            break;
+        }
     }
 }

@@ -294,7 +294,15 @@ TEST_CASE_TEMPLATE("chains equal sequential application, and their Jacobians the
         const vec3<T> p = g.vec3_in(T(-2), T(2));
         const auto c2 = then(tw, be);
         CHECK(c2.apply(p) == be.apply(tw.apply(p)));
-        CHECK(c2.jacobian(p) == be.jacobian(tw.apply(p)) * tw.jacobian(p));
+        // The chain rule as the chain computes it, bit for bit unless contracted. Then tw.apply(p) may
+        // round differently (a few u |p|), moving bend's angle and so its Jacobian's entries by a few u
+        // (1 + |p|), times |J_tw| <= 1 + |p|, plus the product's gamma_3: k = 64, scale = (1 + |p|)^2.
+        const long double jacobian_bound = 64 * rota_test::u<T> * (1 + ld(length(p))) * (1 + ld(length(p)));
+        if (!rota_test::same_unless_contracted(c2.jacobian(p), be.jacobian(tw.apply(p)) * tw.jacobian(p),
+                                               jacobian_bound)) {
+            CHECK(c2.jacobian(p) == be.jacobian(tw.apply(p)) * tw.jacobian(p));  // the first failing case only
+            break;
+        }
         const auto c4 = chain(tw, ta, be, tr);
         const vec3<T> p1 = tw.apply(p), p2 = ta.apply(p1), p3 = be.apply(p2);
         CHECK(c4.apply(p) == tr.apply(p3));

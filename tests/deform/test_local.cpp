@@ -148,8 +148,20 @@ TEST_CASE_TEMPLATE("the lecture's local translation q = p + exp(-|p - c|^2 / sig
         const vec3<T> c = g.vec3_in(T(-1), T(1)), t = g.vec3_in(T(-1), T(1)), p = g.vec3_in(T(-3), T(3));
         const T sigma = g.uniform(T(0.1), T(2));
         const vec3<T> d = p - c;
-        const vec3<T> lecture = p + t * std::exp(-(dot(d, d) / (sigma * sigma)));
-        CHECK(gaussian_translate(c, t, sigma).apply(p) == lecture);
-        CHECK(gaussian_translate(c, t, sigma).weight(p) == std::exp(-(dot(d, d) / (sigma * sigma))));
+        const T w = std::exp(-(dot(d, d) / (sigma * sigma)));
+        const vec3<T> lecture = p + t * w;
+        // The same expression, bit for bit unless contracted. Then x = |d|^2 / sigma^2 differs by
+        // 2 gamma_4 x between the two, the weight by that times w plus exp's two roundings (of at most
+        // an ulp each, which is the subnormal spacing for the tiny weights): k = 2 gamma_6, scale =
+        // (1 + x) w, plus 2 denorm_min; the point by |t| times that plus the sum's rounding, 2 u (|p| + |t|).
+        const long double x = rota_test::ld(dot(d, d) / (sigma * sigma));
+        const long double w_bound = 2 * gamma<T>(6) * (1 + x) * ld(w) + 2 * ld(std::numeric_limits<T>::denorm_min());
+        const long double p_bound = ld(length(t)) * w_bound + 2 * rota_test::u<T> * ld(length(p) + length(t));
+        if (!rota_test::same_unless_contracted(gaussian_translate(c, t, sigma).apply(p), lecture, p_bound) ||
+            !rota_test::same_unless_contracted(gaussian_translate(c, t, sigma).weight(p), w, w_bound)) {
+            CHECK(gaussian_translate(c, t, sigma).apply(p) == lecture);  // the first failing case only
+            CHECK(gaussian_translate(c, t, sigma).weight(p) == w);
+            break;
+        }
     }
 }

@@ -60,7 +60,14 @@ TEST_CASE_TEMPLATE("drag deformer: t from drag_to_world, the picked point follow
         const local_translate<T> first = drag.at(m1);
         const local_translate<T> second{c, drag.at(mouse).translation - first.translation, T(0.8)};
         const vec3<T> incremental = second.apply(first.apply(p));
-        CHECK(direct == drag.at(mouse).apply(p));
+        // The same calls again, bit for bit unless contracted. Then each drag_to_world is within
+        // gamma_64 8 (1 + |t|) of the exact translation (the bound above) and apply adds a few u (|p| +
+        // |t|): k = 8 gamma_64, scale = 2 (1 + |t| + |p|).
+        const long double again_bound = 16 * gamma<T>(64) * (1 + norm_ld(d.translation) + norm_ld(p));
+        if (!rota_test::same_unless_contracted(direct, drag.at(mouse).apply(p), again_bound)) {
+            CHECK(direct == drag.at(mouse).apply(p));  // the first failing case only
+            break;
+        }
         if (norm_ld(first.translation) > 0.05L && norm_ld(p - c) > 0.1L)
             CHECK(norm_ld(incremental - direct) > gamma<T>(64) * 100);
     }

@@ -340,7 +340,15 @@ TEST_CASE_TEMPLATE("transform: points by M, normals by cof(M); a mirror agrees w
         CHECK(m.point(v)[0] == static_cast<S>(transform_point(mirror, p).x));
         CHECK(m.point(v)[1] == static_cast<S>(transform_point(mirror, p).y));
         const vec3<double> n = deform_normal(linear_part(mirror), detail::openmesh_to<double>(rest.normal(v)));
-        CHECK(detail::openmesh_to<double>(m.normal(v)) == cast<double>(cast<S>(n)));
+        // transform's own deform_normal, bit for bit unless contracted. Then the two doubles (unit,
+        // cofactors of products) differ by 2 gamma_16 and may round to neighbouring values of S, one
+        // ulp = 2 u_S apart: k = 2 (of S) plus 2 gamma_16 (of double), scale 1.
+        const long double normal_bound = 2 * rota_test::eps<S> + 2 * gamma<double>(16);
+        if (!rota_test::same_unless_contracted(detail::openmesh_to<double>(m.normal(v)), cast<double>(cast<S>(n)),
+                                               normal_bound)) {
+            CHECK(detail::openmesh_to<double>(m.normal(v)) == cast<double>(cast<S>(n)));  // the first failing case only
+            break;
+        }
         // Flat sides stay flat: the recomputed normals agree up to rounding, with the cofactor's sign.
         CHECK(angle_ld(vec_ld(recomputed.normal(v)), vec_ld(m.normal(v))) <= gamma<S>(64) * 16);
     }

@@ -206,7 +206,10 @@ TEST_CASE_TEMPLATE("kinematics: dt = 0, NaN, infinity, zero and non-unit quatern
     // The zero quaternion is the identity; lengths do not matter.
     CHECK(angular_velocity(quat<T>{0, 0, 0, 0}, q1, T(0.5)) == angular_velocity(quat<T>{}, q1, T(0.5)));
     CHECK(max_error(angular_velocity(q0 * T(2), q1 * T(3), T(0.5)), angular_velocity(q0, q1, T(0.5))) <= 64 * u);
-    CHECK(angular_velocity(q0, q0, T(0.5)) == vec3<T>{});
+    // No motion: 0 without contraction. With it, the vector part of q0 q0* (unit q0) is 2 gamma_4 from
+    // 0 (its a b - a b terms leave one product's rounding), the angle twice that, over dt = 0.5: k = 8
+    // gamma_4, scale 1. (Not an exactness claim of angular_velocity's documentation.)
+    CHECK(rota_test::same_unless_contracted(angular_velocity(q0, q0, T(0.5)), vec3<T>{}, 8 * rota_test::gamma<T>(4)));
     // Negative dt runs backward: the same path, the opposite velocity.
     CHECK(max_error(angular_velocity(q0, q1, T(-0.5)), -angular_velocity(q0, q1, T(0.5))) <= 8 * u);
     // A half turn: |omega dt| = pi.

@@ -186,8 +186,11 @@ TEST_CASE_TEMPLATE("hat(v) u = v x u; vee(hat(v)) = v; vee takes the skew-symmet
     rng g(0x503);
     for (int i = 0; i < 1000; ++i) {
         const vec3<T> v = g.vec3_in(T(-2), T(2)), u = g.vec3_in(T(-2), T(2));
-        // Each component of hat(v) u is two products and a difference: the same roundings as cross.
-        REQUIRE(hat(v) * u == cross(v, u));
+        // Each component of hat(v) u is two products and a difference: the same roundings as cross
+        // (bit for bit unless contracted; then each side within gamma_2 |v||u|: k = 2 gamma_2, scale
+        // = |v||u|).
+        REQUIRE(rota_test::same_unless_contracted(hat(v) * u, cross(v, u),
+                                                  2 * rota_test::gamma<T>(2) * rota_test::ld(length(v) * length(u))));
         REQUIRE(vee(hat(v)) == v);
         REQUIRE(transpose(hat(v)) == -hat(v));
         const mat3<T> m = g.mat3_in(T(-1), T(1));

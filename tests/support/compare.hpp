@@ -10,6 +10,7 @@
 #include <rota/core/mat.hpp>
 #include <rota/core/quat.hpp>
 #include <rota/core/vec.hpp>
+#include <type_traits>
 
 namespace rota_test {
 
@@ -66,6 +67,52 @@ long double max_error(const A& a, const B& b) {
         e = d > e ? d : e;
     }
     return e;
+}
+
+// Whether this build may contract a * b + c into one fused multiply-add (x86 with FMA enabled,
+// -march=x86-64-v3 or native; every aarch64 build; g++ contracts by default and ROTA_NO_SIMD does
+// not stop it). Only host code is tested here (the CUDA tests keep their own checks). x86's long
+// double is x87 arithmetic, which has no fused operation, so it never contracts.
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA) || defined(__aarch64__)
+inline constexpr bool build_may_contract = true;
+#else
+inline constexpr bool build_may_contract = false;
+#endif
+
+// The scalar type of a value of rota (its value_type) or of a scalar.
+template <class X, class = void>
+struct component_type {
+    using type = X;
+};
+template <class X>
+struct component_type<X, std::void_t<typename X::value_type>> {
+    using type = typename X::value_type;
+};
+
+// Whether arithmetic in T may be contracted in this build.
+template <class T>
+inline constexpr bool may_contract = build_may_contract &&
+#if defined(__x86_64__) || defined(__i386__)
+                                     !std::is_same<T, long double>::value;
+#else
+                                     true;
+#endif
+
+// Two formulations of the same arithmetic: a == b exactly (same bits) where the build cannot
+// contract; where it can, each component within `bound` of the other (in long double), the bound
+// coming from the extra rounding each fused product saves or adds (k u times the size of the
+// products, stated at each use). NaN fails either way.
+template <class A, class B>
+bool same_unless_contracted(const A& a, const B& b, long double bound) {
+    if constexpr (may_contract<typename component_type<A>::type>) {
+        if constexpr (std::is_arithmetic<A>::value)
+            return abs_diff(a, b) <= bound;
+        else
+            return max_error(a, b) <= bound;
+    } else {
+        (void)bound;
+        return a == b;
+    }
 }
 
 // True when every component is NaN (the documented "no answer" of inverse, polar, projections...).

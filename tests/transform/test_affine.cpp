@@ -132,7 +132,12 @@ TEST_CASE_TEMPLATE("order cautions: T R rotates then translates, R T translates 
         CHECK(tr == to_mat4(r, t));
         CHECK(tr == to_mat4(q, t));
         CHECK(linear_part(rt) == r);
-        CHECK(xyz(rt.col[3]) == r * t);
+        // R t either way (bit for bit unless contracted): each side within gamma_4 sum_j |r_ij t_j|
+        // <= gamma_4 |t| (rows of R unit to rounding): k = 2 gamma_4, scale = |t|.
+        if (!rota_test::same_unless_contracted(xyz(rt.col[3]), r * t, 2 * rota_test::gamma<T>(4) * ld(length(t)))) {
+            CHECK(xyz(rt.col[3]) == r * t);  // the first failing case only
+            break;
+        }
         // applied to a point: R p + t versus R (p + t); 20 is the scale of |R p| + |t|
         CHECK(approx_equal(transform_point(tr, p), r * p + t, T(ld(tol_base) * 20)));
         CHECK(approx_equal(transform_point(rt, p), r * (p + t), T(ld(tol_base) * 40)));

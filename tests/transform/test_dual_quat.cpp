@@ -110,7 +110,15 @@ TEST_CASE_TEMPLATE("the product composes motions (b first) like mat4 products an
     for (int n = 0; n < 10000; ++n) {
         const dual_quat<T> a = random_motion<T>(g), b = random_motion<T>(g);
         const dual_quat<T> ab = a * b;
-        CHECK(ab == from_glm_dq(to_glm_dq(a) * to_glm_dq(b)));
+        const dual_quat<T> glm_ab = from_glm_dq(to_glm_dq(a) * to_glm_dq(b));
+        // The same sums of products (bit for bit unless contracted): each side within gamma_8 of
+        // sum |products| <= |a||b| terms, k = 2 gamma_8, scale = 1 + |a.dual| + |b.dual| (unit reals).
+        const ldouble ab_bound = 2 * gamma<T>(8) * (1 + ld(length(a.dual)) + ld(length(b.dual)));
+        if (!rota_test::same_unless_contracted(ab.real, glm_ab.real, ab_bound) ||
+            !rota_test::same_unless_contracted(ab.dual, glm_ab.dual, ab_bound)) {
+            CHECK(ab == glm_ab);  // the first failing case only
+            break;
+        }
         CHECK(max_error(to_mat4(ab), to_mat4(a) * to_mat4(b)) <= 256 * u<T> * 20);
         const vec3<T> p = g.vec3_in(T(-5), T(5));
         const vec3<T> moved = transform_point(ab, p);

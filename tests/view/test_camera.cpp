@@ -125,7 +125,13 @@ TEST_CASE_TEMPLATE("View * Cam = I, camera_position = eye, and the camera axes o
         CHECK(xyz(cam.col[0]) == camera_right(view));
         CHECK(xyz(cam.col[1]) == camera_up(view));
         CHECK(xyz(cam.col[2]) == camera_back(view));
-        CHECK(xyz(cam.col[3]) == camera_position(view));
+        // -R^T t both ways (bit for bit unless contracted): each a dot of a unit column with t, within
+        // gamma_3 |t|: k = 2 gamma_3, scale = |t|.
+        const LD t_length = length(xyz(cast<LD>(view).col[3]));
+        if (!rota_test::same_unless_contracted(xyz(cam.col[3]), camera_position(view), 2 * gamma<T>(3) * t_length)) {
+            CHECK(xyz(cam.col[3]) == camera_position(view));  // the first failing case only
+            break;
+        }
         // The right axis is horizontal with respect to up, and up lies in the (up, forward) plane.
         CHECK(std::fabs(ld(dot(camera_right(view), normalize(c.up)))) <= gamma<T>(16));
         CHECK(dot(camera_up(view), c.up) > T(0));

@@ -307,6 +307,7 @@ TEST_CASE_TEMPLATE("screen_ray contains the pixel's points at the near and far p
                    double) {
     rng g(0xcab);
     LD worst = 0;
+    bool origin_reported = false;  // the first failing case of the eye check only
     for (int i = 0; i < 1000; ++i) {
         const camera_input<T> c = random_camera<T>(g);
         const vec4<T> vp{g.uniform(T(-50), T(50)), g.uniform(T(-50), T(50)), g.uniform(T(100), T(4000)),
@@ -343,7 +344,14 @@ TEST_CASE_TEMPLATE("screen_ray contains the pixel's points at the near and far p
                 CHECK(along >= -bound);  // in front of the origin
             }
             if (pc.k == kind::perspective) {
-                CHECK(r.origin == camera_position(view));  // rays from the eye
+                // Rays from the eye: -R^T t both ways, bit for bit unless contracted; then each side a dot of
+                // a unit column with t within gamma_3 |t|, the centre of projection 0 to rounding: k = 2
+                // gamma_3, scale = |t| + 1.
+                if (!origin_reported && !rota_test::same_unless_contracted(r.origin, camera_position(view),
+                                                                           2 * gamma<T>(3) * (t_view + 1))) {
+                    CHECK(r.origin == camera_position(view));
+                    origin_reported = true;
+                }
             } else {
                 // Parallel rays: start in the camera's plane, run along the viewing direction.
                 CHECK(std::fabs(o_view.z) <= origin_error);

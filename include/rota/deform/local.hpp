@@ -45,7 +45,8 @@ struct weight_gradient {
 /// weight is then the lecture's formula bit for bit), else dot(q, q) with q = v / sigma; the gradient
 /// is always written in q, sigma grad w = (d w / d x) q / x. So no square under- or overflows for any
 /// sigma > 0: the weight at the centre is exactly 1, far away exactly 0, and sigma grad w is 0
-/// wherever w is 0.
+/// wherever w is 0. ("Bit for bit" where a * b + c is not contracted into fused multiply-adds; where
+/// it is, the two evaluations of |v|^2 may fuse differently and differ by a few u.)
 template <class T>
 [[nodiscard]] ROTA_FUNC weight_gradient<T> falloff_weight(falloff shape, T sigma, const vec3<T>& v) noexcept {
     if (is_nan(sigma) || !is_finite(v)) return {nan<T>, {nan<T>, nan<T>, nan<T>}};

@@ -92,6 +92,10 @@ struct arcball {
             a = constrain_to_axis(a, axis);
             b = constrain_to_axis(b, axis);
         }
+        // The same point: exactly the identity (the path independence above). Not left to the formulas:
+        // with a * b + c contracted into fused multiply-adds, cross(a, a) is the rounding error of one
+        // product, not 0.
+        if (a == b) return quat<T>{};
         if (style == arcball_style::shoemake) {
             a = normalize(a);
             b = normalize(b);
