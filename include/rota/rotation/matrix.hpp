@@ -48,8 +48,8 @@ template <class T>
     if constexpr (std::is_same_v<T, float>) {
         if (!__builtin_is_constant_evaluated()) {
             mat3<T> m;
-            if (simd4::may_contract && s == T(2)) {      // the unit forms (s is a constant after inlining)
-                simd4::quat_to_mat3_unit_cross(&q, &m);  // to_mat4_unit's products
+            if (simd4::may_contract && exactly_equal(s, T(2))) {  // the unit forms (s is a constant after inlining)
+                simd4::quat_to_mat3_unit_cross(&q, &m);           // to_mat4_unit's products
             } else {
                 simd4::quat_to_mat3(&q, s, &m);  // the same products and sums in registers (issue 19)
             }
