@@ -173,8 +173,24 @@ inline std::optional<std::string> check_off_face(const std::vector<std::string>&
     return std::nullopt;
 }
 
+// Whether `line` (the first line of an OFF file) is exactly "[ST][C][N]OFF BINARY" (a "\r" and blanks
+// may follow). OpenMesh reads any first line holding "BINARY" as binary, whatever surrounds it:
+// a binary file must say so in the one form checked here (tests/fuzz/fuzz_mesh_read: with
+// "\0OFF#BINARY" this check saw the comment, OpenMesh a binary header of 540 million vertices).
+inline bool is_binary_off_header(std::string_view line) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
+    for (const std::string_view part : {"ST", "C", "N"})
+        if (line.substr(0, part.size()) == part) line.remove_prefix(part.size());
+    return line.size() == 10 && line.substr(0, 3) == "OFF" && (line[3] == ' ' || line[3] == '\t') &&
+           line.substr(4) == "BINARY";
+}
+
 inline std::optional<std::string> check_off(std::string_view bytes) {
-    const bool binary = bytes.substr(0, std::min(bytes.find('\n'), bytes.size())).find("BINARY") != std::string::npos;
+    const std::string_view first_line = bytes.substr(0, std::min(bytes.find('\n'), bytes.size()));
+    const bool binary = first_line.find("BINARY") != std::string::npos;
+    if (binary && !is_binary_off_header(first_line))
+        return "line 1: a binary OFF file starts with the line \"[ST][C][N]OFF BINARY\" (OpenMesh reads any first "
+               "line holding BINARY as binary)";
     if (auto problem = check_text(bytes, binary ? std::min(bytes.find('\n'), bytes.size()) : bytes.size()))
         return problem;
     line_reader r{bytes};

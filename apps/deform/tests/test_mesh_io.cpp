@@ -123,6 +123,11 @@ TEST_CASE("what a libFuzzer run of read_mesh_from_memory found (each crashed, hu
         if (problem) CHECK_MESSAGE(problem->find(what) != std::string::npos, *problem);
     };
     const std::string tri = "v 0 0 0\nvn 0 0 1\nv 1 0 0\nvn 0 0 1\nv 0 1 0\nvn 0 0 1\n";
+    // "BINARY" behind a comment sign or a NUL on an OFF file's first line: OpenMesh read it as a binary
+    // header and the text "0 0 " as 540 million vertices (it reserved 2 GB).
+    says(std::string("\0OFF#BINARY\n0 0 ??\n", 19), ".off", "line 1: a binary OFF file starts with");
+    says("OFF #BINARY\n0 0 0\n", ".off", "line 1: a binary OFF file starts with");
+    says("OFF  BINARY\n", ".off", "line 1: a binary OFF file starts with");
     // A NUL inside an OBJ number: OpenMesh dropped the vertex, then set a normal past the end (assert).
     says(std::string("v 0.0") + '\0' + "00 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", ".obj", "line 1: a byte that is not");
     // A normal index beyond the normals.
